@@ -1,0 +1,3 @@
+# calibration/: designs of experiments, response surfaces with ANOVA, target optimisation.
+# Independent of the physics libraries.
+rollsim_library(rollsim_calibration DIRS . DEPS Eigen3::Eigen Boost::headers spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json)

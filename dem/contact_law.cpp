@@ -1,0 +1,71 @@
+#include "dem/contact_law.h"
+
+#include <stdexcept>
+
+namespace rollsim::dem {
+
+const std::vector<ContactPartInfo>& part_table() {
+  static const std::vector<ContactPartInfo> table = {
+      {ContactSlot::Normal, "hertz", static_cast<int>(NormalPart::Hertz), "",
+       "Hertz: F_n = 4/3 E* sqrt(R*) delta^1.5"},
+      {ContactSlot::Damping, "none", static_cast<int>(DampingPart::None), "", "no normal or tangential damping"},
+      {ContactSlot::Damping, "hertz_restitution", static_cast<int>(DampingPart::HertzRestitution), "",
+       "EDEM/Tsuji damping -2 sqrt(5/6) beta sqrt(S m*) v from the pair restitution"},
+      {ContactSlot::Tangential, "none", static_cast<int>(TangentialPart::None), "", "frictionless"},
+      {ContactSlot::Tangential, "mindlin_no_slip", static_cast<int>(TangentialPart::MindlinNoSlip),
+       "tangential displacement (3)", "Mindlin no-slip spring S_t = 8 G* sqrt(R* delta) with Coulomb limit"},
+      {ContactSlot::Rolling, "none", static_cast<int>(RollingPart::None), "", "no rolling resistance"},
+      {ContactSlot::Rolling, "cdt", static_cast<int>(RollingPart::ConstantDirectionalTorque), "",
+       "constant directional torque -mu_r |F_n| R_i w/|w| (EDEM default)"},
+      {ContactSlot::Rolling, "epsd", static_cast<int>(RollingPart::ElasticPlasticSpringDashpot),
+       "rolling spring torque (3)", "elastic-plastic spring-dashpot (Ai et al. 2011, type C)"},
+      {ContactSlot::Cohesion, "none", static_cast<int>(CohesionPart::None), "", "no cohesion"},
+  };
+  return table;
+}
+
+std::string_view slot_name(ContactSlot slot) {
+  switch (slot) {
+    case ContactSlot::Normal: return "normal";
+    case ContactSlot::Damping: return "damping";
+    case ContactSlot::Tangential: return "tangential";
+    case ContactSlot::Rolling: return "rolling";
+    case ContactSlot::Cohesion: return "cohesion";
+  }
+  return "?";
+}
+
+const ContactPartInfo& find_part(ContactSlot slot, std::string_view name) {
+  std::string allowed;
+  for (const auto& part : part_table()) {
+    if (part.slot != slot) continue;
+    if (part.name == name) return part;
+    allowed += (allowed.empty() ? "" : ", ") + std::string(part.name);
+  }
+  throw std::invalid_argument("unknown " + std::string(slot_name(slot)) + " part '" + std::string(name) +
+                              "' (allowed: " + allowed + ")");
+}
+
+static std::string_view name_of(ContactSlot slot, int value) {
+  for (const auto& part : part_table())
+    if (part.slot == slot && part.value == value) return part.name;
+  return "?";
+}
+
+void validate(const ContactLaw& law) {
+  if (law.rolling == RollingPart::ElasticPlasticSpringDashpot &&
+      !(law.rolling_damping_ratio >= 0.0 && law.rolling_damping_ratio <= 1.0))
+    throw std::invalid_argument("rolling part 'epsd' needs a damping ratio in [0, 1]");
+}
+
+std::string describe(const ContactLaw& law) {
+  std::string s;
+  s += "normal=" + std::string(name_of(ContactSlot::Normal, static_cast<int>(law.normal)));
+  s += " damping=" + std::string(name_of(ContactSlot::Damping, static_cast<int>(law.damping)));
+  s += " tangential=" + std::string(name_of(ContactSlot::Tangential, static_cast<int>(law.tangential)));
+  s += " rolling=" + std::string(name_of(ContactSlot::Rolling, static_cast<int>(law.rolling)));
+  s += " cohesion=" + std::string(name_of(ContactSlot::Cohesion, static_cast<int>(law.cohesion)));
+  return s;
+}
+
+}  // namespace rollsim::dem

@@ -1,0 +1,29 @@
+#include "dem/interaction_table.h"
+
+#include "dem/contact_kernels.h"
+
+namespace rollsim::dem {
+
+std::vector<PairConstants> InteractionTable::derive(const std::vector<Material>& materials) const {
+  std::vector<PairConstants> out(static_cast<size_t>(count_ * count_));
+  for (int a = 0; a < count_; ++a) {
+    for (int b = 0; b < count_; ++b) {
+      const auto& entry = table_[index(a, b)];
+      if (!entry) continue;
+      const Material& ma = materials.at(static_cast<size_t>(a));
+      const Material& mb = materials.at(static_cast<size_t>(b));
+      PairConstants& c = out[index(a, b)];
+      c.E_star = kernels::effective_youngs_modulus(ma.youngs_modulus_Pa(), ma.poisson_ratio, mb.youngs_modulus_Pa(),
+                                                   mb.poisson_ratio);
+      c.G_star = kernels::effective_shear_modulus(ma.shear_modulus_Pa, ma.poisson_ratio, mb.shear_modulus_Pa,
+                                                  mb.poisson_ratio);
+      c.beta = kernels::damping_ratio_beta(entry->restitution);
+      c.friction_static = entry->friction_static;
+      c.friction_rolling = entry->friction_rolling;
+      c.surface_energy_J_m2 = entry->surface_energy_J_m2;
+    }
+  }
+  return out;
+}
+
+}  // namespace rollsim::dem

@@ -1,0 +1,63 @@
+#pragma once
+// Per-pair contact parameters (EDEM's interaction table): restitution, friction and rolling friction
+// belong to a pair of materials, never to one material. The table is symmetric.
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dem/material.h"
+
+namespace rollsim::dem {
+
+struct PairProperties {
+  double restitution = 0.5;         // coefficient of restitution e, in (0, 1]
+  double friction_static = 0.5;     // Coulomb sliding friction mu_s >= 0
+  double friction_rolling = 0.0;    // rolling friction mu_r >= 0 (dimensionless)
+  double surface_energy_J_m2 = 0.0; // JKR surface energy gamma >= 0 (0: no cohesion)
+};
+
+// Constants the force loop needs for one material pair, derived once at set-up.
+struct PairConstants {
+  double E_star = 0.0;            // effective Young's modulus, Pa
+  double G_star = 0.0;            // effective shear modulus, Pa
+  double beta = 0.0;              // damping ratio from restitution (<= 0)
+  double friction_static = 0.0;
+  double friction_rolling = 0.0;
+  double surface_energy_J_m2 = 0.0;
+};
+
+class InteractionTable {
+ public:
+  explicit InteractionTable(int material_count = 0)
+      : count_(material_count), table_(static_cast<size_t>(material_count * material_count)) {}
+
+  int material_count() const { return count_; }
+  void set(int a, int b, const PairProperties& p) {
+    check(a, b);
+    table_[index(a, b)] = p;
+    table_[index(b, a)] = p;
+  }
+  const PairProperties& get(int a, int b) const {
+    check(a, b);
+    const auto& entry = table_[index(a, b)];
+    if (!entry) throw std::out_of_range("interaction table: no properties for material pair " +
+                                        std::to_string(a) + "-" + std::to_string(b));
+    return *entry;
+  }
+  bool has(int a, int b) const { return a < count_ && b < count_ && table_[index(a, b)].has_value(); }
+
+  // Derives E*, G*, beta, ... for every pair (row-major, count x count). Pairs never set stay zero
+  // and are refused by Model::validate when two such materials can meet.
+  std::vector<PairConstants> derive(const std::vector<Material>& materials) const;
+
+ private:
+  size_t index(int a, int b) const { return static_cast<size_t>(a * count_ + b); }
+  void check(int a, int b) const {
+    if (a < 0 || b < 0 || a >= count_ || b >= count_) throw std::out_of_range("interaction table: bad material index");
+  }
+  int count_;
+  std::vector<std::optional<PairProperties>> table_;
+};
+
+}  // namespace rollsim::dem

@@ -1,0 +1,1 @@
+rollsim_test_folder(calibration_tests DEPS rollsim_calibration)

@@ -1,0 +1,1 @@
+rollsim_test_folder(coupling_tests DEPS rollsim_coupling)

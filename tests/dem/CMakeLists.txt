@@ -1,0 +1,1 @@
+rollsim_test_folder(dem_tests DEPS rollsim_dem)

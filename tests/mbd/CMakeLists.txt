@@ -1,0 +1,1 @@
+rollsim_test_folder(mbd_tests DEPS rollsim_mbd)
