@@ -1,0 +1,128 @@
+#include "dem/io/xdmf_writer.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include "dem/io/io_error.h"
+
+namespace rollsim::dem::io {
+
+namespace {
+
+std::string xml_escaped(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string dimensions(const XdmfDataItem& item) {
+  std::string dims = std::to_string(item.rows);
+  if (item.components != 1) dims.append(" ").append(std::to_string(item.components));
+  return dims;
+}
+
+void append_data_item(std::string& xml, const XdmfDataItem& item, std::string_view file, const char* indent) {
+  xml += indent;
+  xml += "<DataItem Dimensions=\"" + dimensions(item) + "\" NumberType=\"";
+  xml += item.number_type == XdmfNumberType::Float ? "Float" : "Int";
+  xml += "\" Precision=\"" + std::to_string(item.precision_bytes) + "\" Format=\"HDF\">";
+  xml += xml_escaped(file);
+  xml += ':';
+  xml += xml_escaped(item.hdf5_path);
+  xml += "</DataItem>\n";
+}
+
+// Shortest text that reads back as the same double, so ParaView's time steps equal the file's.
+std::string exact(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+}  // namespace
+
+std::string xdmf_document(std::string_view hdf5_file_reference, std::span<const XdmfGrid> grids) {
+  std::string xml;
+  xml.reserve(256 + grids.size() * 1400);
+  xml += "<?xml version=\"1.0\" ?>\n";
+  xml += "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n";
+  xml += "<Xdmf Version=\"3.0\">\n";
+  xml += "  <Domain>\n";
+  xml += "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const XdmfGrid& grid : grids) {
+    xml += "      <Grid Name=\"" + xml_escaped(grid.name) + "\" GridType=\"Uniform\">\n";
+    xml += "        <Time Value=\"" + exact(grid.time_s) + "\"/>\n";
+    xml += "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + std::to_string(grid.geometry.rows) +
+           "\" NodesPerElement=\"1\"/>\n";
+    xml += "        <Geometry GeometryType=\"XYZ\">\n";
+    append_data_item(xml, grid.geometry, hdf5_file_reference, "          ");
+    xml += "        </Geometry>\n";
+    for (const XdmfAttribute& attribute : grid.attributes) {
+      xml += "        <Attribute Name=\"" + xml_escaped(attribute.name) + "\" AttributeType=\"";
+      xml += attribute.data.components == 3 ? "Vector" : "Scalar";
+      xml += "\" Center=\"Node\">\n";
+      append_data_item(xml, attribute.data, hdf5_file_reference, "          ");
+      xml += "        </Attribute>\n";
+    }
+    xml += "      </Grid>\n";
+  }
+  xml += "    </Grid>\n";
+  xml += "  </Domain>\n";
+  xml += "</Xdmf>\n";
+  return xml;
+}
+
+void write_xdmf_file(const std::filesystem::path& xdmf_file, std::string_view hdf5_file_reference,
+                     std::span<const XdmfGrid> grids) {
+  const std::string xml = xdmf_document(hdf5_file_reference, grids);
+  std::filesystem::path temporary = xdmf_file;
+  temporary += ".partial";
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw OutputError(temporary, std::string("cannot create: ") + std::strerror(errno));
+  std::size_t written = 0;
+  while (written < xml.size()) {
+    const ssize_t n = ::write(fd, xml.data() + written, xml.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int error = errno;
+      ::close(fd);
+      ::unlink(temporary.c_str());
+      throw OutputError(temporary, std::string("write failed: ") + std::strerror(error));
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  // fsync before the rename: otherwise a power cut can leave the new name pointing at no data.
+  const bool synced = ::fsync(fd) == 0;
+  const int sync_error = errno;
+  if (::close(fd) != 0 || !synced) {
+    const int error = synced ? errno : sync_error;
+    ::unlink(temporary.c_str());
+    throw OutputError(temporary, std::string("write failed: ") + std::strerror(error));
+  }
+  if (std::rename(temporary.c_str(), xdmf_file.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(temporary.c_str());
+    throw OutputError(xdmf_file, std::string("cannot rename the finished file into place: ") + std::strerror(error));
+  }
+}
+
+std::filesystem::path xdmf_path_for(const std::filesystem::path& hdf5_file) {
+  std::filesystem::path xdmf = hdf5_file;
+  xdmf.replace_extension(".xdmf");
+  return xdmf;
+}
+
+}  // namespace rollsim::dem::io
