@@ -1,0 +1,45 @@
+#pragma once
+// Uniform grid of cubic-ish cells over the simulation domain, for the linked-cell neighbour search.
+// Cells are at least one interaction range wide, so all partners of a particle lie in its 27 cells.
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "dem/types.h"
+
+namespace rollsim::dem {
+
+class CellGrid {
+ public:
+  CellGrid() = default;
+  CellGrid(const Vec3& lo, const Vec3& hi, double min_cell_size) { reset(lo, hi, min_cell_size); }
+
+  void reset(const Vec3& lo, const Vec3& hi, double min_cell_size) {
+    lo_ = lo;
+    for (int a = 0; a < 3; ++a) {
+      const double extent = std::max(hi[a] - lo[a], min_cell_size);
+      dims_[a] = std::max(1, static_cast<int>(std::floor(extent / min_cell_size)));
+      inv_size_[a] = dims_[a] / extent;
+    }
+  }
+
+  int cell_count() const { return dims_[0] * dims_[1] * dims_[2]; }
+  const std::array<int, 3>& dims() const { return dims_; }
+
+  // Cell coordinates of a point; points outside the domain are clamped to the boundary cells.
+  std::array<int, 3> coords(const Vec3& x) const {
+    std::array<int, 3> c{};
+    for (int a = 0; a < 3; ++a)
+      c[a] = std::clamp(static_cast<int>(std::floor((x[a] - lo_[a]) * inv_size_[a])), 0, dims_[a] - 1);
+    return c;
+  }
+  int index(const std::array<int, 3>& c) const { return (c[2] * dims_[1] + c[1]) * dims_[0] + c[0]; }
+  int index_of(const Vec3& x) const { return index(coords(x)); }
+
+ private:
+  Vec3 lo_ = Vec3::Zero();
+  std::array<int, 3> dims_{1, 1, 1};
+  std::array<double, 3> inv_size_{1, 1, 1};
+};
+
+}  // namespace rollsim::dem

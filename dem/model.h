@@ -1,0 +1,39 @@
+#pragma once
+// The immutable description of a DEM run (MuJoCo's mjModel): materials, the interaction table, the
+// contact law, walls, gravity, time step and domain. Nothing in here changes while the run steps;
+// everything that does lives in State.
+#include <string>
+#include <vector>
+
+#include "dem/contact_law.h"
+#include "dem/interaction_table.h"
+#include "dem/material.h"
+#include "dem/types.h"
+#include "dem/wall.h"
+
+namespace rollsim::dem {
+
+struct Model {
+  std::vector<Material> materials;
+  InteractionTable interactions;
+  ContactLaw law;
+  std::vector<Wall> walls;
+  Vec3 gravity = Vec3(0, 0, -9.81);  // m/s^2
+  double time_step_s = 0.0;
+  double skin_m = 0.0;               // Verlet skin; 0: a tenth of the smallest particle radius
+  Vec3 domain_lo = Vec3::Zero();     // m, the cell grid covers [lo, hi]
+  Vec3 domain_hi = Vec3::Ones();
+
+  // Derived at finalize(): per material pair constants, row-major (materials x materials).
+  std::vector<PairConstants> pair_constants;
+
+  int material_index(const std::string& name) const;  // -1 if absent
+
+  // Derives pair constants and checks consistency; throws std::invalid_argument with a clear message.
+  void finalize();
+  const PairConstants& pair(int a, int b) const {
+    return pair_constants[static_cast<size_t>(a) * materials.size() + static_cast<size_t>(b)];
+  }
+};
+
+}  // namespace rollsim::dem

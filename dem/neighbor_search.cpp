@@ -1,0 +1,226 @@
+#include "dem/neighbor_search.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <numeric>
+
+namespace rollsim::dem {
+
+double wall_surface_displacement(const Wall& wall, const WallState& s) {
+  const double translation = (s.position - s.position_at_build).norm();
+  const double angle = s.orientation.angularDistance(s.orientation_at_build);
+  if (angle == 0.0) return translation;
+  // A shape turning about its own symmetry axis does not move its surface.
+  const Quat delta = s.orientation * s.orientation_at_build.conjugate();
+  const Vec3 axis_world = Eigen::AngleAxisd(delta).axis();
+  const Vec3 axis_local = s.orientation.conjugate() * axis_world;
+  if (geometry::is_rotation_symmetric(wall.shape, axis_local)) return translation;
+  return translation + angle * geometry::bounding_radius(wall.shape);
+}
+
+bool NeighborSearch::needs_rebuild(const Particles& p, const std::vector<Wall>& walls,
+                                   const std::vector<WallState>& ws) const {
+  if (position_at_build_.size() != p.size()) return true;
+  const std::int64_t n = static_cast<std::int64_t>(p.size());
+  double max_sq = 0.0;
+#pragma omp parallel for reduction(max : max_sq) schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double d = (p.position[static_cast<size_t>(i)] - position_at_build_[static_cast<size_t>(i)]).squaredNorm();
+    max_sq = std::max(max_sq, d);
+  }
+  const double particle_move = std::sqrt(max_sq);
+  if (2.0 * particle_move > skin_) return true;
+  for (size_t w = 0; w < walls.size(); ++w)
+    if (particle_move + wall_surface_displacement(walls[w], ws[w]) > skin_) return true;
+  return false;
+}
+
+const std::vector<ParticleIndex>& NeighborSearch::rebuild(Particles& p, PairList& pairs,
+                                                          WallContactList& wall_contacts,
+                                                          const std::vector<Wall>& walls,
+                                                          std::vector<WallState>& ws, std::int64_t step) {
+  const size_t n = p.size();
+  double r_max = 0.0;
+  for (double r : p.radius) r_max = std::max(r_max, r);
+  // Cells at least one interaction range wide; in a large, sparse domain they grow further so the grid
+  // stays within a few cells per particle (memory and clearing time O(N), not O(domain volume)).
+  const double volume = (hi_ - lo_).prod();
+  const double max_cells = std::max(4096.0, 8.0 * static_cast<double>(n));
+  const double sparse_size = std::cbrt(volume / max_cells);
+  grid_.reset(lo_, hi_, std::max({2.0 * r_max + skin_, sparse_size, 1e-9}));
+
+  // Stage 1: bin the particles (counting sort by cell; stable, so the order is deterministic).
+  const int cells = grid_.cell_count();
+  cell_of_.resize(n);
+  outside_.clear();
+  cell_start_.assign(static_cast<size_t>(cells) + 1, 0);
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3& x = p.position[i];
+    if ((x.array() < lo_.array()).any() || (x.array() > hi_.array()).any())
+      outside_.push_back(static_cast<ParticleIndex>(i));
+    cell_of_[i] = grid_.index_of(x);
+    ++cell_start_[static_cast<size_t>(cell_of_[i]) + 1];
+  }
+  std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());
+  order_.resize(n);
+  {
+    std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (size_t i = 0; i < n; ++i) order_[static_cast<size_t>(fill[static_cast<size_t>(cell_of_[i])]++)] =
+        static_cast<ParticleIndex>(i);
+  }
+
+  // Stage 2: put the particles in cell order, so a cell's particles are contiguous.
+  p.permute(order_);
+  for (auto& idx : outside_) {
+    // outside_ was recorded in old indices: map to new ones for the caller
+    idx = static_cast<ParticleIndex>(std::find(order_.begin(), order_.end(), idx) - order_.begin());
+  }
+
+  // Stage 3: pair and wall candidates, carrying the histories over.
+  PairList old_pairs = std::move(pairs);
+  pairs = PairList{};
+  build_pairs(p, pairs, old_pairs, order_);
+  WallContactList old_walls = std::move(wall_contacts);
+  wall_contacts = WallContactList{};
+  build_wall_candidates(p, wall_contacts, old_walls, walls, ws, order_);
+
+  position_at_build_ = p.position;
+  for (auto& s : ws) {
+    s.position_at_build = s.position;
+    s.orientation_at_build = s.orientation;
+  }
+  ++stats_.rebuilds;
+  stats_.last_rebuild_step = step;
+  return order_;
+}
+
+void NeighborSearch::build_pairs(const Particles& p, PairList& pairs, const PairList& old,
+                                 const std::vector<ParticleIndex>& order) {
+  const std::int64_t n = static_cast<std::int64_t>(p.size());
+  const auto& dims = grid_.dims();
+  // Old histories are addressed by old indices: row (min) then partner (max).
+  auto old_history = [&](ParticleIndex a_old, ParticleIndex b_old, ContactHistory& out) {
+    if (old.row_start.empty()) return false;
+    const bool flipped = a_old > b_old;
+    const ParticleIndex lo = flipped ? b_old : a_old, hi = flipped ? a_old : b_old;
+    const auto first = old.partner.begin() + old.row_start[static_cast<size_t>(lo)];
+    const auto last = old.partner.begin() + old.row_start[static_cast<size_t>(lo) + 1];
+    const auto it = std::lower_bound(first, last, hi);
+    if (it == last || *it != hi) return false;
+    out = old.history[static_cast<size_t>(it - old.partner.begin())];
+    if (flipped) out.flip();
+    return true;
+  };
+
+  // Two passes over the same stencil (count, then fill) give compressed rows without locks.
+  auto for_each_candidate = [&](std::int64_t i, auto&& visit) {
+    const Vec3& xi = p.position[static_cast<size_t>(i)];
+    const double ri = p.radius[static_cast<size_t>(i)];
+    const auto c = grid_.coords(xi);
+    // z, y, x loops in increasing order visit cells in increasing index: partners come out sorted.
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int z = c[2] + dz;
+      if (z < 0 || z >= dims[2]) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int y = c[1] + dy;
+        if (y < 0 || y >= dims[1]) continue;
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int x = c[0] + dx;
+          if (x < 0 || x >= dims[0]) continue;
+          const int cell = grid_.index({x, y, z});
+          const std::int32_t begin = std::max<std::int32_t>(cell_start_[static_cast<size_t>(cell)],
+                                                            static_cast<std::int32_t>(i + 1));
+          const std::int32_t end = cell_start_[static_cast<size_t>(cell) + 1];
+          for (std::int32_t j = begin; j < end; ++j) {
+            const double cut = ri + p.radius[static_cast<size_t>(j)] + skin_;
+            if ((xi - p.position[static_cast<size_t>(j)]).squaredNorm() < cut * cut) visit(j);
+          }
+        }
+      }
+    }
+  };
+
+  pairs.row_start.assign(static_cast<size_t>(n) + 1, 0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    std::int32_t count = 0;
+    for_each_candidate(i, [&](std::int32_t) { ++count; });
+    pairs.row_start[static_cast<size_t>(i) + 1] = count;
+  }
+  std::partial_sum(pairs.row_start.begin(), pairs.row_start.end(), pairs.row_start.begin());
+  pairs.resize_pairs(static_cast<size_t>(pairs.row_start.back()));
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    std::int32_t k = pairs.row_start[static_cast<size_t>(i)];
+    const ParticleIndex i_old = order[static_cast<size_t>(i)];
+    for_each_candidate(i, [&](std::int32_t j) {
+      pairs.partner[static_cast<size_t>(k)] = j;
+      ContactHistory h;
+      if (!old_history(i_old, order[static_cast<size_t>(j)], h)) h = ContactHistory{};
+      pairs.history[static_cast<size_t>(k)] = h;
+      ++k;
+    });
+  }
+
+  // Transpose (pairs where p is the partner), increasing pair index within each column.
+  pairs.col_start.assign(static_cast<size_t>(n) + 1, 0);
+  for (ParticleIndex j : pairs.partner) ++pairs.col_start[static_cast<size_t>(j) + 1];
+  std::partial_sum(pairs.col_start.begin(), pairs.col_start.end(), pairs.col_start.begin());
+  pairs.col_pair.resize(pairs.partner.size());
+  std::vector<std::int32_t> fill(pairs.col_start.begin(), pairs.col_start.end() - 1);
+  for (size_t k = 0; k < pairs.partner.size(); ++k)
+    pairs.col_pair[static_cast<size_t>(fill[static_cast<size_t>(pairs.partner[k])]++)] = static_cast<std::int32_t>(k);
+}
+
+void NeighborSearch::build_wall_candidates(const Particles& p, WallContactList& wc, const WallContactList& old,
+                                           const std::vector<Wall>& walls, const std::vector<WallState>& ws,
+                                           const std::vector<ParticleIndex>& order) {
+  const std::int64_t n = static_cast<std::int64_t>(p.size());
+  // Per particle, the (wall, feature) pairs within r + skin, in increasing (wall, feature) order.
+  std::vector<std::vector<std::pair<std::int32_t, std::int32_t>>> found(static_cast<size_t>(n));
+#pragma omp parallel
+  {
+    std::vector<geometry::SurfacePoint> points;
+#pragma omp for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      auto& mine = found[static_cast<size_t>(i)];
+      for (size_t w = 0; w < walls.size(); ++w) {
+        points.clear();
+        const Vec3 local = ws[w].to_local(p.position[static_cast<size_t>(i)]);
+        geometry::collect_surface_points(walls[w].shape, local, p.radius[static_cast<size_t>(i)] + skin_, points,
+                                         /*deduplicate=*/false);
+        for (const auto& sp : points) mine.emplace_back(static_cast<std::int32_t>(w), sp.feature);
+      }
+      std::sort(mine.begin(), mine.end());
+      mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
+    }
+  }
+  wc.row_start.assign(static_cast<size_t>(n) + 1, 0);
+  for (std::int64_t i = 0; i < n; ++i)
+    wc.row_start[static_cast<size_t>(i) + 1] =
+        wc.row_start[static_cast<size_t>(i)] + static_cast<std::int32_t>(found[static_cast<size_t>(i)].size());
+  wc.resize_entries(static_cast<size_t>(wc.row_start.back()));
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const ParticleIndex i_old = order[static_cast<size_t>(i)];
+    std::int32_t k = wc.row_start[static_cast<size_t>(i)];
+    for (const auto& [w, f] : found[static_cast<size_t>(i)]) {
+      wc.wall[static_cast<size_t>(k)] = w;
+      wc.feature[static_cast<size_t>(k)] = f;
+      ContactHistory h;
+      if (!old.row_start.empty()) {
+        for (std::int32_t q = old.row_start[static_cast<size_t>(i_old)]; q < old.row_start[static_cast<size_t>(i_old) + 1];
+             ++q)
+          if (old.wall[static_cast<size_t>(q)] == w && old.feature[static_cast<size_t>(q)] == f) {
+            h = old.history[static_cast<size_t>(q)];
+            break;
+          }
+      }
+      wc.history[static_cast<size_t>(k)] = h;
+      ++k;
+    }
+  }
+}
+
+}  // namespace rollsim::dem

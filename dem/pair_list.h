@@ -1,0 +1,42 @@
+#pragma once
+// The half neighbour list (each pair once, i < j) in compressed rows, with each pair's contact history
+// and the forces computed for it this step. Forces are written per pair and gathered per particle in a
+// fixed order afterwards, so the OpenMP force loop has no write conflicts and the result does not
+// depend on the number of threads.
+#include <vector>
+
+#include "dem/contact_history.h"
+#include "dem/types.h"
+
+namespace rollsim::dem {
+
+struct PairList {
+  // structure (rebuilt with the neighbour list)
+  std::vector<std::int32_t> row_start;  // N+1: pairs of particle i are [row_start[i], row_start[i+1])
+  std::vector<ParticleIndex> partner;   // j of each pair, j > i, increasing within a row
+  std::vector<std::int32_t> col_start;  // N+1: transpose, pairs in which p is the partner
+  std::vector<std::int32_t> col_pair;   // pair indices, increasing within a column
+  // state carried across steps
+  std::vector<ContactHistory> history;
+  // per-step results
+  std::vector<Vec3> force_on_i;   // N, on i; j receives the opposite
+  std::vector<Vec3> torque_on_i;  // N m
+  std::vector<Vec3> torque_on_j;  // N m
+
+  size_t size() const { return partner.size(); }
+  void resize_pairs(size_t n) {
+    partner.resize(n);
+    history.resize(n);
+    force_on_i.resize(n);
+    torque_on_i.resize(n);
+    torque_on_j.resize(n);
+  }
+  // Count of pairs in contact during the last force evaluation.
+  size_t touching_count() const {
+    size_t c = 0;
+    for (const auto& h : history) c += h.touching() ? 1 : 0;
+    return c;
+  }
+};
+
+}  // namespace rollsim::dem

@@ -1,0 +1,57 @@
+#pragma once
+// Spheres in structure-of-arrays storage. The hot arrays (position, velocity, angular velocity,
+// force, torque, radius, inverse mass/inertia, material) are read by the force loop; the cold ones
+// (id, body) only by output and bookkeeping. Every array has size() entries; index i is the same
+// particle in all of them. Indices change when the neighbour search sorts particles in space; the
+// stable identity is id[i].
+#include <numbers>
+#include <vector>
+
+#include "dem/types.h"
+
+namespace rollsim::dem {
+
+struct Particles {
+  // hot
+  std::vector<Vec3> position;          // m, world frame
+  std::vector<Vec3> velocity;          // m/s
+  std::vector<Vec3> angular_velocity;  // rad/s
+  std::vector<Vec3> force;             // N, total of the current step
+  std::vector<Vec3> torque;            // N m, about the particle centre
+  std::vector<double> radius;          // m
+  std::vector<double> mass;            // kg
+  std::vector<double> inv_mass;        // 1/kg (0: fixed particle)
+  std::vector<double> inv_inertia;     // 1/(kg m^2), solid sphere I = 2/5 m r^2 (0: fixed)
+  std::vector<std::int32_t> material;  // index into Model::materials
+  // cold
+  std::vector<ParticleId> id;          // stable identity
+  std::vector<std::int32_t> body;      // clod / body id, -1 for a free sphere
+
+  size_t size() const { return position.size(); }
+
+  // Appends a solid sphere of uniform density at rest.
+  ParticleIndex add(ParticleId pid, const Vec3& x, double r, double density_kg_m3, std::int32_t mat,
+                    std::int32_t body_id = -1) {
+    const double m = 4.0 / 3.0 * std::numbers::pi * r * r * r * density_kg_m3;
+    position.push_back(x);
+    velocity.push_back(Vec3::Zero());
+    angular_velocity.push_back(Vec3::Zero());
+    force.push_back(Vec3::Zero());
+    torque.push_back(Vec3::Zero());
+    radius.push_back(r);
+    mass.push_back(m);
+    inv_mass.push_back(1.0 / m);
+    inv_inertia.push_back(1.0 / (0.4 * m * r * r));
+    material.push_back(mat);
+    id.push_back(pid);
+    body.push_back(body_id);
+    return static_cast<ParticleIndex>(size() - 1);
+  }
+
+  // Reorders every array so that new index k holds old particle order[k].
+  void permute(const std::vector<ParticleIndex>& order);
+
+  void reserve(size_t n);
+};
+
+}  // namespace rollsim::dem

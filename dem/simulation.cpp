@@ -1,0 +1,80 @@
+#include "dem/simulation.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "dem/contact_forces.h"
+#include "dem/integrator.h"
+
+namespace rollsim::dem {
+
+namespace {
+double default_skin(const Particles& p) {
+  double r_min = std::numeric_limits<double>::infinity();
+  for (double r : p.radius) r_min = std::min(r_min, r);
+  return std::isfinite(r_min) ? 0.2 * r_min : 1e-3;
+}
+}  // namespace
+
+Simulation::Simulation(Model model, State state)
+    : model_(std::move(model)),
+      state_(std::move(state)),
+      neighbors_(model_.domain_lo, model_.domain_hi,
+                 model_.skin_m > 0 ? model_.skin_m : default_skin(state_.particles)) {
+  if (model_.pair_constants.empty()) model_.finalize();
+  if (state_.walls.size() != model_.walls.size()) {  // a fresh run (a restart brings its wall states)
+    state_.walls.assign(model_.walls.size(), WallState{});
+    for (size_t w = 0; w < model_.walls.size(); ++w) {
+      state_.walls[w].position = model_.walls[w].position;
+      state_.walls[w].orientation = model_.walls[w].orientation;
+      state_.walls[w].torque_reference = model_.walls[w].torque_reference;
+    }
+  }
+  update_walls(state_.time_s);
+  refresh_forces();
+}
+
+void Simulation::update_walls(double t) {
+  for (size_t w = 0; w < model_.walls.size(); ++w) kinematic_pose(model_.walls[w], t, state_.walls[w]);
+}
+
+void Simulation::rebuild_if_needed(bool force) {
+  if (!force && !neighbors_.needs_rebuild(state_.particles, model_.walls, state_.walls)) return;
+  const auto& order = neighbors_.rebuild(state_.particles, state_.pairs, state_.wall_contacts, model_.walls,
+                                         state_.walls, state_.step);
+  for (auto& cb : reorder_callbacks_) cb(order);
+  const auto& outside = neighbors_.outside();
+  if (!outside.empty()) {
+    const size_t i = static_cast<size_t>(outside.front());
+    const Vec3& x = state_.particles.position[i];
+    throw SimulationError(fmt::format(
+        "particle {} left the domain at t = {:.6g} s (step {}): position ({:.4g}, {:.4g}, {:.4g}) m, "
+        "velocity {:.3g} m/s; {} particle(s) outside. Enlarge domain or check the time step and stiffness.",
+        state_.particles.id[i], state_.time_s, state_.step, x.x(), x.y(), x.z(),
+        state_.particles.velocity[i].norm(), outside.size()));
+  }
+}
+
+void Simulation::refresh_forces() {
+  rebuild_if_needed(state_.pairs.row_start.size() != state_.particles.size() + 1);
+  compute_forces(model_, state_);
+}
+
+void Simulation::step() {
+  const double dt = model_.time_step_s;
+  half_kick(state_.particles, dt);
+  drift(state_.particles, dt);
+  state_.time_s += dt;
+  ++state_.step;
+  update_walls(state_.time_s);
+  rebuild_if_needed(false);
+  compute_forces(model_, state_);
+  half_kick(state_.particles, dt);
+}
+
+void Simulation::advance(std::int64_t steps) {
+  for (std::int64_t s = 0; s < steps; ++s) step();
+}
+
+}  // namespace rollsim::dem

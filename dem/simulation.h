@@ -1,0 +1,53 @@
+#pragma once
+// One DEM run: a Model, its State, the neighbour search, and the step as named stages.
+#include <functional>
+#include <stdexcept>
+#include <vector>
+
+#include "dem/model.h"
+#include "dem/neighbor_search.h"
+#include "dem/state.h"
+
+namespace rollsim::dem {
+
+// Thrown when the run cannot go on (particles outside the domain, non-finite state, ...).
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Simulation {
+ public:
+  Simulation(Model model, State state);
+
+  // Advances one time step:
+  //   half_kick -> drift -> move walls -> neighbour list if needed -> forces -> half_kick
+  void step();
+  void advance(std::int64_t steps);
+
+  const Model& model() const { return model_; }
+  const State& state() const { return state_; }
+  State& state() { return state_; }
+  const NeighborSearch& neighbors() const { return neighbors_; }
+
+  // Called with the particle permutation (new k <- old order[k]) after every neighbour rebuild, so that
+  // state kept outside the particle arrays can follow.
+  void on_reorder(std::function<void(const std::vector<ParticleIndex>&)> callback) {
+    reorder_callbacks_.push_back(std::move(callback));
+  }
+
+  // Forces for the current positions without advancing time (after set-up or after the caller moved
+  // particles or walls by hand).
+  void refresh_forces();
+
+ private:
+  void update_walls(double t);
+  void rebuild_if_needed(bool force);
+
+  Model model_;
+  State state_;
+  NeighborSearch neighbors_;
+  std::vector<std::function<void(const std::vector<ParticleIndex>&)>> reorder_callbacks_;
+};
+
+}  // namespace rollsim::dem

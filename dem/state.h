@@ -1,0 +1,22 @@
+#pragma once
+// Everything that changes while a run steps (MuJoCo's mjData): time, particles, wall poses and
+// wrenches, and the contact lists with their histories.
+#include <vector>
+
+#include "dem/pair_list.h"
+#include "dem/particles.h"
+#include "dem/wall.h"
+#include "dem/wall_contact_list.h"
+
+namespace rollsim::dem {
+
+struct State {
+  double time_s = 0.0;
+  std::int64_t step = 0;
+  Particles particles;
+  std::vector<WallState> walls;  // one per Model::walls entry
+  PairList pairs;
+  WallContactList wall_contacts;
+};
+
+}  // namespace rollsim::dem

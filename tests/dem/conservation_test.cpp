@@ -1,0 +1,109 @@
+// Newton's third law between particles and walls, energy conservation for elastic frictionless spheres,
+// and results independent of the number of threads.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <random>
+
+#include "dem/energy.h"
+#include "test_models.h"
+
+using namespace rollsim::dem;
+
+namespace {
+
+Simulation box_of_spheres(const PairProperties& props, const ContactLaw& law, std::int64_t n, double dt,
+                          std::uint64_t seed, double height = 0.1) {
+  Model m = fixtures::two_material_model(props, law);
+  m.gravity = Vec3(0, 0, -9.81);
+  m.time_step_s = dt;
+  m.domain_lo = Vec3(-0.01, -0.01, -0.01);
+  m.domain_hi = Vec3(0.11, 0.11, 0.3);
+  fixtures::add_open_box(m, 0.1, 0.1, 1);
+  State s = fixtures::random_packing(n, 0.005, 0.1, 0.1, height, seed);
+  return Simulation(std::move(m), std::move(s));
+}
+
+std::uint64_t state_hash(const State& s) {
+  // FNV-1a over the bytes of positions and velocities, in stable-id order
+  std::vector<size_t> by_id(s.particles.size());
+  for (size_t i = 0; i < s.particles.size(); ++i) by_id[static_cast<size_t>(s.particles.id[i])] = i;
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const Vec3& v) {
+    unsigned char bytes[sizeof(double) * 3];
+    std::memcpy(bytes, v.data(), sizeof bytes);
+    for (unsigned char b : bytes) h = (h ^ b) * 1099511628211ull;
+  };
+  for (size_t i : by_id) {
+    mix(s.particles.position[i]);
+    mix(s.particles.velocity[i]);
+    mix(s.particles.angular_velocity[i]);
+  }
+  return h;
+}
+
+}  // namespace
+
+TEST(Conservation, ForcesBetweenParticlesAndWallsBalance) {
+  auto sim = box_of_spheres({0.45, 0.32, 0.0}, {}, 400, 1e-4, 3);
+  sim.advance(1500);  // let them fall into a pile against the walls
+  const auto& s = sim.state();
+  Vec3 internal = Vec3::Zero();  // sum of contact forces on particles = total force - weight
+  Vec3 moment = Vec3::Zero();    // about the origin
+  double scale = 0;
+  for (size_t i = 0; i < s.particles.size(); ++i) {
+    const Vec3 contact = s.particles.force[i] - s.particles.mass[i] * sim.model().gravity;
+    internal += contact;
+    moment += s.particles.position[i].cross(contact) + s.particles.torque[i];
+    scale += contact.norm();
+  }
+  Vec3 on_walls = Vec3::Zero(), wall_moment = Vec3::Zero();
+  for (const auto& w : s.walls) {
+    on_walls += w.force;
+    wall_moment += w.torque + w.torque_reference.cross(w.force);
+  }
+  ASSERT_GT(scale, 0.1);
+  EXPECT_LT((internal + on_walls).norm() / scale, 1e-12) << "particles " << internal.transpose() << " walls "
+                                                         << on_walls.transpose();
+  EXPECT_LT((moment + wall_moment).norm() / (scale * 0.1), 1e-10);
+}
+
+TEST(Conservation, EnergyDriftOfElasticFrictionlessSpheresIsBelowHalfAPercent) {
+  ContactLaw law = fixtures::law(DampingPart::HertzRestitution, TangentialPart::None, RollingPart::None);
+  auto sim = box_of_spheres({1.0, 0.0, 0.0}, law, 300, 5e-5, 11, 0.1);
+  // random initial velocities so that collisions happen all the time
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g(0.0, 0.3);
+  for (auto& v : sim.state().particles.velocity) v = Vec3(g(rng), g(rng), g(rng));
+  sim.refresh_forces();
+  const double e0 = compute_energy(sim.model(), sim.state()).total_J();
+  double worst = 0;
+  for (int block = 0; block < 10; ++block) {
+    sim.advance(1000);
+    const double e = compute_energy(sim.model(), sim.state()).total_J();
+    worst = std::max(worst, std::abs(e - e0) / std::abs(e0));
+  }
+  const auto e = compute_energy(sim.model(), sim.state());
+  std::printf("energy drift over 1e4 steps: worst %.4f %% (kinetic %.4g J of total %.4g J)\n", 100 * worst,
+              e.kinetic_J(), e.total_J());
+  EXPECT_GT(e.kinetic_J(), 0.05 * std::abs(e0));  // still moving: the test exercises collisions
+  EXPECT_LT(worst, 0.005);
+}
+
+TEST(Conservation, ResultIsIndependentOfThreadCount) {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    auto sim = box_of_spheres({0.45, 0.32, 0.1}, {}, 800, 1e-4, 21, 0.2);
+    sim.advance(1200);
+    return state_hash(sim.state());
+  };
+  const auto one = run(1);
+  const auto two = run(2);
+  const auto three = run(3);
+  omp_set_num_threads(2);
+  EXPECT_EQ(one, two);
+  EXPECT_EQ(one, three);
+}

@@ -1,0 +1,85 @@
+// The Verlet list holds exactly the pairs within r_i + r_j + skin (against brute force), and contact
+// histories survive rebuilds and the particle reordering that comes with them.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+#include <set>
+
+#include "dem/neighbor_search.h"
+#include "test_models.h"
+
+using namespace rollsim::dem;
+
+TEST(NeighborSearch, PairListEqualsBruteForce) {
+  State s = fixtures::random_packing(1500, 0.004, 0.12, 0.12, 0.12, 9);
+  // polydisperse: shrink some radii
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(0.5, 1.0);
+  for (auto& r : s.particles.radius) r *= u(rng);
+  NeighborSearch ns(Vec3::Zero(), Vec3::Constant(0.12), 0.002);
+  std::vector<Wall> walls;
+  std::vector<WallState> ws;
+  ns.rebuild(s.particles, s.pairs, s.wall_contacts, walls, ws, 0);
+  const auto& p = s.particles;
+  std::set<std::pair<ParticleId, ParticleId>> listed, brute;
+  for (size_t i = 0; i < p.size(); ++i)
+    for (auto k = s.pairs.row_start[i]; k < s.pairs.row_start[i + 1]; ++k) {
+      const size_t j = static_cast<size_t>(s.pairs.partner[static_cast<size_t>(k)]);
+      ASSERT_GT(j, i);
+      if (k > s.pairs.row_start[i]) ASSERT_GT(s.pairs.partner[static_cast<size_t>(k)], s.pairs.partner[static_cast<size_t>(k) - 1]);
+      listed.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
+    }
+  for (size_t i = 0; i < p.size(); ++i)
+    for (size_t j = i + 1; j < p.size(); ++j) {
+      const double cut = p.radius[i] + p.radius[j] + 0.002;
+      if ((p.position[i] - p.position[j]).squaredNorm() < cut * cut)
+        brute.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
+    }
+  EXPECT_EQ(listed, brute);
+  EXPECT_GT(brute.size(), 100u);
+}
+
+TEST(NeighborSearch, HistoryFollowsPairsThroughReordering) {
+  State s = fixtures::random_packing(500, 0.005, 0.1, 0.1, 0.1, 4);
+  NeighborSearch ns(Vec3::Zero(), Vec3::Constant(0.1), 0.002);
+  std::vector<Wall> walls;
+  std::vector<WallState> ws;
+  ns.rebuild(s.particles, s.pairs, s.wall_contacts, walls, ws, 0);
+  // tag every pair's history with a value that encodes its ids, oriented (lower index row)
+  auto& p = s.particles;
+  for (size_t i = 0; i < p.size(); ++i)
+    for (auto k = s.pairs.row_start[i]; k < s.pairs.row_start[i + 1]; ++k) {
+      auto& h = s.pairs.history[static_cast<size_t>(k)];
+      const size_t j = static_cast<size_t>(s.pairs.partner[static_cast<size_t>(k)]);
+      h.flags = ContactHistory::kTouching;
+      h.tangential_displacement = Vec3(static_cast<double>(p.id[i]), static_cast<double>(p.id[j]), 1.0);
+    }
+  // shuffle the particles (as if they had moved a lot) and rebuild: the ordering changes
+  std::vector<ParticleIndex> shuffle(p.size());
+  std::iota(shuffle.begin(), shuffle.end(), 0);
+  std::shuffle(shuffle.begin(), shuffle.end(), std::mt19937_64(3));
+  // the search holds old-index histories; permuting behind its back would break them, so instead move
+  // the particles by a tiny amount and force a rebuild with a different cell grid origin
+  NeighborSearch other(Vec3::Constant(-0.013), Vec3::Constant(0.1), 0.002);
+  other.rebuild(p, s.pairs, s.wall_contacts, walls, ws, 1);
+  size_t checked = 0;
+  for (size_t i = 0; i < p.size(); ++i)
+    for (auto k = s.pairs.row_start[i]; k < s.pairs.row_start[i + 1]; ++k) {
+      const auto& h = s.pairs.history[static_cast<size_t>(k)];
+      const size_t j = static_cast<size_t>(s.pairs.partner[static_cast<size_t>(k)]);
+      ASSERT_TRUE(h.touching());
+      const Vec3 t = h.tangential_displacement;
+      // either the same orientation (id_i, id_j, 1) or flipped: -(id_j, id_i, 1)
+      if (t.z() > 0) {
+        EXPECT_EQ(t.x(), static_cast<double>(p.id[i]));
+        EXPECT_EQ(t.y(), static_cast<double>(p.id[j]));
+      } else {
+        EXPECT_EQ(-t.x(), static_cast<double>(p.id[j]));
+        EXPECT_EQ(-t.y(), static_cast<double>(p.id[i]));
+      }
+      ++checked;
+    }
+  EXPECT_GT(checked, 500u);
+}
