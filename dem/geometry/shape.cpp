@@ -1,0 +1,35 @@
+#include "dem/geometry/shape.h"
+
+#include <cmath>
+
+namespace rollsim::dem::geometry {
+
+Aabb bounding_box(const Shape& shape) {
+  return std::visit([](const auto& s) { return bounding_box(s); }, shape);
+}
+
+double bounding_radius(const Shape& shape) {
+  return std::visit([](const auto& s) { return bounding_radius(s); }, shape);
+}
+
+namespace {
+bool parallel(const Vec3& axis, const Vec3& direction) {
+  const double n = axis.norm();
+  return n > 0.0 && axis.cross(direction).norm() <= 1e-12 * n;
+}
+// Any line along a plane's normal maps the plane onto itself; cylinders and frustums turn about local z
+// through the origin, which is the axis the caller's rotation passes through.
+struct Symmetry {
+  const Vec3& axis;
+  bool operator()(const InfinitePlane& p) const { return parallel(axis, p.normal); }
+  bool operator()(const RectanglePlate&) const { return false; }
+  bool operator()(const Box&) const { return false; }
+  bool operator()(const Cylinder&) const { return parallel(axis, Vec3::UnitZ()); }
+  bool operator()(const Frustum&) const { return parallel(axis, Vec3::UnitZ()); }
+  bool operator()(const TriangleMesh&) const { return false; }
+};
+}  // namespace
+
+bool is_rotation_symmetric(const Shape& shape, const Vec3& axis_local) { return std::visit(Symmetry{axis_local}, shape); }
+
+}  // namespace rollsim::dem::geometry
