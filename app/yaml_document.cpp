@@ -1,0 +1,659 @@
+#include "app/yaml_document.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <climits>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace rollsim::app {
+
+// Shared by a document and every section taken from it.
+struct DocumentState {
+  std::string source_name;  // the file as named in messages
+  std::filesystem::path directory;  // relative file names in the scene are resolved here
+  std::string text;
+  YAML::Node root;
+  struct SectionRecord {
+    YAML::Node node;
+    YAML::Mark mark;
+    std::set<std::string, std::less<>> asked;  // keys a parser asked for, present or not
+  };
+  std::map<std::string, SectionRecord, std::less<>> sections;  // by key path
+  std::vector<std::pair<std::string, std::string>> overrides;  // canonical key path, "--set" text
+};
+
+namespace {
+
+// A value in the tree with the key path that leads to it and the place errors about it point at.
+struct Value {
+  YAML::Node node;
+  std::string path;
+  YAML::Mark mark;
+};
+
+std::string format_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+std::string located(const std::string& file, int line, int column, const std::string& key, const std::string& reason) {
+  std::string out = file;
+  if (line > 0) out.append(":").append(std::to_string(line)).append(":").append(std::to_string(column));
+  out.append(": ");
+  if (!key.empty()) out.append("key '").append(key).append("': ");
+  out.append(reason);
+  return out;
+}
+
+bool has_place(const YAML::Mark& mark) { return !mark.is_null() && mark.line >= 0; }
+
+// The override (if any) that set this path or a map or list above it.
+const std::string* override_of(const DocumentState& doc, std::string_view path) {
+  for (auto it = doc.overrides.rbegin(); it != doc.overrides.rend(); ++it) {
+    const std::string& o = it->first;
+    if (path.size() >= o.size() && path.substr(0, o.size()) == o &&
+        (path.size() == o.size() || path[o.size()] == '.' || path[o.size()] == '['))
+      return &it->second;
+  }
+  return nullptr;
+}
+
+[[noreturn]] void fail_at(const DocumentState& doc, const YAML::Mark& mark, const std::string& path, std::string reason) {
+  if (const std::string* assignment = override_of(doc, path)) reason += " (set by --set " + *assignment + ")";
+  const bool placed = has_place(mark);
+  throw SceneError(doc.source_name, placed ? mark.line + 1 : 0, placed ? mark.column + 1 : 0, path, std::move(reason));
+}
+
+[[noreturn]] void fail_at(const DocumentState& doc, const Value& value, std::string reason) {
+  fail_at(doc, value.mark, value.path, std::move(reason));
+}
+
+// Where to point at a key of the map at `section_path`. Nodes that came from a --set value carry
+// marks into the --set text, not the file: inside an overridden map the map's own place is used.
+YAML::Mark key_mark(const DocumentState& doc, std::string_view section_path, const YAML::Node& key,
+                    const YAML::Mark& section_mark) {
+  if (override_of(doc, section_path) != nullptr || !has_place(key.Mark())) return section_mark;
+  return key.Mark();
+}
+
+std::string join_path(std::string_view parent, std::string_view key) {
+  if (parent.empty()) return std::string(key);
+  std::string path(parent);
+  path.append(".").append(key);
+  return path;
+}
+
+std::string index_path(std::string_view parent, std::size_t index) {
+  std::string path(parent);
+  path.append("[").append(std::to_string(index)).append("]");
+  return path;
+}
+
+// What a value is, for "got ..." in messages.
+std::string kind_of(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "nothing";
+  if (node.IsMap()) return "a map";
+  if (node.IsSequence()) return "a list of " + std::to_string(node.size());
+  const std::string& text = node.Scalar();
+  if (text.size() > 60) return "'" + text.substr(0, 57) + "...'";  // hostile input makes long messages
+  return "'" + text + "'";
+}
+
+// The place of an element of a list or map: an element of an overridden value has no place of
+// its own in the file (its mark is in the --set text), so it takes its parent's.
+Value child(const DocumentState& doc, const Value& parent, const YAML::Node& node, std::string path) {
+  const YAML::Mark mark = override_of(doc, path) != nullptr || !has_place(node.Mark()) ? parent.mark : node.Mark();
+  return {node, std::move(path), mark};
+}
+
+// Optimal string alignment distance (Levenshtein plus adjacent transpositions), case-insensitive.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  const auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) && lower(a[i - 2]) == lower(b[j - 1]))
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+// The candidate nearest to `word` if it is near enough to be a likely typo.
+template <class Range_>
+std::optional<std::string> nearest(std::string_view word, const Range_& candidates) {
+  std::optional<std::string> best;
+  std::size_t best_distance = SIZE_MAX;
+  for (const auto& candidate : candidates) {
+    const std::size_t distance = edit_distance(word, candidate);
+    const std::size_t allowed = std::max<std::size_t>(1, std::max(word.size(), std::string_view(candidate).size()) / 3);
+    if (distance <= allowed && distance < best_distance) {
+      best = std::string(candidate);
+      best_distance = distance;
+    }
+  }
+  return best;
+}
+
+template <class Range_>
+std::string listed(const Range_& names) {
+  std::string out;
+  for (const auto& name : names) {
+    if (!out.empty()) out += ", ";
+    out.append("'").append(name).append("'");
+  }
+  return out;
+}
+
+struct Entry {
+  YAML::Node key;
+  YAML::Node value;
+};
+
+std::optional<Entry> find_entry(const YAML::Node& map, std::string_view key) {
+  for (auto it = map.begin(); it != map.end(); ++it)
+    if (it->first.IsScalar() && it->first.Scalar() == key) return Entry{it->first, it->second};
+  return std::nullopt;
+}
+
+// Registers a map as a section: checks its keys (scalars, no duplicates) the first time.
+void open_section(DocumentState& doc, const std::string& path, const YAML::Node& node, const YAML::Mark& mark) {
+  if (doc.sections.count(path) > 0) return;
+  std::map<std::string, int> first_line;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const YAML::Node& key = it->first;
+    const YAML::Mark place = key_mark(doc, path, key, mark);
+    if (!key.IsScalar()) fail_at(doc, place, path, "keys must be plain names, got " + kind_of(key));
+    const auto [previous, inserted] = first_line.emplace(key.Scalar(), place.line + 1);
+    if (!inserted)
+      fail_at(doc, place, join_path(path, key.Scalar()),
+              "duplicate key (first on line " + std::to_string(previous->second) + ")");
+  }
+  doc.sections[path] = {node, mark, {}};
+}
+
+// The value of `key` in the section at `path`, recording that it was asked for.
+std::optional<Value> lookup(DocumentState& doc, const std::string& section_path, const YAML::Node& map,
+                            std::string_view key) {
+  doc.sections[section_path].asked.emplace(key);
+  const auto entry = find_entry(map, key);
+  if (!entry) return std::nullopt;
+  Value value{entry->value, join_path(section_path, key), entry->value.Mark()};
+  // A value set by --set has no place in the file: point at its key, or at the map for a new key.
+  if (override_of(doc, value.path) != nullptr || !has_place(value.mark))
+    value.mark = key_mark(doc, section_path, entry->key, doc.sections[section_path].mark);
+  return value;
+}
+
+std::optional<double> parse_double(std::string_view text) {
+  if (!text.empty() && text[0] == '+') text.remove_prefix(1);
+  double value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+std::optional<std::int64_t> parse_integer(std::string_view text) {
+  if (!text.empty() && text[0] == '+') text.remove_prefix(1);
+  std::int64_t value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+void check_range(const DocumentState& doc, const Value& value, double number, const Range& range) {
+  if (!range.contains(number)) fail_at(doc, value, "must be " + range.describe() + ", got " + value.node.Scalar());
+}
+
+// One converter per value type.
+template <class T>
+struct Converter;
+
+template <>
+struct Converter<double> {
+  static double get(const DocumentState& doc, const Value& v, const Range& range) {
+    if (!v.node.IsScalar()) fail_at(doc, v, "must be a number, got " + kind_of(v.node));
+    const auto number = parse_double(v.node.Scalar());
+    if (!number) fail_at(doc, v, "must be a number, got " + kind_of(v.node));
+    if (!std::isfinite(*number)) fail_at(doc, v, "must be a finite number, got " + kind_of(v.node));
+    check_range(doc, v, *number, range);
+    return *number;
+  }
+};
+
+template <>
+struct Converter<std::int64_t> {
+  static std::int64_t get(const DocumentState& doc, const Value& v, const Range& range) {
+    if (!v.node.IsScalar()) fail_at(doc, v, "must be an integer, got " + kind_of(v.node));
+    const auto number = parse_integer(v.node.Scalar());
+    if (!number) fail_at(doc, v, "must be an integer, got " + kind_of(v.node));
+    check_range(doc, v, static_cast<double>(*number), range);
+    return *number;
+  }
+};
+
+template <>
+struct Converter<int> {
+  static int get(const DocumentState& doc, const Value& v, const Range& range) {
+    const std::int64_t number = Converter<std::int64_t>::get(doc, v, range);
+    if (number < INT_MIN || number > INT_MAX) fail_at(doc, v, "integer out of range, got " + v.node.Scalar());
+    return static_cast<int>(number);
+  }
+};
+
+template <>
+struct Converter<bool> {
+  static bool get(const DocumentState& doc, const Value& v, const Range&) {
+    bool flag = false;
+    if (!v.node.IsScalar() || !YAML::convert<bool>::decode(v.node, flag))
+      fail_at(doc, v, "must be true or false, got " + kind_of(v.node));
+    return flag;
+  }
+};
+
+template <>
+struct Converter<std::string> {
+  static std::string get(const DocumentState& doc, const Value& v, const Range&) {
+    if (!v.node.IsScalar()) fail_at(doc, v, "must be a text value, got " + kind_of(v.node));
+    return v.node.Scalar();
+  }
+};
+
+template <>
+struct Converter<dem::Vec3> {
+  static dem::Vec3 get(const DocumentState& doc, const Value& v, const Range& range) {
+    if (!v.node.IsSequence() || v.node.size() != 3)
+      fail_at(doc, v, "must be a list of 3 numbers [x, y, z], got " + kind_of(v.node));
+    dem::Vec3 out;
+    for (std::size_t i = 0; i < 3; ++i)
+      out[static_cast<Eigen::Index>(i)] = Converter<double>::get(doc, child(doc, v, v.node[i], index_path(v.path, i)), range);
+    return out;
+  }
+};
+
+template <class T>
+struct Converter<std::vector<T>> {
+  static std::vector<T> get(const DocumentState& doc, const Value& v, const Range& range) {
+    if (!v.node.IsSequence()) fail_at(doc, v, "must be a list, got " + kind_of(v.node));
+    std::vector<T> out;
+    out.reserve(v.node.size());
+    for (std::size_t i = 0; i < v.node.size(); ++i)
+      out.push_back(Converter<T>::get(doc, child(doc, v, v.node[i], index_path(v.path, i)), range));
+    return out;
+  }
+};
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+SceneError::SceneError(std::string file, int line, int column, std::string key, std::string reason)
+    : std::runtime_error(located(file, line, column, key, reason)),
+      file_(std::move(file)),
+      line_(line),
+      column_(column),
+      key_(std::move(key)),
+      reason_(std::move(reason)) {}
+
+bool Range::contains(double value) const {
+  const bool above = low_inclusive_ ? value >= low_ : value > low_;
+  const bool below = high_inclusive_ ? value <= high_ : value < high_;
+  return above && below;
+}
+
+bool Range::is_any() const { return std::isinf(low_) && std::isinf(high_); }
+
+std::string Range::describe() const {
+  const bool has_low = !std::isinf(low_), has_high = !std::isinf(high_);
+  if (has_low && has_high)
+    return std::string("in ") + (low_inclusive_ ? "[" : "(") + format_number(low_) + ", " + format_number(high_) +
+           (high_inclusive_ ? "]" : ")");
+  if (has_low) return std::string(low_inclusive_ ? ">= " : "> ") + format_number(low_);
+  if (has_high) return std::string(high_inclusive_ ? "<= " : "< ") + format_number(high_);
+  return "any number";
+}
+
+// ---------------------------------------------------------------------------------------------
+
+YamlSection::YamlSection(std::shared_ptr<DocumentState> document, std::string path, std::shared_ptr<YAML::Node> node)
+    : document_(std::move(document)), path_(std::move(path)), node_(std::move(node)) {}
+
+std::string YamlSection::key_path(std::string_view key) const { return join_path(path_, key); }
+
+template <class T>
+T YamlSection::required(std::string_view key, const Range& range) const {
+  const auto value = lookup(*document_, path_, *node_, key);
+  if (!value) fail(key, "required key missing");
+  return Converter<T>::get(*document_, *value, range);
+}
+
+template <class T>
+T YamlSection::optional(std::string_view key, const T& fallback, const Range& range) const {
+  const auto value = lookup(*document_, path_, *node_, key);
+  if (!value) return fallback;
+  return Converter<T>::get(*document_, *value, range);
+}
+
+#define ROLLSIM_YAML_VALUE_TYPE(T)                                               \
+  template T YamlSection::required<T>(std::string_view, const Range&) const; \
+  template T YamlSection::optional<T>(std::string_view, const T&, const Range&) const;
+ROLLSIM_YAML_VALUE_TYPE(double)
+ROLLSIM_YAML_VALUE_TYPE(int)
+ROLLSIM_YAML_VALUE_TYPE(std::int64_t)
+ROLLSIM_YAML_VALUE_TYPE(bool)
+ROLLSIM_YAML_VALUE_TYPE(std::string)
+ROLLSIM_YAML_VALUE_TYPE(dem::Vec3)
+ROLLSIM_YAML_VALUE_TYPE(std::vector<double>)
+ROLLSIM_YAML_VALUE_TYPE(std::vector<int>)
+ROLLSIM_YAML_VALUE_TYPE(std::vector<std::string>)
+#undef ROLLSIM_YAML_VALUE_TYPE
+
+bool YamlSection::has(std::string_view key) const { return lookup(*document_, path_, *node_, key).has_value(); }
+
+std::size_t YamlSection::required_choice(std::string_view key, std::span<const std::string_view> allowed) const {
+  const auto value = lookup(*document_, path_, *node_, key);
+  if (!value) fail(key, "required key missing (one of " + listed(allowed) + ")");
+  const std::string name = Converter<std::string>::get(*document_, *value, Range::any());
+  const auto it = std::find(allowed.begin(), allowed.end(), name);
+  if (it != allowed.end()) return static_cast<std::size_t>(it - allowed.begin());
+  std::string reason = "must be one of " + listed(allowed) + ", got '" + name + "'";
+  if (const auto suggestion = nearest(name, allowed)) reason += "; did you mean '" + *suggestion + "'?";
+  fail_at(*document_, *value, reason);
+}
+
+std::size_t YamlSection::optional_choice(std::string_view key, std::span<const std::string_view> allowed,
+                                         std::size_t fallback_index) const {
+  if (!has(key)) return fallback_index;
+  return required_choice(key, allowed);
+}
+
+YamlSection YamlSection::section(std::string_view key) const {
+  const auto value = lookup(*document_, path_, *node_, key);
+  if (!value) fail(key, "required section missing");
+  if (!value->node.IsMap()) fail_at(*document_, *value, "must be a map of keys, got " + kind_of(value->node));
+  open_section(*document_, value->path, value->node, value->mark);
+  return YamlSection(document_, value->path, std::make_shared<YAML::Node>(value->node));
+}
+
+std::optional<YamlSection> YamlSection::optional_section(std::string_view key) const {
+  if (!has(key)) return std::nullopt;
+  return section(key);
+}
+
+std::vector<YamlSection> YamlSection::section_list(std::string_view key) const {
+  const auto value = lookup(*document_, path_, *node_, key);
+  if (!value) fail(key, "required list missing");
+  if (!value->node.IsSequence()) fail_at(*document_, *value, "must be a list of maps, got " + kind_of(value->node));
+  std::vector<YamlSection> out;
+  for (std::size_t i = 0; i < value->node.size(); ++i) {
+    const Value item = child(*document_, *value, value->node[i], index_path(value->path, i));
+    if (!item.node.IsMap()) fail_at(*document_, item, "must be a map of keys, got " + kind_of(item.node));
+    open_section(*document_, item.path, item.node, item.mark);
+    out.push_back(YamlSection(document_, item.path, std::make_shared<YAML::Node>(item.node)));
+  }
+  return out;
+}
+
+std::vector<YamlSection> YamlSection::optional_section_list(std::string_view key) const {
+  if (!has(key)) return {};
+  return section_list(key);
+}
+
+std::vector<std::pair<std::string, YamlSection>> YamlSection::named_sections(std::string_view key) const {
+  const YamlSection container = section(key);
+  std::vector<std::pair<std::string, YamlSection>> out;
+  for (const std::string& name : container.keys()) out.emplace_back(name, container.section(name));
+  return out;
+}
+
+std::filesystem::path YamlSection::required_file(std::string_view key) const {
+  const auto value = lookup(*document_, path_, *node_, key);
+  if (!value) fail(key, "required key missing (a file name)");
+  const std::filesystem::path named = Converter<std::string>::get(*document_, *value, Range::any());
+  const std::filesystem::path resolved = named.is_absolute() ? named : document_->directory / named;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(resolved, ec))
+    fail_at(*document_, *value, "file not found: '" + named.string() + "' (looked for " + resolved.string() + ")");
+  return std::filesystem::weakly_canonical(resolved, ec);
+}
+
+std::vector<std::string> YamlSection::keys() const {
+  std::vector<std::string> out;
+  for (auto it = node_->begin(); it != node_->end(); ++it) out.push_back(it->first.Scalar());
+  return out;
+}
+
+namespace {
+
+struct UnknownKey {
+  const DocumentState::SectionRecord* record;
+  std::string section_path;
+  YAML::Node key;
+};
+
+std::optional<UnknownKey> first_unknown_key(const DocumentState& doc, const std::string& path) {
+  const auto& record = doc.sections.at(path);
+  for (auto it = record.node.begin(); it != record.node.end(); ++it)
+    if (record.asked.count(it->first.Scalar()) == 0) return UnknownKey{&record, path, it->first};
+  return std::nullopt;
+}
+
+[[noreturn]] void fail_unknown(const DocumentState& doc, const UnknownKey& unknown) {
+  const std::string name = unknown.key.Scalar();
+  std::string reason = "unknown key";
+  if (const auto suggestion = nearest(name, unknown.record->asked))
+    reason += "; did you mean '" + *suggestion + "'?";
+  else if (unknown.record->asked.empty())
+    reason += " (no keys are read here)";
+  else
+    reason += " (known keys here: " + listed(unknown.record->asked) + ")";
+  fail_at(doc, key_mark(doc, unknown.section_path, unknown.key, unknown.record->mark),
+          join_path(unknown.section_path, name), reason);
+}
+
+}  // namespace
+
+void YamlSection::reject_unknown_keys() const {
+  if (const auto unknown = first_unknown_key(*document_, path_)) fail_unknown(*document_, *unknown);
+}
+
+void YamlSection::fail(std::string_view key, const std::string& reason) const {
+  const auto entry = find_entry(*node_, key);
+  const auto& record = document_->sections[path_];
+  const std::string path = key_path(key);
+  YAML::Mark mark = record.mark;  // an absent key: point at its map
+  if (entry) {
+    if (override_of(*document_, path) == nullptr && has_place(entry->value.Mark()))
+      mark = entry->value.Mark();
+    else
+      mark = key_mark(*document_, path_, entry->key, record.mark);
+  }
+  fail_at(*document_, mark, path, reason);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+YamlDocument YamlDocument::from_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw SceneError(file.string(), 0, 0, "", std::string("cannot read the scene file: ") + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::filesystem::path directory = file.parent_path();
+  if (directory.empty()) directory = ".";
+  return from_string(text.str(), file.string(), std::filesystem::absolute(directory));
+}
+
+YamlDocument YamlDocument::from_string(std::string text, std::string source_name, std::filesystem::path directory) {
+  auto state = std::make_shared<DocumentState>();
+  state->source_name = std::move(source_name);
+  state->directory = std::move(directory);
+  state->text = std::move(text);
+  try {
+    state->root = YAML::Load(state->text);
+  } catch (const YAML::ParserException& e) {
+    throw SceneError(state->source_name, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw SceneError(state->source_name, 0, 0, "", std::string("cannot parse as YAML: ") + e.what());
+  }
+  if (!state->root.IsDefined() || state->root.IsNull())
+    throw SceneError(state->source_name, 1, 1, "", "the scene is empty: expected a map of keys");
+  if (!state->root.IsMap())
+    throw SceneError(state->source_name, state->root.Mark().line + 1, state->root.Mark().column + 1, "",
+                     "the top level must be a map of keys, got " + kind_of(state->root));
+  return YamlDocument(std::move(state));
+}
+
+YamlSection YamlDocument::root() const {
+  YAML::Mark mark = state_->root.Mark();
+  if (!has_place(mark)) mark = YAML::Mark();  // line 1, column 1
+  open_section(*state_, "", state_->root, mark);
+  return YamlSection(state_, "", std::make_shared<YAML::Node>(state_->root));
+}
+
+void YamlDocument::reject_unknown_keys() const {
+  std::optional<UnknownKey> earliest;
+  const auto line_of = [&](const UnknownKey& u) {
+    const YAML::Mark mark = key_mark(*state_, u.section_path, u.key, YAML::Mark::null_mark());
+    return has_place(mark) ? mark.line : INT_MAX;  // keys added by --set last
+  };
+  for (const auto& [path, record] : state_->sections) {
+    const auto unknown = first_unknown_key(*state_, path);
+    if (unknown && (!earliest || line_of(*unknown) < line_of(*earliest))) earliest = unknown;
+  }
+  if (earliest) fail_unknown(*state_, *earliest);
+}
+
+const std::string& YamlDocument::source_name() const { return state_->source_name; }
+
+const std::string& YamlDocument::text() const { return state_->text; }
+
+std::string YamlDocument::dump() const { return YAML::Dump(state_->root) + "\n"; }
+
+// --- overrides ------------------------------------------------------------------------------
+
+namespace {
+
+struct PathStep {
+  std::string key;                    // a map key, or
+  std::optional<std::size_t> index;   // a list index
+};
+
+bool all_digits(std::string_view s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// "walls[1].radius" and "walls.1.radius" both give {walls, [1], radius}; nullopt if malformed.
+std::optional<std::vector<PathStep>> parse_path(std::string_view text) {
+  std::vector<PathStep> steps;
+  std::size_t i = 0;
+  while (i <= text.size()) {
+    std::size_t end = text.find_first_of(".[", i);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view name = text.substr(i, end - i);
+    if (name.empty()) return std::nullopt;
+    if (all_digits(name) && !steps.empty())
+      steps.push_back({"", static_cast<std::size_t>(std::stoull(std::string(name)))});
+    else
+      steps.push_back({std::string(name), std::nullopt});
+    i = end;
+    while (i < text.size() && text[i] == '[') {
+      const std::size_t close = text.find(']', i);
+      if (close == std::string_view::npos || !all_digits(text.substr(i + 1, close - i - 1))) return std::nullopt;
+      steps.push_back({"", static_cast<std::size_t>(std::stoull(std::string(text.substr(i + 1, close - i - 1))))});
+      i = close + 1;
+    }
+    if (i == text.size()) return steps;
+    if (text[i] != '.') return std::nullopt;
+    ++i;
+  }
+  return std::nullopt;
+}
+
+std::string step_path(std::string_view parent, const PathStep& step) {
+  return step.index ? index_path(parent, *step.index) : join_path(parent, step.key);
+}
+
+}  // namespace
+
+void YamlDocument::apply_override(std::string_view assignment) {
+  DocumentState& doc = *state_;
+  const std::string text(assignment);
+  const auto bad = [&](const YAML::Node& at, const std::string& path, const std::string& reason) {
+    const YAML::Mark mark = has_place(at.Mark()) ? at.Mark() : YAML::Mark::null_mark();
+    const bool placed = has_place(mark);
+    throw SceneError(doc.source_name, placed ? mark.line + 1 : 0, placed ? mark.column + 1 : 0, path,
+                     "--set " + text + ": " + reason);
+  };
+  const std::size_t equals = text.find('=');
+  if (equals == std::string::npos) bad(doc.root, "", "expected key.path=value");
+  const std::string path_text = text.substr(0, equals);
+  const std::string value_text = text.substr(equals + 1);
+  const auto steps = parse_path(path_text);
+  if (!steps) bad(doc.root, path_text, "malformed key path (expected a.b.c or list[1].key)");
+  if (value_text.empty()) bad(doc.root, path_text, "no value after '='");
+  YAML::Node value;
+  try {
+    value = YAML::Load(value_text);
+  } catch (const YAML::Exception& e) {
+    bad(doc.root, path_text, "value is not valid YAML: " + e.msg);
+  }
+
+  YAML::Node current;
+  current.reset(doc.root);  // reset(): plain assignment would overwrite the node in the tree
+  std::string path;
+  for (std::size_t s = 0; s < steps->size(); ++s) {
+    const PathStep& step = (*steps)[s];
+    const bool last = s + 1 == steps->size();
+    const std::string next_path = step_path(path, step);
+    if (step.index) {
+      if (!current.IsSequence()) bad(current, next_path, "'" + path + "' is not a list");
+      if (*step.index >= current.size())
+        bad(current, next_path, "index " + std::to_string(*step.index) + " is out of range: '" + path + "' has " +
+                                    std::to_string(current.size()) + " items");
+      if (last) {
+        current[*step.index] = value;
+      } else {
+        YAML::Node next = current[*step.index];
+        current.reset(next);
+      }
+    } else {
+      if (!current.IsMap()) bad(current, next_path, "'" + path + "' is not a map");
+      const auto entry = find_entry(current, step.key);
+      if (last) {
+        // Replaces the value (the key keeps its place in the file) or adds a key to this map,
+        // which the parser's unknown-key check then accepts or refuses like any other.
+        current[step.key] = value;
+      } else {
+        if (!entry) {
+          std::vector<std::string> names;
+          for (auto it = current.begin(); it != current.end(); ++it) names.push_back(it->first.Scalar());
+          std::string reason = "no key '" + step.key + "' in " + (path.empty() ? "the top level" : "'" + path + "'");
+          if (const auto suggestion = nearest(step.key, names)) reason += "; did you mean '" + *suggestion + "'?";
+          bad(current, next_path, reason);
+        }
+        current.reset(entry->value);
+      }
+    }
+    path = next_path;
+  }
+  doc.overrides.emplace_back(path, text);
+}
+
+void YamlDocument::apply_overrides(std::span<const std::string> assignments) {
+  for (const std::string& assignment : assignments) apply_override(assignment);
+}
+
+}  // namespace rollsim::app

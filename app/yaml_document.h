@@ -1,0 +1,186 @@
+#pragma once
+// Checked reading of a YAML scene file. A scene parser asks for each key with its type and its
+// allowed range; anything wrong (a syntax error, a missing or misspelt key, a wrong type, an
+// unphysical value, a bad --set override) becomes a SceneError whose message names the file, the
+// line and column, and the full key path:
+//   scene.yaml:12:5: key 'particles.radius': must be > 0, got -0.005
+//   scene.yaml:14:3: key 'particles.raduis': unknown key; did you mean 'radius'?
+//
+// Unknown keys: every key a parser asks for (present or not) is recorded per map; after a section
+// has been read, reject_unknown_keys() reports any key never asked for, with the nearest known key.
+// Overrides (`--set key.path=value`) are applied to the tree before reading; they may replace an
+// existing value or add a key to an existing map, and an error about an overridden value says so.
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <initializer_list>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "dem/types.h"
+
+namespace YAML {
+class Node;
+}
+
+namespace rollsim::app {
+
+class SceneError : public std::runtime_error {
+ public:
+  // line and column are 1-based; 0 when the error has no place in the file.
+  SceneError(std::string file, int line, int column, std::string key, std::string reason);
+
+  const std::string& file() const noexcept { return file_; }
+  int line() const noexcept { return line_; }
+  int column() const noexcept { return column_; }
+  const std::string& key() const noexcept { return key_; }  // "particles.radius", "walls[1].axis"; "" if none
+  const std::string& reason() const noexcept { return reason_; }
+
+ private:
+  std::string file_;
+  int line_;
+  int column_;
+  std::string key_;
+  std::string reason_;
+};
+
+// An allowed interval for a number, able to say itself in an error message ("> 0", "in (0, 1]").
+class Range {
+ public:
+  static Range any() { return {}; }
+  static Range positive() { return greater_than(0.0); }  // > 0
+  static Range non_negative() { return at_least(0.0); }  // >= 0
+  static Range greater_than(double low) { return {low, false, kInf, false}; }
+  static Range at_least(double low) { return {low, true, kInf, false}; }
+  static Range at_most(double high) { return {-kInf, false, high, true}; }
+  static Range closed(double low, double high) { return {low, true, high, true}; }        // [low, high]
+  static Range open_closed(double low, double high) { return {low, false, high, true}; }  // (low, high]
+  static Range closed_open(double low, double high) { return {low, true, high, false}; }  // [low, high)
+  static Range open(double low, double high) { return {low, false, high, false}; }        // (low, high)
+
+  bool contains(double value) const;
+  bool is_any() const;
+  std::string describe() const;  // "> 0", ">= 1", "in (0, 1]"
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();  // no bound on that side
+  Range() = default;
+  Range(double low, bool low_inclusive, double high, bool high_inclusive)
+      : low_(low), low_inclusive_(low_inclusive), high_(high), high_inclusive_(high_inclusive) {}
+  double low_ = -kInf;
+  bool low_inclusive_ = false;
+  double high_ = kInf;
+  bool high_inclusive_ = false;
+};
+
+struct DocumentState;
+
+// A map of the document (the top level, a nested map or a map in a list), with the key path that
+// leads to it. Cheap to copy; all copies share the record of asked keys.
+//
+// Value types T of required<T>/optional<T>: double, int, std::int64_t, bool, std::string,
+// dem::Vec3 (written as a 3-list [x, y, z]), std::vector<double>, std::vector<int>,
+// std::vector<std::string>. A Range applies to numbers, to each component of a Vec3 and to each
+// element of a number list; numbers must be finite.
+class YamlSection {
+ public:
+  template <class T>
+  T required(std::string_view key, const Range& range = Range::any()) const;
+  template <class T>
+  T optional(std::string_view key, const T& fallback, const Range& range = Range::any()) const;
+
+  // Whether the key is present; counts as asking for it.
+  bool has(std::string_view key) const;
+
+  // A name from `allowed`, returned as its index. optional_choice returns fallback_index when absent.
+  std::size_t required_choice(std::string_view key, std::span<const std::string_view> allowed) const;
+  std::size_t optional_choice(std::string_view key, std::span<const std::string_view> allowed,
+                              std::size_t fallback_index) const;
+
+  // The same for an enum: required_enum<Law>("law", {{"hertz", Law::hertz}, {"jkr", Law::jkr}}).
+  template <class E>
+  E required_enum(std::string_view key, std::initializer_list<std::pair<std::string_view, E>> names) const {
+    return (names.begin() + required_choice(key, names_of(names)))->second;
+  }
+  template <class E>
+  E optional_enum(std::string_view key, E fallback, std::initializer_list<std::pair<std::string_view, E>> names) const {
+    if (!has(key)) return fallback;
+    return required_enum(key, names);
+  }
+
+  // Nested maps.
+  YamlSection section(std::string_view key) const;
+  std::optional<YamlSection> optional_section(std::string_view key) const;
+  // A list of maps ("walls: [{...}, {...}]"); the optional form gives an empty list when absent.
+  std::vector<YamlSection> section_list(std::string_view key) const;
+  std::vector<YamlSection> optional_section_list(std::string_view key) const;
+  // A map of maps with names chosen by the user ("materials: {clay: {...}, steel: {...}}").
+  std::vector<std::pair<std::string, YamlSection>> named_sections(std::string_view key) const;
+
+  // A file named relative to the scene file's folder, which must exist; returned as an absolute path.
+  std::filesystem::path required_file(std::string_view key) const;
+
+  // Keys of this map in file order (asks for none of them).
+  std::vector<std::string> keys() const;
+
+  // Throws SceneError for the first key (in file order) of this map that was never asked for.
+  void reject_unknown_keys() const;
+
+  // An error at `key` of this map (at the map itself when the key is absent), for checks the
+  // getters cannot make: "dt above the stable bound", "axis must not be zero".
+  [[noreturn]] void fail(std::string_view key, const std::string& reason) const;
+
+  const std::string& path() const { return path_; }  // "" for the top level
+  std::string key_path(std::string_view key) const;  // path() + "." + key
+
+ private:
+  friend class YamlDocument;
+  YamlSection(std::shared_ptr<DocumentState> document, std::string path, std::shared_ptr<YAML::Node> node);
+
+  template <class E>
+  static std::vector<std::string_view> names_of(std::initializer_list<std::pair<std::string_view, E>> names) {
+    std::vector<std::string_view> out;
+    for (const auto& n : names) out.push_back(n.first);
+    return out;
+  }
+
+  std::shared_ptr<DocumentState> document_;
+  std::string path_;
+  std::shared_ptr<YAML::Node> node_;
+};
+
+class YamlDocument {
+ public:
+  // Reads and parses; a syntax error or an empty or non-map document is a SceneError.
+  static YamlDocument from_file(const std::filesystem::path& file);
+  // source_name is the file name used in messages; relative files are resolved against `directory`.
+  static YamlDocument from_string(std::string text, std::string source_name,
+                                  std::filesystem::path directory = std::filesystem::current_path());
+
+  // "key.path=value" (list items as walls[1].radius or walls.1.radius); value is YAML: 0.01, hertz,
+  // [0, 0, -9.81], {x: 1}. Must address an existing key, or a new key in an existing map.
+  void apply_override(std::string_view assignment);
+  void apply_overrides(std::span<const std::string> assignments);
+
+  YamlSection root() const;
+
+  // reject_unknown_keys() of every section read so far, the earliest in the file first.
+  void reject_unknown_keys() const;
+
+  const std::string& source_name() const;
+  const std::string& text() const;  // the file as read
+  std::string dump() const;         // the tree as YAML after overrides: the scene as run
+
+ private:
+  explicit YamlDocument(std::shared_ptr<DocumentState> state) : state_(std::move(state)) {}
+  std::shared_ptr<DocumentState> state_;
+};
+
+}  // namespace rollsim::app
