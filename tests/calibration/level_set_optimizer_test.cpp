@@ -95,7 +95,7 @@ OptimizationReport optimize_for(const FitReport& fit, double target, int bootstr
 }
 
 TEST(PaperOptimum, StackingAngleOptimumIsAMemberOfTheTable5LevelSet) {
-  const FitReport fit = testing::fit_table5();
+  const FitReport fit = paper::fit_table5();
   const OptimizationReport report = optimize_for(fit, 39.0);
   ASSERT_TRUE(report.level_set.reachable);
   EXPECT_NEAR(fit.fit.surface().value(report.level_set.nearest), 39.0, 1e-6);
@@ -111,7 +111,7 @@ TEST(PaperOptimum, StackingAngleOptimumIsAMemberOfTheTable5LevelSet) {
 }
 
 TEST(PaperOptimum, FirmnessOptimumIsAMemberOfTheTable10LevelSet) {
-  const FitReport fit = testing::fit_table10();
+  const FitReport fit = paper::fit_table10();
   const OptimizationReport report = optimize_for(fit, 201.6);
   ASSERT_TRUE(report.level_set.reachable);
   // Paper: 2.1e6 N/m, 2.2e6 N/m (printed to 0.1e6) and 12 mm (printed to 1 mm).
@@ -124,7 +124,7 @@ TEST(PaperOptimum, FirmnessOptimumIsAMemberOfTheTable10LevelSet) {
 }
 
 TEST(PaperOptimum, BootstrapIntervalContainsTheNominalSolutionAndIsReproducible) {
-  const FitReport fit = testing::fit_table5();
+  const FitReport fit = paper::fit_table5();
   const OptimizationReport a = optimize_for(fit, 39.0, 200);
   const OptimizationReport b = optimize_for(fit, 39.0, 200);
   ASSERT_TRUE(a.bootstrap.has_value());

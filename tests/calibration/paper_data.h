@@ -10,7 +10,7 @@
 #include "calibration/fit_data.h"
 #include "calibration/fit_report.h"
 
-namespace rollsim::calibration::testing {
+namespace rollsim::calibration::paper {
 
 inline std::string paper_csv(const std::string& file) {
   return std::string(ROLLSIM_SOURCE_DIR) + "/../shared/data/paper/" + file;
@@ -68,4 +68,4 @@ inline FitReport fit_table10() {
                          {"bond_kn_N_m3", "bond_kt_N_m3", "bond_radius_mm"}, {}, ModelOrder::quadratic);
 }
 
-}  // namespace rollsim::calibration::testing
+}  // namespace rollsim::calibration::paper

@@ -13,11 +13,11 @@
 namespace rollsim::calibration {
 namespace {
 
-using testing::fit_table10;
-using testing::fit_table5;
-using testing::fit_table7;
-using testing::matches_printed;
-using testing::printed_value;
+using paper::fit_table10;
+using paper::fit_table5;
+using paper::fit_table7;
+using paper::matches_printed;
+using paper::printed_value;
 
 struct PrintedRow {
   std::string source;  // our row name

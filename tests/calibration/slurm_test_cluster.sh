@@ -3,7 +3,8 @@
 # sweep's --scheduler slurm test. Nothing under /etc is touched: clients find it through SLURM_CONF.
 #   slurm_test_cluster.sh start DIR   start the daemons, wait until the node is idle, print SLURM_CONF=...
 #   slurm_test_cluster.sh stop DIR    stop the daemons by the pids they wrote into DIR
-# Exit status 77 from start means the Slurm or munge binaries are absent (the test then skips).
+# Exit status 77 from start means the Slurm or munge binaries are absent (the test then skips). Keep DIR
+# short: munge's socket path must fit in 108 bytes.
 set -euo pipefail
 
 action=${1:?start or stop}
@@ -39,7 +40,9 @@ for binary in munged slurmctld slurmd sbatch squeue sinfo; do
 done
 
 mkdir -p "$dir"/{state,spool,log}
-chmod 700 "$dir"
+# Whatever fails from here on, leave no daemon behind.
+ready=0
+trap '[[ $ready == 1 ]] || stop_cluster' EXIT
 host=$(hostname -s)
 user=$(id -un)
 # Ports picked from the pid so that two test runs on one machine do not collide with each other.
@@ -93,6 +96,7 @@ slurmd -f "$SLURM_CONF" -N "$host"
 for _ in $(seq 300); do
   state=$(sinfo -h -n "$host" -o %t 2>/dev/null || true)
   if [[ "$state" == idle* ]]; then
+    ready=1
     echo "SLURM_CONF=$SLURM_CONF"
     exit 0
   fi
@@ -100,5 +104,4 @@ for _ in $(seq 300); do
 done
 echo "slurm test cluster: node never became idle (state '$state')" >&2
 tail -n 20 "$dir"/log/*.log >&2 || true
-stop_cluster
 exit 1

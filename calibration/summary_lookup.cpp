@@ -1,0 +1,77 @@
+#include "calibration/summary_lookup.h"
+
+#include <fmt/format.h>
+
+#include "calibration/atomic_file.h"
+#include "calibration/input_error.h"
+
+namespace rollsim::calibration {
+
+ResponseColumn parse_response_column(std::string_view spec) {
+  if (spec.empty()) throw InputError("--response: empty");
+  const auto eq = spec.find('=');
+  if (eq == std::string_view::npos) return {std::string(spec), std::string(spec)};
+  if (eq == 0 || eq + 1 == spec.size()) throw InputError(fmt::format("--response '{}': expected KEY or KEY=COLUMN", spec));
+  return {std::string(spec.substr(0, eq)), std::string(spec.substr(eq + 1))};
+}
+
+namespace {
+
+std::string keys_of(const nlohmann::json& node) {
+  if (!node.is_object()) return std::string(node.type_name());
+  std::vector<std::string> keys;
+  for (const auto& item : node.items()) keys.push_back(item.key());
+  return fmt::format("keys: {}", fmt::join(keys, ", "));
+}
+
+const nlohmann::json* walk(const nlohmann::json& summary, const std::string& key, std::string& missing_at) {
+  if (!key.empty() && key.front() == '/') {
+    const nlohmann::json::json_pointer pointer(key);
+    if (!summary.contains(pointer)) {
+      missing_at = key;
+      return nullptr;
+    }
+    return &summary.at(pointer);
+  }
+  if (summary.is_object() && summary.contains(key)) return &summary.at(key);
+  const nlohmann::json* node = &summary;
+  std::size_t start = 0;
+  while (start <= key.size()) {
+    std::size_t dot = key.find('.', start);
+    if (dot == std::string::npos) dot = key.size();
+    const std::string part = key.substr(start, dot - start);
+    if (node->is_object() && node->contains(part)) {
+      node = &node->at(part);
+    } else if (node->is_array() && !part.empty() && part.find_first_not_of("0123456789") == std::string::npos &&
+               std::stoul(part) < node->size()) {
+      node = &node->at(std::stoul(part));
+    } else {
+      missing_at = fmt::format("'{}' ({})", part, keys_of(*node));
+      return nullptr;
+    }
+    start = dot + 1;
+  }
+  return node;
+}
+
+}  // namespace
+
+double lookup_response(const nlohmann::json& summary, const std::string& key, const std::string& where) {
+  std::string missing_at;
+  const nlohmann::json* node = walk(summary, key, missing_at);
+  if (!node) throw InputError(fmt::format("{}: no response '{}': missing {}", where, key, missing_at));
+  if (!node->is_number()) {
+    throw InputError(fmt::format("{}: response '{}' is {}, not a number", where, key, node->dump()));
+  }
+  return node->get<double>();
+}
+
+nlohmann::json read_summary(const std::filesystem::path& path) {
+  try {
+    return nlohmann::json::parse(read_text_file(path));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(fmt::format("{}: not JSON: {}", path.string(), e.what()));
+  }
+}
+
+}  // namespace rollsim::calibration

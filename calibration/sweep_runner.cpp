@@ -1,0 +1,92 @@
+#include "calibration/sweep_runner.h"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <deque>
+#include <thread>
+
+#include "calibration/child_process.h"
+
+namespace rollsim::calibration {
+
+void finish_summary(const SweepPlan& plan, SweepSummary& summary) {
+  const auto outcomes = collect_rows(plan);
+  summary.rows = static_cast<int>(plan.rows.size());
+  summary.finished = 0;
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    if (outcomes[i].state == RowState::finished) {
+      ++summary.finished;
+    } else if (outcomes[i].state == RowState::failed) {
+      summary.failures.push_back(fmt::format("{}: {}", plan.rows[i].name, outcomes[i].message));
+    }
+  }
+  summary.results = write_results(plan, outcomes);
+}
+
+SweepSummary run_sweep_local(const SweepPlan& plan) {
+  using clock = std::chrono::steady_clock;
+  SweepSummary summary;
+  std::deque<std::size_t> pending;
+  const auto before = collect_rows(plan);
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    if (before[i].state == RowState::finished) {
+      ++summary.finished_before;
+    } else {
+      pending.push_back(i);
+    }
+  }
+  spdlog::info("sweep: {} rows, {} already finished, {} to run, {} at a time", plan.rows.size(), summary.finished_before,
+               pending.size(), plan.spec.jobs);
+
+  struct Running {
+    pid_t pid;
+    std::size_t row;
+    clock::time_point start;
+  };
+  std::vector<Running> running;
+  std::vector<std::string> run_failures;
+  const ChildGuard guard;
+  while (!pending.empty() || !running.empty()) {
+    while (!pending.empty() && static_cast<int>(running.size()) < plan.spec.jobs) {
+      const SweepRow& row = plan.rows[pending.front()];
+      pending.pop_front();
+      prepare_row(row);
+      // A failed earlier attempt may have left a summary without responses: start clean.
+      std::filesystem::remove(row.dir / "summary.json");
+      const pid_t pid = spawn_logged(row.argv, row.dir / row_log_name());
+      ChildGuard::add(pid);
+      running.push_back({pid, static_cast<std::size_t>(row.number - 1), clock::now()});
+      ++summary.ran;
+    }
+    bool reaped = false;
+    for (auto it = running.begin(); it != running.end();) {
+      const auto status = poll_exit(it->pid);
+      if (!status) {
+        ++it;
+        continue;
+      }
+      ChildGuard::remove(it->pid);
+      const SweepRow& row = plan.rows[it->row];
+      const double seconds = std::chrono::duration<double>(clock::now() - it->start).count();
+      const bool has_summary = std::filesystem::exists(row.dir / "summary.json");
+      if (has_summary) {
+        spdlog::info("sweep: {} finished in {:.1f} s", row.name, seconds);
+      } else {
+        spdlog::warn("sweep: {} failed: exit status {}, no summary.json (see {})", row.name, *status,
+                     (row.dir / row_log_name()).string());
+        run_failures.push_back(fmt::format("{}: exit status {} without summary.json (see {})", row.name, *status,
+                                           (row.dir / row_log_name()).string()));
+      }
+      it = running.erase(it);
+      reaped = true;
+    }
+    // Runs last seconds to hours: polling every 20 ms costs nothing and needs no SIGCHLD plumbing.
+    if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  finish_summary(plan, summary);
+  summary.failures.insert(summary.failures.begin(), run_failures.begin(), run_failures.end());
+  return summary;
+}
+
+}  // namespace rollsim::calibration
