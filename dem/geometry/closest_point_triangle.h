@@ -33,7 +33,20 @@ inline TriangleFoot closest_point_on_triangle(const Vec3& p, const Vec3& a, cons
   if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
     return {b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b), 1, -1};
   const double denom = 1.0 / (va + vb + vc);
-  return {a + ab * (vb * denom) + ac * (vc * denom), -1, -1};
+  const double v = vb * denom, w = vc * denom;
+  // Inside by the tests above but on the boundary to round-off: call it the edge (or vertex) it lies on,
+  // so that neighbours sharing that edge see the same contact and the mesh query can deduplicate it.
+  constexpr double on_boundary = 1e-10;
+  const bool near_a = 1.0 - v - w <= on_boundary, near_b = v <= on_boundary, near_c = w <= on_boundary;
+  const Vec3 point = a + ab * v + ac * w;
+  if (near_a + near_b + near_c >= 2) {
+    const std::int8_t corner = !near_a ? 0 : (!near_b ? 1 : 2);
+    return {point, -1, corner};
+  }
+  if (near_c) return {point, 0, -1};
+  if (near_a) return {point, 1, -1};
+  if (near_b) return {point, 2, -1};
+  return {point, -1, -1};
 }
 
 }  // namespace rollsim::dem::geometry
