@@ -1,5 +1,7 @@
 #include "calibration/design.h"
 
+#include <fmt/format.h>
+
 #include <numeric>
 
 #include "calibration/csv_table.h"
@@ -57,7 +59,8 @@ void write_design_csv(const Design& design, const std::filesystem::path& path) {
     const auto r = static_cast<Eigen::Index>(order[i]);
     std::vector<std::string> row{std::to_string(i + 1), std::to_string(r + 1),
                                  design.point_type[static_cast<std::size_t>(r)]};
-    for (Eigen::Index f = 0; f < design.coded.cols(); ++f) row.push_back(format_number(real(r, f)));
+    // Twelve significant digits: 0.55 - 0.45 is 0.10000000000000003 in doubles, and the scene should get 0.1.
+    for (Eigen::Index f = 0; f < design.coded.cols(); ++f) row.push_back(fmt::format("{:.12g}", real(r, f)));
     for (Eigen::Index f = 0; f < design.coded.cols(); ++f) row.push_back(format_number(design.coded(r, f)));
     for (Eigen::Index d = 0; d < design.dummy_coded.cols(); ++d) row.push_back(format_number(design.dummy_coded(r, d)));
     rows.push_back(std::move(row));

@@ -1,0 +1,287 @@
+#include "calibration/calibration_pipeline.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "calibration/atomic_file.h"
+#include "calibration/calibration_report.h"
+#include "calibration/design_box_behnken.h"
+#include "calibration/design_central_composite.h"
+#include "calibration/design_factorial.h"
+#include "calibration/design_plackett_burman.h"
+#include "calibration/fit_data.h"
+#include "calibration/input_error.h"
+#include "calibration/response_plots.h"
+#include "calibration/steepest_ascent.h"
+#include "calibration/sweep_runner.h"
+
+namespace rollsim::calibration {
+
+namespace {
+
+// Each stage's sweep draws its seeds from its own block, so no two runs of a calibration share a seed.
+constexpr std::int64_t seeds_per_stage = 100000;
+
+class Pipeline {
+ public:
+  Pipeline(const CalibrationSpec& spec, const CalibrationRunOptions& options) : spec_(spec), options_(options) {
+    for (const auto& f : spec.factors) codings_.push_back(coding_from_range(f.name, f.low, f.high));
+    active_.assign(spec.factors.size(), true);
+  }
+
+  CalibrationResult run() {
+    if (spec_.screening) screen();
+    if (spec_.steepest_ascent) climb();
+    surface();
+    if (spec_.verify_replicates > 0) verify();
+    CalibrationResult result;
+    result.spec = spec_;
+    result.stages = std::move(stages_);
+    result.codings = codings_;
+    result.active = active_;
+    result.optimization = std::move(optimization_);
+    result.verification = std::move(verification_);
+    result.report = options_.out_dir / "report.md";
+    write_file_atomically(result.report, calibration_report_markdown(result));
+    return result;
+  }
+
+ private:
+  std::vector<FactorCoding> active_codings() const {
+    std::vector<FactorCoding> out;
+    for (std::size_t f = 0; f < codings_.size(); ++f) {
+      if (active_[f]) out.push_back(codings_[f]);
+    }
+    return out;
+  }
+
+  // Design on the active factors -> design.csv -> sweep (inactive factors fixed at their centre) -> results.
+  CsvTable sweep(StageResult& stage, int stage_index) {
+    std::filesystem::create_directories(stage.dir);
+    write_design_csv(stage.design, stage.dir / "design.csv");
+    SweepSpec s;
+    s.scene = spec_.scene;
+    s.design = stage.dir / "design.csv";
+    s.out_dir = stage.dir / "sweep";
+    for (const auto& f : stage.design.factors) s.factors.push_back(f.name);
+    for (std::size_t f = 0; f < spec_.factors.size(); ++f) {
+      if (active_[f]) {
+        s.scene_keys[spec_.factors[f].name] = spec_.factors[f].scene_key;
+      } else {
+        s.fixed_sets.push_back(spec_.factors[f].scene_key + "=" + format_number(codings_[f].centre));
+      }
+    }
+    for (const auto& [key, value] : spec_.fixed_sets) s.fixed_sets.push_back(key + "=" + value);
+    s.responses = {{spec_.response_key, spec_.response_name}};
+    s.seed_key = spec_.seed_key;
+    s.base_seed = spec_.base_seed + seeds_per_stage * stage_index;
+    s.runner = options_.runner;
+    s.jobs = options_.jobs > 0 ? options_.jobs : spec_.jobs;
+    const SweepPlan plan = plan_sweep(s);
+    spdlog::info("calibrate: {} ({} runs)", stage.title, plan.rows.size());
+    const SweepSummary summary = options_.slurm ? run_sweep_slurm(plan, options_.slurm_options) : run_sweep_local(plan);
+    if (!summary.failures.empty() || summary.finished < summary.rows) {
+      throw InputError(fmt::format("calibrate: {}: {} of {} runs finished{}{}; fix the cause and run calibrate again "
+                                   "(finished runs are kept)",
+                                   stage.title, summary.finished, summary.rows, summary.failures.empty() ? "" : ": ",
+                                   fmt::join(summary.failures, "; ")));
+    }
+    return read_csv(summary.results);
+  }
+
+  FitReport fit(const StageResult& stage, ModelOrder order) const {
+    std::vector<std::string> names;
+    std::map<std::string, FactorCoding> codings;
+    for (const auto& f : stage.design.factors) {
+      names.push_back(f.name);
+      codings[f.name] = f;
+    }
+    FitDataSource source = fit_data_from_table(stage.results, spec_.response_name, names, codings);
+    FitReport report = make_fit_report(fit_response_surface(std::move(source.data), order), std::move(source.coding_sources));
+    write_file_atomically(stage.dir / "fit.json", fit_report_json(report).dump(2) + "\n");
+    write_file_atomically(stage.dir / "fit.txt", fit_report_text(report));
+    return report;
+  }
+
+  void screen() {
+    const ScreeningStage& cfg = *spec_.screening;
+    StageResult stage;
+    stage.kind = "screening";
+    stage.dir = options_.out_dir / fmt::format("{}-screening", stages_.size() + 1);
+    if (cfg.design == "plackett_burman") {
+      stage.design = plackett_burman(codings_, cfg.runs);
+      stage.title = fmt::format("Screening: Plackett-Burman design, {} runs", stage.design.runs());
+    } else {
+      const auto generators = cfg.design == "full_factorial" ? std::vector<std::string>{}
+                              : cfg.generators.empty() ? standard_generators(static_cast<int>(codings_.size()), cfg.fraction)
+                                                       : cfg.generators;
+      stage.design = fractional_factorial(codings_, generators);
+      stage.title = fmt::format("Screening: two-level factorial, {} runs", stage.design.runs());
+    }
+    if (cfg.centre_points > 0) add_centre_points(stage.design, cfg.centre_points);
+    stage.results = sweep(stage, static_cast<int>(stages_.size()));
+    stage.fit = fit(stage, ModelOrder::linear);
+    // Keep the factors whose main effect is significant; the others stay at their centre from now on.
+    const auto& terms = stage.fit->anova.terms;
+    std::size_t strongest = 0;
+    for (std::size_t f = 0; f < terms.size(); ++f) {
+      active_[f] = terms[f].p && *terms[f].p < cfg.significance;
+      if (terms[f].f.value_or(0.0) > terms[strongest].f.value_or(0.0)) strongest = f;
+    }
+    if (std::none_of(active_.begin(), active_.end(), [](bool a) { return a; })) {
+      active_[strongest] = true;
+      stage.notes.push_back(fmt::format("no factor has p < {}; the strongest, {}, is kept alone", cfg.significance,
+                                        codings_[strongest].name));
+    }
+    std::vector<std::string> kept, fixed;
+    for (std::size_t f = 0; f < codings_.size(); ++f) {
+      (active_[f] ? kept : fixed).push_back(codings_[f].name);
+    }
+    stage.notes.push_back(fmt::format("significant (p < {}): {}", cfg.significance, fmt::join(kept, ", ")));
+    if (!fixed.empty()) stage.notes.push_back(fmt::format("fixed at their centre from here on: {}", fmt::join(fixed, ", ")));
+    stage.plots = {"predicted_vs_actual.svg"};
+    write_file_atomically(stage.dir / "plots" / stage.plots.front(), predicted_vs_actual_svg(*stage.fit));
+    stages_.push_back(std::move(stage));
+  }
+
+  void climb() {
+    const SteepestAscentStage& cfg = *spec_.steepest_ascent;
+    const FitReport& screening = *stages_.back().fit;
+    const auto k = static_cast<Eigen::Index>(codings_.size());
+    Eigen::VectorXd origin = Eigen::VectorXd::Zero(k);
+    const double corner = cfg.origin == PathOrigin::low ? -1.0 : cfg.origin == PathOrigin::high ? 1.0 : 0.0;
+    for (Eigen::Index f = 0; f < k; ++f) {
+      if (active_[static_cast<std::size_t>(f)]) origin(f) = corner;
+    }
+    const PolynomialSurface surface = screening.fit.surface();
+    SteepestAscentOptions path;
+    path.origin = origin;
+    path.step = cfg.step;
+    path.points = cfg.points;
+    path.moves = active_;
+    path.ascend = spec_.target > surface.value(origin);
+    const Design full = steepest_ascent(codings_, surface, path);
+    StageResult stage;
+    stage.kind = "steepest_ascent";
+    stage.title = fmt::format("Steepest {}: {} runs along the screening gradient", path.ascend ? "ascent" : "descent",
+                              cfg.points);
+    stage.dir = options_.out_dir / fmt::format("{}-steepest-ascent", stages_.size() + 1);
+    stage.design = active_only(full);
+    stage.results = sweep(stage, static_cast<int>(stages_.size()));
+    // Recentre on the path run nearest the target; one path step becomes the new half range.
+    const auto y = stage.results.numbers(stage.results.column(spec_.response_name));
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < y.size(); ++i) {
+      if (std::abs(y[i] - spec_.target) < std::abs(y[best] - spec_.target)) best = i;
+    }
+    const auto best_run = static_cast<Eigen::Index>(best);  // sweep rows are in standard order
+    const Eigen::VectorXd step = (full.coded.row(1) - full.coded.row(0)).transpose();
+    for (Eigen::Index f = 0; f < k; ++f) {
+      if (!active_[static_cast<std::size_t>(f)]) continue;
+      FactorCoding& c = codings_[static_cast<std::size_t>(f)];
+      const double centre = c.to_real(full.coded(best_run, f));
+      const double half = std::abs(step(f)) > 0.0 ? std::abs(step(f)) * c.half_range : c.half_range;
+      c = FactorCoding{c.name, centre, half};
+    }
+    const bool bracketed = std::any_of(y.begin(), y.end(), [&](double v) { return v >= spec_.target; }) &&
+                           std::any_of(y.begin(), y.end(), [&](double v) { return v <= spec_.target; });
+    stage.notes.push_back(fmt::format("run {} ({} = {}) is nearest the target {}; the next design is centred there "
+                                      "with one path step as its half range",
+                                      best + 1, spec_.response_name, format_significant(y[best], 6), spec_.target));
+    if (!bracketed) stage.notes.push_back("the path does not bracket the target: lengthen it or start elsewhere");
+    stages_.push_back(std::move(stage));
+  }
+
+  Design active_only(const Design& full) const {
+    Design d = full;
+    d.factors = active_codings();
+    d.coded.resize(full.runs(), static_cast<Eigen::Index>(d.factors.size()));
+    Eigen::Index column = 0;
+    for (std::size_t f = 0; f < active_.size(); ++f) {
+      if (active_[f]) d.coded.col(column++) = full.coded.col(static_cast<Eigen::Index>(f));
+    }
+    return d;
+  }
+
+  void surface() {
+    const ResponseSurfaceStage& cfg = spec_.response_surface;
+    StageResult stage;
+    stage.kind = "response_surface";
+    stage.dir = options_.out_dir / fmt::format("{}-response-surface", stages_.size() + 1);
+    const auto factors = active_codings();
+    if (cfg.design == "central_composite") {
+      stage.design = central_composite(factors, cfg.alpha, cfg.centre_points);
+      stage.title = fmt::format("Response surface: central composite design (alpha {:.4g}), {} runs",
+                                stage.design.coded.maxCoeff(), stage.design.runs());
+    } else if (cfg.design == "box_behnken") {
+      stage.design = box_behnken(factors, cfg.centre_points);
+      stage.title = fmt::format("Response surface: Box-Behnken design, {} runs", stage.design.runs());
+    } else {
+      stage.design = multilevel_factorial(factors, cfg.levels);
+      add_centre_points(stage.design, cfg.centre_points);
+      stage.title = fmt::format("Response surface: {}-level factorial, {} runs", cfg.levels, stage.design.runs());
+    }
+    stage.results = sweep(stage, static_cast<int>(stages_.size()));
+    stage.fit = fit(stage, cfg.model);
+    OptimizationRequest request;
+    request.target = spec_.target;
+    request.region = spec_.region;
+    request.alternatives = spec_.alternatives;
+    request.bootstrap_replicates = spec_.bootstrap_replicates;
+    request.target_sd = spec_.target_sd;
+    request.seed = spec_.bootstrap_seed;
+    optimization_ = optimize_fit(*stage.fit, request);
+    write_file_atomically(stage.dir / "optimize.json", optimization_json(*stage.fit, *optimization_).dump(2) + "\n");
+    if (!optimization_->level_set.reachable) {
+      stage.notes.push_back("the target is not reached inside the region: the verification runs at the closest point");
+    }
+    stage.plots = write_fit_plots(*stage.fit, stage.dir / "plots", spec_.target, optimization_->level_set.nearest);
+    stages_.push_back(std::move(stage));
+  }
+
+  void verify() {
+    const FitReport& fit = *stages_.back().fit;
+    const std::vector<double> solution = real_settings(fit, optimization_->level_set.nearest);
+    StageResult stage;
+    stage.kind = "verification";
+    stage.title = fmt::format("Verification: {} runs at the calibrated settings", spec_.verify_replicates);
+    stage.dir = options_.out_dir / fmt::format("{}-verification", stages_.size() + 1);
+    stage.design.kind = "verification";
+    stage.design.factors = fit.fit.data.factors;
+    stage.design.coded = optimization_->level_set.nearest.transpose().replicate(spec_.verify_replicates, 1);
+    stage.design.point_type.assign(static_cast<std::size_t>(spec_.verify_replicates), "verification");
+    set_standard_order(stage.design);
+    stage.results = sweep(stage, static_cast<int>(stages_.size()));
+    VerificationResult v;
+    v.responses = stage.results.numbers(stage.results.column(spec_.response_name));
+    const auto n = static_cast<double>(v.responses.size());
+    for (const double r : v.responses) v.mean += r / n;
+    for (const double r : v.responses) v.sd += (r - v.mean) * (r - v.mean) / std::max(1.0, n - 1.0);
+    v.sd = std::sqrt(v.sd);
+    v.relative_error_pct = 100.0 * (v.mean - spec_.target) / spec_.target;
+    std::size_t next = 0;
+    for (std::size_t f = 0; f < codings_.size(); ++f) v.settings.push_back(active_[f] ? solution[next++] : codings_[f].centre);
+    verification_ = v;
+    stages_.push_back(std::move(stage));
+  }
+
+  const CalibrationSpec& spec_;
+  const CalibrationRunOptions& options_;
+  std::vector<FactorCoding> codings_;
+  std::vector<bool> active_;
+  std::vector<StageResult> stages_;
+  std::optional<OptimizationReport> optimization_;
+  std::optional<VerificationResult> verification_;
+};
+
+}  // namespace
+
+CalibrationResult run_calibration(const CalibrationSpec& spec, const CalibrationRunOptions& options) {
+  if (options.out_dir.empty()) throw InputError("calibrate: no output directory");
+  return Pipeline(spec, options).run();
+}
+
+}  // namespace rollsim::calibration

@@ -1,0 +1,60 @@
+#pragma once
+// `rollsim calibrate CAL.yaml`: design -> sweep -> fit for each stage of the CAL file, the screening's
+// significant factors carried on (the others fixed at their centre, as the paper fixes X7 and X8), the
+// steepest-ascent path recentring the region on its run nearest the target, then the response-surface
+// fit solved for the target as a level set, a verification sweep at the chosen solution and a Markdown
+// report. Every stage's sweep resumes, so an interrupted calibration continues where it stopped.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calibration/calibration_spec.h"
+#include "calibration/csv_table.h"
+#include "calibration/design.h"
+#include "calibration/fit_report.h"
+#include "calibration/slurm_scheduler.h"
+#include "calibration/target_optimization.h"
+
+namespace rollsim::calibration {
+
+struct CalibrationRunOptions {
+  std::filesystem::path out_dir;
+  std::filesystem::path runner;  // the simulator (rollsim itself) or a wrapper/test stand-in
+  int jobs = 0;                  // 0: the CAL file's
+  bool slurm = false;
+  SlurmOptions slurm_options;
+};
+
+struct StageResult {
+  std::string kind;              // "screening", "steepest_ascent", "response_surface", "verification"
+  std::string title;
+  std::filesystem::path dir;
+  Design design;
+  CsvTable results;              // the stage sweep's results.csv
+  std::optional<FitReport> fit;
+  std::vector<std::string> notes;
+  std::vector<std::string> plots;  // file names under dir/plots
+};
+
+struct VerificationResult {
+  std::vector<double> settings;  // real units, every factor (inactive ones at their centre)
+  std::vector<double> responses;
+  double mean = 0.0;
+  double sd = 0.0;
+  double relative_error_pct = 0.0;  // (mean - target) / target, as the paper's Table 12
+};
+
+struct CalibrationResult {
+  CalibrationSpec spec;
+  std::vector<StageResult> stages;
+  std::vector<FactorCoding> codings;  // every factor's coding in the last stage
+  std::vector<bool> active;
+  std::optional<OptimizationReport> optimization;  // of the last stage's fit
+  std::optional<VerificationResult> verification;
+  std::filesystem::path report;
+};
+
+CalibrationResult run_calibration(const CalibrationSpec& spec, const CalibrationRunOptions& options);
+
+}  // namespace rollsim::calibration

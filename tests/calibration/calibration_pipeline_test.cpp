@@ -1,0 +1,123 @@
+// `rollsim calibrate` end to end at reduced scale, with the fake runner standing in for the simulator:
+// a firmness-like response of four bond parameters (one without effect) is calibrated through
+// Plackett-Burman screening, steepest ascent and a Box-Behnken design, as the paper's section 3.4.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "calibration/atomic_file.h"
+#include "calibration/calibration_pipeline.h"
+#include "calibration/input_error.h"
+#include "sweep_fixture.h"
+
+namespace rollsim::calibration {
+namespace {
+
+using Calibrate = sweep_testing::ScratchDir;
+
+// a, b, c: the active parameters in path-step units; sigma has no effect.
+const char* firmness =
+    "100 + 45 * ((bond_kn - 1e6) / 1.5e6) + 40 * ((bond_kt - 1e6) / 1.5e6) + 30 * (bond_radius - 11)"
+    " + 3 * ((bond_kn - 1e6) / 1.5e6) ^ 2 + 5 * ((bond_kt - 1e6) / 1.5e6) * (bond_radius - 11)";
+
+std::string cal_file(const std::string& scene) {
+  return fmt::format(R"(name: reduced firmness calibration
+description: the paper's section 3.4 sequence on a known response
+scene: {}
+response: {{key: needle.firmness_kPa, name: firmness_kPa}}
+target: {{value: 201.6, sd: 2.0}}
+set: {{duration_s: 0.1}}
+jobs: 2
+factors:
+  - {{name: kn, key: bond.kn, low: 1.0e6, high: 7.0e6}}
+  - {{name: kt, key: bond.kt, low: 1.0e6, high: 7.0e6}}
+  - {{name: sigma, key: bond.sigma, low: 0.1, high: 1.0}}
+  - {{name: radius, key: bond.radius, low: 11, high: 15}}
+screening: {{design: plackett_burman, runs: 12, significance: 0.05}}
+steepest_ascent: {{points: 5, step: 0.5, origin: low}}
+response_surface: {{design: box_behnken, centre_points: 5, model: quadratic}}
+verify: {{replicates: 3}}
+bootstrap: {{replicates: 100, seed: 3}}
+)",
+                     scene);
+}
+
+TEST_F(Calibrate, ScreeningPathAndBoxBehnkenReachTheTargetAndTheReportHasEveryTable) {
+  scene({{"needle.firmness_kPa", firmness}}, 0.0, 2.0);
+  write("firmness.cal.yaml", cal_file("scene.yaml"));
+  const CalibrationSpec spec = read_calibration_spec(path("firmness.cal.yaml"));
+  CalibrationRunOptions options;
+  options.out_dir = path("out");
+  options.runner = sweep_testing::fake_runner();
+  const CalibrationResult result = run_calibration(spec, options);
+
+  ASSERT_EQ(result.stages.size(), 4u);
+  EXPECT_EQ(result.stages[0].kind, "screening");
+  EXPECT_EQ(result.stages[1].kind, "steepest_ascent");
+  EXPECT_EQ(result.stages[2].kind, "response_surface");
+  EXPECT_EQ(result.stages[3].kind, "verification");
+  // Screening keeps the three parameters with an effect and fixes sigma at its centre.
+  EXPECT_EQ(result.active, (std::vector<bool>{true, true, false, true}));
+  std::ifstream row(path("out") / "3-response-surface" / "sweep" / "runs" / "row-0001" / "row.json");
+  std::stringstream row_text;
+  row_text << row.rdbuf();
+  EXPECT_NE(row_text.str().find("bond.sigma=0.55"), std::string::npos) << row_text.str();
+  // The path recentred the design on its run nearest 201.6 with one path step as the half range: 0.5
+  // coded (1.5e6 N/m) for kn, which has the largest effect, and in proportion to the effects for the others.
+  EXPECT_EQ(result.stages[2].design.runs(), 17);
+  const auto& b = result.stages[0].fit->fit.coefficients;  // intercept, kn, kt, sigma, radius
+  EXPECT_DOUBLE_EQ(result.codings[0].half_range, 1.5e6);
+  EXPECT_NEAR(result.codings[1].half_range / 3.0e6, 0.5 * b(2) / b(1), 1e-12);
+  EXPECT_NEAR(result.codings[3].half_range / 2.0, 0.5 * b(4) / b(1), 1e-12);
+  const auto path_runs = result.stages[1].results.numbers(result.stages[1].results.column("kn"));
+  EXPECT_NE(std::find(path_runs.begin(), path_runs.end(), result.codings[0].centre), path_runs.end());
+  // The fit is good, the optimum hits the target on the surface, the verification runs near it.
+  const FitReport& fit = *result.stages[2].fit;
+  EXPECT_GT(fit.statistics.r2, 0.99);
+  ASSERT_TRUE(result.optimization->level_set.reachable);
+  EXPECT_NEAR(fit.fit.surface().value(result.optimization->level_set.nearest), 201.6, 1e-6);
+  ASSERT_TRUE(result.optimization->bootstrap.has_value());
+  ASSERT_TRUE(result.verification.has_value());
+  EXPECT_EQ(result.verification->responses.size(), 3u);
+  EXPECT_NEAR(result.verification->mean, 201.6, 6.0);
+  EXPECT_EQ(result.verification->settings[2], 0.55);
+
+  const std::string report = read_text_file(result.report);
+  for (const char* section : {"## 1. Screening: Plackett-Burman design, 12 runs", "## 2. Steepest ascent",
+                              "## 3. Response surface: Box-Behnken design, 17 runs", "## 4. Verification", "ANOVA",
+                              "Adeq Precision", "Settings that hit the target", "nearest to centre", "bootstrap median",
+                              "error vs target %", "relative error"}) {
+    EXPECT_NE(report.find(section), std::string::npos) << section;
+  }
+  for (const auto& plot : result.stages[2].plots) {
+    EXPECT_TRUE(std::filesystem::exists(path("out") / "3-response-surface" / "plots" / plot)) << plot;
+    EXPECT_NE(report.find("3-response-surface/plots/" + plot), std::string::npos) << plot;
+  }
+
+  // Calibrating again resumes every stage: not one run is repeated.
+  const auto runs_before = events().size();
+  run_calibration(spec, options);
+  EXPECT_EQ(events().size(), runs_before);
+}
+
+TEST_F(Calibrate, UnknownKeyInTheCalFileIsAnErrorWithFileLineAndColumn) {
+  write("bad.cal.yaml", cal_file("scene.yaml") + "verify: {replicates: 3}\n");
+  EXPECT_THROW(read_calibration_spec(path("bad.cal.yaml")), InputError);  // "verify" twice
+  std::string text = cal_file("scene.yaml");
+  text.replace(text.find("runs: 12"), 8, "rusn: 12");
+  write("typo.cal.yaml", text);
+  try {
+    read_calibration_spec(path("typo.cal.yaml"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("typo.cal.yaml:13:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown key 'screening.rusn'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rollsim::calibration
