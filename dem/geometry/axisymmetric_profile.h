@@ -43,11 +43,11 @@ inline MeridianFoot foot_on_segment(double rho, double z, double ar, double az, 
 
 inline void collect_axisymmetric(const AxisymmetricProfile& s, const Vec3& c, double range_m,
                                  std::vector<SurfacePoint>& out, bool deduplicate) {
-  const double rho = std::hypot(c.x(), c.y()), z = c.z();
+  const double rho = std::sqrt(c.x() * c.x() + c.y() * c.y()), z = c.z();
   // On the axis every meridian is nearest: take the local x one so the answer is deterministic.
   const double ex = rho > 0.0 ? c.x() / rho : 1.0, ey = rho > 0.0 ? c.y() / rho : 0.0;
   const auto to_3d = [&](double r, double zz) { return Vec3(r * ex, r * ey, zz); };
-  const double dr = s.r1 - s.r0, dz = s.z1 - s.z0, len = std::hypot(dr, dz);
+  const double dr = s.r1 - s.r0, dz = s.z1 - s.z0, len = std::sqrt(dr * dr + dz * dz);
   const double lat_nr = dz / len, lat_nz = -dr / len;  // outward unit normal of the lateral, meridian plane
   const Vec3 lat_normal(lat_nr * ex, lat_nr * ey, lat_nz);
   const double lat_side = (rho - s.r0) * lat_nr + (z - s.z0) * lat_nz;  // > 0 outside the lateral line

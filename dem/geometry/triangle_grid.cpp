@@ -19,8 +19,9 @@ TriangleGrid::TriangleGrid(const std::vector<Aabb>& boxes, double cell_size_m) {
   mean_extent /= static_cast<double>(boxes.size());
   const Vec3 size = all.upper - all.lower;
   const double span = std::max(size.maxCoeff(), std::numeric_limits<double>::min());
-  // A flat mesh still gets one layer of cells of finite size.
-  double cell = cell_size_m > 0.0 ? cell_size_m : std::max(mean_extent, span / 256.0);
+  // Half a typical triangle: a particle-sized query then meets a few triangles, not a dozen. A flat
+  // mesh still gets one layer of cells of finite size.
+  double cell = cell_size_m > 0.0 ? cell_size_m : std::max(0.5 * mean_extent, span / 256.0);
   cell = std::max(cell, span * 1e-6);
   const double tri_count = static_cast<double>(boxes.size());
 
@@ -33,7 +34,7 @@ TriangleGrid::TriangleGrid(const std::vector<Aabb>& boxes, double cell_size_m) {
       for (int a = 0; a < 3; ++a) e *= std::floor((b.upper[a] - all.lower[a]) / cell) - std::floor((b.lower[a] - all.lower[a]) / cell) + 1.0;
       entries += e;
     }
-    if (cells <= 8.0 * tri_count + 64.0 && entries <= 32.0 * tri_count + 64.0) break;
+    if (cells <= 64.0 * tri_count + 4096.0 && entries <= 32.0 * tri_count + 64.0) break;
     cell *= 1.5;
   }
   cell_ = cell;

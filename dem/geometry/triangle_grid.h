@@ -16,9 +16,9 @@ namespace rollsim::dem::geometry {
 class TriangleGrid {
  public:
   TriangleGrid() = default;
-  // triangle_boxes: one box per triangle (local frame, m). cell_size_m <= 0 picks the mean largest box
-  // extent, grown where needed so cells stay at most about 8 per triangle and the lists at most about
-  // 32 entries per triangle.
+  // triangle_boxes: one box per triangle (local frame, m). cell_size_m <= 0 picks half the mean largest
+  // box extent; either is grown where needed so there are at most about 64 cells and 32 list entries
+  // per triangle.
   TriangleGrid(const std::vector<Aabb>& triangle_boxes, double cell_size_m);
 
   double cell_size() const { return cell_; }                      // m

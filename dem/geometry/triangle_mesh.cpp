@@ -1,6 +1,7 @@
 #include "dem/geometry/triangle_mesh.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -18,7 +19,7 @@ TriangleMesh::TriangleMesh(std::vector<Vec3> vertices_m, std::vector<Triangle> t
     throw std::invalid_argument("TriangleMesh is too large for 32-bit indices");
   const std::int32_t nv = static_cast<std::int32_t>(vertices_.size());
   const std::size_t nt = triangles_.size();
-  normals_.resize(nt);
+  corners_.resize(nt);
   std::vector<Aabb> boxes(nt);
   for (std::size_t t = 0; t < nt; ++t) {
     const Triangle& tri = triangles_[t];
@@ -32,7 +33,7 @@ TriangleMesh::TriangleMesh(std::vector<Vec3> vertices_m, std::vector<Triangle> t
       throw std::invalid_argument("TriangleMesh: triangle " + std::to_string(t) + " has a non-finite vertex");
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[2] == tri[0] || is_degenerate_triangle(a, b, c))
       throw std::invalid_argument("TriangleMesh: triangle " + std::to_string(t) + " is degenerate");
-    normals_[t] = (b - a).cross(c - a).normalized();
+    corners_[t] = {a, b, c, (b - a).cross(c - a).normalized()};
     for (const Vec3* p : {&a, &b, &c}) {
       boxes[t].extend(*p);
       bounds_.extend(*p);
@@ -106,11 +107,9 @@ struct MeshQuery {
   std::vector<SurfacePoint>& out;
   std::size_t first;  // where this query's results start in out
 
-  const Vec3& vertex(std::int32_t t, int k) const {
-    return mesh.vertices()[static_cast<std::size_t>(mesh.triangles()[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)])];
-  }
   double distance_to(std::int32_t t) const {
-    return (centre - closest_point_on_triangle(centre, vertex(t, 0), vertex(t, 1), vertex(t, 2)).point).norm();
+    const TriangleMesh::Corners& k = mesh.corners(t);
+    return (centre - closest_point_on_triangle(centre, k.a, k.b, k.c).point).norm();
   }
   // A point on a shared edge or vertex is a contact only if no triangle through it is nearer.
   bool locally_nearest(const std::int32_t* begin, const std::int32_t* end, std::int32_t self, double d) const {
@@ -121,11 +120,14 @@ struct MeshQuery {
   }
 
   void visit(std::int32_t t) {
-    const TriangleFoot foot = closest_point_on_triangle(centre, vertex(t, 0), vertex(t, 1), vertex(t, 2));
+    // The plane of the triangle is never farther than the triangle: a cheap rejection for most candidates.
+    const TriangleMesh::Corners& k = mesh.corners(t);
+    const Vec3& n = k.normal;
+    if (!(std::abs((centre - k.a).dot(n)) < range)) return;
+    const TriangleFoot foot = closest_point_on_triangle(centre, k.a, k.b, k.c);
     const Vec3 w = centre - foot.point;
     const double d = w.norm();
     if (!(d < range)) return;
-    const Vec3& n = mesh.unit_normal(t);
     SurfacePoint sp{foot.point, n, d, t, SurfaceRegion::face};
     if (foot.on_face()) {
       if (w.dot(n) < 0.0) sp.normal = -n;
@@ -144,9 +146,9 @@ struct MeshQuery {
     }
     if (deduplicate) {
       const double tol2 = mesh.coincidence_tolerance() * mesh.coincidence_tolerance();
-      for (std::size_t k = first; k < out.size(); ++k)
-        if ((out[k].point - sp.point).squaredNorm() <= tol2) {
-          if (t < out[k].feature) out[k] = sp;  // the lowest triangle index owns a shared contact
+      for (std::size_t i = first; i < out.size(); ++i)
+        if ((out[i].point - sp.point).squaredNorm() <= tol2) {
+          if (t < out[i].feature) out[i] = sp;  // the lowest triangle index owns a shared contact
           return;
         }
     }

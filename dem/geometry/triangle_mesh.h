@@ -25,7 +25,12 @@ class TriangleMesh {
   const std::vector<Vec3>& vertices() const { return vertices_; }          // m, local frame
   const std::vector<Triangle>& triangles() const { return triangles_; }
   std::int32_t triangle_count() const { return static_cast<std::int32_t>(triangles_.size()); }
-  const Vec3& unit_normal(std::int32_t t) const { return normals_[static_cast<std::size_t>(t)]; }  // right-hand rule
+  const Vec3& unit_normal(std::int32_t t) const { return corners_[static_cast<std::size_t>(t)].normal; }  // right-hand rule
+  // A triangle's corners and unit normal side by side: what a query reads, in one cache line or two.
+  struct Corners {
+    Vec3 a, b, c, normal;
+  };
+  const Corners& corners(std::int32_t t) const { return corners_[static_cast<std::size_t>(t)]; }
   const Aabb& bounds() const { return bounds_; }
   double bounding_radius() const { return bounding_radius_; }  // m, farthest vertex from the local origin
   const TriangleGrid& grid() const { return grid_; }
@@ -53,7 +58,7 @@ class TriangleMesh {
  private:
   std::vector<Vec3> vertices_;
   std::vector<Triangle> triangles_;
-  std::vector<Vec3> normals_;
+  std::vector<Corners> corners_;
   std::vector<std::array<std::int32_t, 3>> triangle_edges_;
   std::vector<std::array<std::int32_t, 2>> edge_vertices_;
   std::vector<std::int32_t> edge_start_{0}, edge_triangles_;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
@@ -133,6 +134,8 @@ TEST(GeometryRoller, RibbedPressureRoller) {
   EXPECT_TRUE(g.surface.is_closed());
   EXPECT_FALSE(is_rotation_symmetric(g.wall_shape(), Vec3::UnitZ()));
   const double expected = kSteel * 0.6 * (kPi * 0.065 * 0.065 + 12 * block_area(0.065, 0.008, 0.010));
+  std::printf("ribbed roller: %d triangles, %.4f kg, %+.3f%% from the exact block area\n", g.surface.triangle_count(),
+              g.mass.mass_kg, 100 * (g.mass.mass_kg / expected - 1));
   EXPECT_NEAR(g.mass.mass_kg, expected, 0.002 * expected);
   EXPECT_NEAR(g.mass.centre_of_mass_m.norm(), 0.0, 1e-12);  // twelve ribs: still balanced
   // Above rib 0's flat top (centred on +x, 73 mm out): 2 mm away, normal radial.
@@ -154,6 +157,8 @@ TEST(GeometryRoller, LuggedRollers) {
   const RollerGeometry g = build_roller(spec, kSteel);
   EXPECT_TRUE(g.surface.is_closed());
   const double expected = kSteel * (kPi * 0.065 * 0.065 * 0.6 + 24 * 0.1 * block_area(0.065, 0.01, 0.012));
+  std::printf("lugged roller: %d triangles, %.4f kg, %+.3f%% from the exact block area\n", g.surface.triangle_count(),
+              g.mass.mass_kg, 100 * (g.mass.mass_kg / expected - 1));
   EXPECT_NEAR(g.mass.mass_kg, expected, 0.002 * expected);
   // Lug 0 of the middle row is centred on +x at z = 0, its top at 75 mm; between rows only the drum.
   auto on_lug = contacts(g.surface, Vec3(0.077, 0, 0.0), 0.003);
