@@ -17,7 +17,6 @@ struct RingStack {
   bool cap_last = false;      // likewise the last ring
 
   std::int32_t ring_count() const { return columns > 0 ? static_cast<std::int32_t>(points.size()) / columns : 0; }
-  void add_ring(const std::vector<Vec3>& ring) { points.insert(points.end(), ring.begin(), ring.end()); }
 };
 
 // Triangles face outwards. Throws std::invalid_argument for fewer than 3 columns, fewer than 2 rings or a

@@ -13,11 +13,4 @@ Vec3 unit_vector(const Vec3& v, std::string_view what) {
   return v / n;
 }
 
-Vec3 any_perpendicular(const Vec3& n) {
-  int least = 0;
-  for (int a = 1; a < 3; ++a)
-    if (std::abs(n[a]) < std::abs(n[least])) least = a;
-  return n.cross(Vec3::Unit(least)).normalized();
-}
-
 }  // namespace rollsim::dem::geometry

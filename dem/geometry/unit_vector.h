@@ -9,7 +9,4 @@ namespace rollsim::dem::geometry {
 // v / |v|; throws std::invalid_argument naming `what` when |v| is zero or not finite.
 Vec3 unit_vector(const Vec3& v, std::string_view what);
 
-// A unit vector perpendicular to the unit vector n (deterministic: built from the axis n is least aligned with).
-Vec3 any_perpendicular(const Vec3& n);
-
 }  // namespace rollsim::dem::geometry

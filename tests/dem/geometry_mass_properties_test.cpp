@@ -78,6 +78,21 @@ TEST(GeometryMassProperties, ClosedFormsAgainstTextbookFormulas) {
   EXPECT_LE((tube.inertia_kg_m2 - diff.inertia_kg_m2).norm(), 1e-12);
 }
 
+TEST(GeometryMassProperties, PrincipalAxesOfATiltedBody) {
+  // A 2 x 1 x 0.5 block turned 30 degrees about z: principal moments m/12 (b^2 + c^2) ascending, and the
+  // axes turn back onto the block's edges.
+  const Eigen::AngleAxisd turn(std::numbers::pi / 6, Vec3::UnitZ());
+  std::vector<Vec3> v = tessellate(Box(Vec3(1, 0.5, 0.25))).vertices();
+  for (Vec3& p : v) p = turn * p;
+  const MassProperties m = mesh_mass_properties(TriangleMesh(v, tessellate(Box(Vec3(1, 0.5, 0.25))).triangles()), 1.0);
+  EXPECT_GT(std::abs(m.inertia_kg_m2(0, 1)), 0.01);
+  const double mass = 1.0;  // 2 x 1 x 0.5 m^3 at 1 kg/m^3
+  expect_vec_near(m.principal_moments(), Vec3(mass / 12 * (1 + 0.25), mass / 12 * (4 + 0.25), mass / 12 * (4 + 1)), 1e-14);
+  const Mat3 axes = m.principal_axes();
+  EXPECT_NEAR(std::abs(axes.col(0).dot(turn * Vec3::UnitX())), 1.0, 1e-12);  // least moment: the long axis
+  EXPECT_NEAR(axes.determinant(), 1.0, 1e-12);
+}
+
 TEST(GeometryMassProperties, CombineIsTheParallelAxisTheorem) {
   // Two unit cubes side by side are a 2 x 1 x 1 block.
   const MassProperties cube = mesh_mass_properties(tessellate(Box(Vec3::Constant(0.5))), 1.0);

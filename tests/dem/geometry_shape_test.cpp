@@ -40,6 +40,20 @@ TEST(GeometryShape, DispatchMatchesTheShapeItself) {
   EXPECT_EQ(bounding_box(shapes[3]).upper, Vec3(0.065, 0.065, 0.3));
 }
 
+TEST(GeometryShape, BoundingBoxHelpers) {
+  Aabb b;
+  EXPECT_TRUE(b.empty());
+  b.extend(Vec3(1, 2, 3));
+  b.extend(Vec3(-1, 0, 4));
+  EXPECT_FALSE(b.empty());
+  EXPECT_TRUE(b.contains(Vec3(0, 1, 3.5)));
+  EXPECT_FALSE(b.contains(Vec3(0, 1, 2.9)));
+  const Aabb grown = b.expanded(0.5);
+  EXPECT_EQ(grown.lower, Vec3(-1.5, -0.5, 2.5));
+  EXPECT_TRUE(grown.overlaps(Aabb{Vec3(1.4, 2.4, 4.4), Vec3(9, 9, 9)}));
+  EXPECT_FALSE(b.overlaps(Aabb{Vec3(1.4, 2.4, 4.4), Vec3(9, 9, 9)}));
+}
+
 TEST(GeometryShape, RotationSymmetry) {
   const Vec3 z = Vec3::UnitZ(), tilted = Vec3(0, 1e-3, 1).normalized();
   EXPECT_TRUE(is_rotation_symmetric(Shape(Cylinder::solid(0.065, 0.6)), z));
