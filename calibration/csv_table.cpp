@@ -171,8 +171,7 @@ std::string csv_escape(std::string_view cell) {
   return quoted + '"';
 }
 
-void write_csv(const std::filesystem::path& path, const std::vector<std::string>& header,
-               const std::vector<std::vector<std::string>>& rows) {
+std::string csv_text(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
   std::string text;
   auto append_row = [&text](const std::vector<std::string>& cells) {
     for (std::size_t i = 0; i < cells.size(); ++i) {
@@ -183,7 +182,12 @@ void write_csv(const std::filesystem::path& path, const std::vector<std::string>
   };
   append_row(header);
   for (const auto& row : rows) append_row(row);
-  write_file_atomically(path, text);
+  return text;
+}
+
+void write_csv(const std::filesystem::path& path, const std::vector<std::string>& header,
+               const std::vector<std::vector<std::string>>& rows) {
+  write_file_atomically(path, csv_text(header, rows));
 }
 
 std::string format_number(double value) {

@@ -41,6 +41,8 @@ CsvTable read_csv(const std::filesystem::path& path);
 
 // Quotes a cell only when it needs it.
 std::string csv_escape(std::string_view cell);
+// The text of a CSV file.
+std::string csv_text(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
 // Writes the whole file under a temporary name and renames it into place, so a reader (or a resumed
 // sweep) never sees half a table.
 void write_csv(const std::filesystem::path& path, const std::vector<std::string>& header,

@@ -4,6 +4,7 @@
 
 #include <numeric>
 
+#include "calibration/atomic_file.h"
 #include "calibration/csv_table.h"
 #include "calibration/reproducible_random.h"
 
@@ -43,7 +44,7 @@ void add_centre_points(Design& design, int count) {
   set_standard_order(design);
 }
 
-void write_design_csv(const Design& design, const std::filesystem::path& path) {
+std::string design_csv_text(const Design& design) {
   std::vector<std::string> header{"run", "std_order", "point_type"};
   for (const auto& f : design.factors) header.push_back(f.name);
   for (const auto& f : design.factors) header.push_back(f.name + "_coded");
@@ -65,7 +66,11 @@ void write_design_csv(const Design& design, const std::filesystem::path& path) {
     for (Eigen::Index d = 0; d < design.dummy_coded.cols(); ++d) row.push_back(format_number(design.dummy_coded(r, d)));
     rows.push_back(std::move(row));
   }
-  write_csv(path, header, rows);
+  return csv_text(header, rows);
+}
+
+void write_design_csv(const Design& design, const std::filesystem::path& path) {
+  write_file_atomically(path, design_csv_text(design));
 }
 
 }  // namespace rollsim::calibration

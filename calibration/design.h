@@ -33,6 +33,7 @@ void randomize_run_order(Design& design, std::uint64_t seed);
 // Columns: run, std_order, point_type, then each factor in real units, then "<factor>_coded", then
 // "<dummy>_coded". Rows in run order. `rollsim fit` recognises the _coded columns and takes the coding
 // from them, which is what makes a CCD's axial runs code to +-alpha rather than +-1.
+std::string design_csv_text(const Design& design);
 void write_design_csv(const Design& design, const std::filesystem::path& path);
 
 // Appends n centre runs.

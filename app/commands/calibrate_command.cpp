@@ -1,0 +1,54 @@
+// rollsim calibrate CAL.yaml [-o DIR]: design, sweep, fit, optimisation and verification chained, with a
+// Markdown report (see docs/calibration.md and scenes/calibration/).
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "app/commands/calibration_cli.h"
+#include "calibration/calibration_pipeline.h"
+
+namespace {
+
+namespace cal = rollsim::calibration;
+namespace cli = rollsim::app::calibration_cli;
+
+struct CalibrateOptions {
+  std::string cal_file;
+  std::string out;
+  int jobs = 0;
+  cli::ExecutionOptions execution;
+};
+
+void add_calibrate_command(CLI::App& root) {
+  auto* cmd = root.add_subcommand("calibrate", "Calibrate scene parameters against a measured response (CAL file)");
+  auto o = std::make_shared<CalibrateOptions>();
+  cmd->add_option("cal", o->cal_file, "CAL.yaml")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->out, "Output directory (default: run/calibrate-<CAL file stem>)");
+  cmd->add_option("--jobs", o->jobs, "Runs at once (default: the CAL file's `jobs`)");
+  cli::add_execution_options(*cmd, o->execution);
+  cmd->callback([o] {
+    cli::run_reporting_input_errors([&] {
+      const cal::CalibrationSpec spec = cal::read_calibration_spec(o->cal_file);
+      cal::CalibrationRunOptions options;
+      std::string stem = std::filesystem::path(o->cal_file).stem().string();
+      if (const auto dot = stem.find('.'); dot != std::string::npos) stem = stem.substr(0, dot);
+      options.out_dir = o->out.empty() ? std::filesystem::path("run") / ("calibrate-" + stem) : std::filesystem::path(o->out);
+      options.runner = o->execution.runner_path();
+      options.jobs = o->jobs;
+      options.slurm = o->execution.slurm();
+      options.slurm_options = o->execution.slurm_options();
+      const cal::CalibrationResult result = cal::run_calibration(spec, options);
+      if (result.verification) {
+        std::cout << fmt::format("calibrated {}: verification {} = {:.6g} against the target {} ({:+.1f} %)\n", spec.name,
+                                 spec.response_name, result.verification->mean, spec.target,
+                                 result.verification->relative_error_pct);
+      }
+      std::cout << "report: " << result.report.string() << "\n";
+    });
+  });
+}
+
+const rollsim::app::CommandRegistration registration{"calibrate", &add_calibrate_command};
+
+}  // namespace
