@@ -8,56 +8,64 @@ namespace rollsim::dem {
 
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
 // Stage 1: every pair of the half list, in parallel over rows; results go to the pair's own slots.
+template <class Law>
 void pair_contacts(const Model& model, State& s) {
   Particles& p = s.particles;
   PairList& pl = s.pairs;
   const double dt = model.time_step_s;
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   const size_t nm = model.materials.size();
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(static)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const size_t i = static_cast<size_t>(ii);
     const Vec3 xi = p.position[i];
     const double ri = p.radius[i];
     const size_t mat_i = static_cast<size_t>(p.material[i]) * nm;
-    for (std::int32_t k = pl.row_start[i]; k < pl.row_start[i + 1]; ++k) {
+    const std::int32_t row_end = pl.row_start[i + 1];
+    for (std::int32_t k = pl.row_start[i]; k < row_end; ++k) {
       const size_t kk = static_cast<size_t>(k);
       const size_t j = static_cast<size_t>(pl.partner[kk]);
-      ContactHistory& h = pl.history[kk];
       const Vec3 d = xi - p.position[j];
       const double dist2 = d.squaredNorm();
-      const double rsum = ri + p.radius[j];
+      const double rj = p.radius[j];
+      const double rsum = ri + rj;
+      const bool was_touching = pl.touching[kk] != 0;
       if (dist2 >= rsum * rsum) {
-        if (h.flags != 0) h.reset();  // contact broken: its history goes with it
+        if (was_touching) {  // contact broken: its history goes with it
+          pl.touching[kk] = 0;
+          pl.history[kk] = ContactHistory{};
+        }
         continue;
       }
       const double dist = std::sqrt(dist2);
-      const Vec3 nrm = d / dist;
+      const Vec3 nrm = d * (1.0 / dist);
       const double overlap = rsum - dist;
-      const double rj = p.radius[j];
       ContactGeometry g;
       g.normal = nrm;
       g.overlap = overlap;
-      g.R_star = ri * rj / rsum;
-      g.m_star = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
+      g.R_star = pl.r_star[kk];
+      g.m_star = pl.m_star[kk];
       g.arm_i = ri - 0.5 * overlap;
       g.arm_j = rj - 0.5 * overlap;
       g.radius_i = ri;
       g.radius_j = rj;
       g.inv_inertia_i = p.inv_inertia[i];
       g.inv_inertia_j = p.inv_inertia[j];
-      g.inertia_i_eff = 1.0 / p.inv_inertia[i] + p.mass[i] * ri * ri;
-      g.inertia_j_eff = 1.0 / p.inv_inertia[j] + p.mass[j] * rj * rj;
-      g.wall = false;
+      if constexpr (Law::rolling == RollingPart::ElasticPlasticSpringDashpot) {
+        const double Ii = 1.0 / p.inv_inertia[i] + p.mass[i] * ri * ri;
+        const double Ij = 1.0 / p.inv_inertia[j] + p.mass[j] * rj * rj;
+        g.rolling_inertia = 1.0 / (1.0 / Ii + 1.0 / Ij);
+      } else {
+        g.rolling_inertia = 0.0;
+      }
       ContactKinematics kin;
       kin.relative_velocity = p.velocity[i] - p.velocity[j] -
                               (g.arm_i * p.angular_velocity[i] + g.arm_j * p.angular_velocity[j]).cross(nrm);
       kin.relative_angular_velocity = p.angular_velocity[i] - p.angular_velocity[j];
       const PairConstants& c = model.pair_constants[mat_i + static_cast<size_t>(p.material[j])];
-      const ContactResult r = evaluate_contact(model.law, c, g, kin, h, dt);
+      const ContactResult r = evaluate_contact<Law>(model.law, c, g, kin, pl.history[kk], was_touching, dt);
+      pl.touching[kk] = 1;
       pl.force_on_i[kk] = r.force_on_i;
       pl.torque_on_i[kk] = r.torque_on_i;
       pl.torque_on_j[kk] = r.torque_on_j;
@@ -66,13 +74,14 @@ void pair_contacts(const Model& model, State& s) {
 }
 
 // Stage 2 helper: the contacts of particle i with the walls near it.
+template <class Law>
 void wall_contacts_of(const Model& model, State& s, size_t i, std::vector<geometry::SurfacePoint>& points,
-                      Vec3& force, Vec3& torque) {
+                      std::vector<std::uint8_t>& touched_now, Vec3& force, Vec3& torque) {
   Particles& p = s.particles;
   WallContactList& wc = s.wall_contacts;
   const std::int32_t begin = wc.row_start[i], end = wc.row_start[i + 1];
-  for (std::int32_t k = begin; k < end; ++k) wc.history[static_cast<size_t>(k)].flags &= ~ContactHistory::kTouching;
   const double ri = p.radius[i];
+  touched_now.assign(static_cast<size_t>(end - begin), 0);  // entries of this row touched in this step
   for (std::int32_t k = begin; k < end;) {
     const std::int32_t w = wc.wall[static_cast<size_t>(k)];
     std::int32_t k_end = k;
@@ -84,14 +93,16 @@ void wall_contacts_of(const Model& model, State& s, size_t i, std::vector<geomet
     for (const auto& sp : points) {
       const double overlap = ri - sp.distance;
       if (!(overlap > 0.0)) continue;
-      // find this feature's history slot; a contact the skin guarantee missed gets a fresh one
+      // this feature's history slot; a contact the skin guarantee missed gets a fresh record
       ContactHistory scratch;
       ContactHistory* h = &scratch;
+      bool was_touching = false;
       size_t slot = std::numeric_limits<size_t>::max();
       for (std::int32_t q = k; q < k_end; ++q)
         if (wc.feature[static_cast<size_t>(q)] == sp.feature) {
           slot = static_cast<size_t>(q);
           h = &wc.history[slot];
+          was_touching = wc.touching[slot] != 0;
           break;
         }
       const Vec3 nrm = ws.to_world_direction(sp.normal);
@@ -101,23 +112,22 @@ void wall_contacts_of(const Model& model, State& s, size_t i, std::vector<geomet
       g.overlap = overlap;
       g.R_star = ri;
       g.m_star = p.mass[i];
-      g.arm_i = ri - overlap;  // contact point on the wall surface
+      g.arm_i = ri - overlap;  // the contact point is on the wall surface
       g.arm_j = 0.0;
       g.radius_i = ri;
-      g.radius_j = kInfinity;
+      g.radius_j = ri;  // the wall takes the reaction couple of i's rolling resistance
       g.inv_inertia_i = p.inv_inertia[i];
       g.inv_inertia_j = 0.0;
-      g.inertia_i_eff = 1.0 / p.inv_inertia[i] + p.mass[i] * ri * ri;
-      g.inertia_j_eff = kInfinity;
-      g.wall = true;
+      g.rolling_inertia = 1.0 / p.inv_inertia[i] + p.mass[i] * ri * ri;
       ContactKinematics kin;
       kin.relative_velocity = p.velocity[i] - g.arm_i * p.angular_velocity[i].cross(nrm) - ws.point_velocity(point);
       kin.relative_angular_velocity = p.angular_velocity[i] - ws.angular_velocity;
       const PairConstants& c = model.pair(p.material[i], wall.material);
-      const ContactResult r = evaluate_contact(model.law, c, g, kin, *h, model.time_step_s);
+      const ContactResult r = evaluate_contact<Law>(model.law, c, g, kin, *h, was_touching, model.time_step_s);
       force += r.force_on_i;
       torque += r.torque_on_i;
       if (slot != std::numeric_limits<size_t>::max()) {
+        touched_now[slot - static_cast<size_t>(begin)] = 1;
         wc.force_on_wall[slot] += -r.force_on_i;
         wc.couple_on_wall[slot] += r.torque_on_j;
         wc.contact_point[slot] = point;
@@ -125,14 +135,17 @@ void wall_contacts_of(const Model& model, State& s, size_t i, std::vector<geomet
     }
     k = k_end;
   }
-  for (std::int32_t k = begin; k < end; ++k)
-    if (!wc.history[static_cast<size_t>(k)].touching()) wc.history[static_cast<size_t>(k)].reset();
+  for (std::int32_t k = begin; k < end; ++k) {
+    const size_t kk = static_cast<size_t>(k);
+    const std::uint8_t now = touched_now[static_cast<size_t>(k - begin)];
+    if (!now && wc.touching[kk]) wc.history[kk] = ContactHistory{};
+    wc.touching[kk] = now;
+  }
 }
 
-}  // namespace
-
-void compute_forces(const Model& model, State& s) {
-  pair_contacts(model, s);
+template <class Law>
+void compute_forces_with(const Model& model, State& s, double kick_dt) {
+  pair_contacts<Law>(model, s);
 
   // Stage 2: per particle, gather its pair forces in a fixed order, add wall contacts and gravity.
   Particles& p = s.particles;
@@ -141,29 +154,49 @@ void compute_forces(const Model& model, State& s) {
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   std::fill(wc.force_on_wall.begin(), wc.force_on_wall.end(), Vec3::Zero());
   std::fill(wc.couple_on_wall.begin(), wc.couple_on_wall.end(), Vec3::Zero());
+  const double half = 0.5 * kick_dt;
 #pragma omp parallel
   {
     std::vector<geometry::SurfacePoint> points;
+    std::vector<std::uint8_t> touched_now;
 #pragma omp for schedule(static)
     for (std::int64_t ii = 0; ii < n; ++ii) {
       const size_t i = static_cast<size_t>(ii);
-      Vec3 f = p.mass[i] * model.gravity;
-      Vec3 t = Vec3::Zero();
+      // plain scalars: the compiler keeps them in registers (Eigen temporaries here stayed on the stack)
+      double fx = p.mass[i] * model.gravity.x(), fy = p.mass[i] * model.gravity.y(),
+             fz = p.mass[i] * model.gravity.z();
+      double tx = 0, ty = 0, tz = 0;
+      const std::uint8_t* touching = pl.touching.data();
+      const double* f_pair = pl.force_on_i.data()->data();
+      const double* ti_pair = pl.torque_on_i.data()->data();
+      const double* tj_pair = pl.torque_on_j.data()->data();
       for (std::int32_t k = pl.row_start[i]; k < pl.row_start[i + 1]; ++k) {
-        const size_t kk = static_cast<size_t>(k);
-        if (!pl.history[kk].touching()) continue;
-        f += pl.force_on_i[kk];
-        t += pl.torque_on_i[kk];
+        if (!touching[k]) continue;
+        const size_t o = 3 * static_cast<size_t>(k);
+        fx += f_pair[o], fy += f_pair[o + 1], fz += f_pair[o + 2];
+        tx += ti_pair[o], ty += ti_pair[o + 1], tz += ti_pair[o + 2];
       }
       for (std::int32_t c = pl.col_start[i]; c < pl.col_start[i + 1]; ++c) {
-        const size_t kk = static_cast<size_t>(pl.col_pair[static_cast<size_t>(c)]);
-        if (!pl.history[kk].touching()) continue;
-        f -= pl.force_on_i[kk];
-        t += pl.torque_on_j[kk];
+        const std::int32_t k = pl.col_pair[static_cast<size_t>(c)];
+        if (!touching[k]) continue;
+        const size_t o = 3 * static_cast<size_t>(k);
+        fx -= f_pair[o], fy -= f_pair[o + 1], fz -= f_pair[o + 2];
+        tx += tj_pair[o], ty += tj_pair[o + 1], tz += tj_pair[o + 2];
       }
-      if (wc.row_start[i] != wc.row_start[i + 1]) wall_contacts_of(model, s, i, points, f, t);
+      Vec3 f(fx, fy, fz), t(tx, ty, tz);
+      if (wc.row_start[i] != wc.row_start[i + 1]) {
+        // separate accumulators: passing f and t by reference would keep them in memory for the loops above
+        Vec3 fw = Vec3::Zero(), tw = Vec3::Zero();
+        wall_contacts_of<Law>(model, s, i, points, touched_now, fw, tw);
+        f += fw;
+        t += tw;
+      }
       p.force[i] = f;
       p.torque[i] = t;
+      if (kick_dt > 0.0) {
+        p.velocity[i] += (half * p.inv_mass[i]) * f;
+        p.angular_velocity[i] += (half * p.inv_inertia[i]) * t;
+      }
     }
   }
 
@@ -173,11 +206,17 @@ void compute_forces(const Model& model, State& s) {
     ws.torque.setZero();
   }
   for (size_t k = 0; k < wc.size(); ++k) {
-    if (!wc.history[k].touching()) continue;
+    if (!wc.touching[k]) continue;
     WallState& ws = s.walls[static_cast<size_t>(wc.wall[k])];
     ws.force += wc.force_on_wall[k];
     ws.torque += (wc.contact_point[k] - ws.torque_reference).cross(wc.force_on_wall[k]) + wc.couple_on_wall[k];
   }
+}
+
+}  // namespace
+
+void compute_forces(const Model& model, State& s, double kick_dt) {
+  dispatch_contact_law(model.law, [&](auto law) { compute_forces_with<decltype(law)>(model, s, kick_dt); });
 }
 
 }  // namespace rollsim::dem

@@ -6,6 +6,8 @@
 
 namespace rollsim::dem {
 
-void compute_forces(const Model& model, State& state);
+// kick_dt > 0 also applies the closing half kick of velocity Verlet (v += kick_dt/2 F/m) in the same
+// pass over the particles, which saves a sweep over memory per step.
+void compute_forces(const Model& model, State& state, double kick_dt = 0.0);
 
 }  // namespace rollsim::dem

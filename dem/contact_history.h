@@ -4,6 +4,9 @@
 // parts a fixed record is simpler, lets the compiler keep it in registers, and costs a few bytes per pair
 // for parts not in use — see docs/architecture.md).
 //
+// Whether a contact is touching is kept beside the records, one byte per contact (PairList::touching),
+// so the force loop reads a record only for contacts that are in touch.
+//
 // Orientation: a pair record belongs to the ordered pair (i, j) of the neighbour list; vector slots are
 // quantities of i relative to j, so swapping i and j negates them (see flip()).
 #include "dem/types.h"
@@ -14,12 +17,7 @@ struct ContactHistory {
   Vec3 tangential_displacement = Vec3::Zero();  // m, Mindlin spring stretch of i relative to j
   Vec3 rolling_torque = Vec3::Zero();           // N m, EPSD rolling spring torque on i
   double scalar0 = 0.0;                         // reserved for cohesion / plasticity parts
-  std::uint32_t flags = 0;                      // bit 0: in contact during the last step
 
-  static constexpr std::uint32_t kTouching = 1u;
-
-  bool touching() const { return (flags & kTouching) != 0; }
-  void reset() { *this = ContactHistory{}; }
   void flip() {
     tangential_displacement = -tangential_displacement;
     rolling_torque = -rolling_torque;

@@ -34,7 +34,7 @@ EnergyBreakdown compute_energy(const Model& model, const State& s) {
     if (wc.row_start.size() != p.size() + 1) break;
     for (std::int32_t k = wc.row_start[i]; k < wc.row_start[i + 1]; ++k) {
       const auto& h = wc.history[static_cast<size_t>(k)];
-      if (!h.touching()) continue;
+      if (!wc.touching[static_cast<size_t>(k)]) continue;
       const size_t w = static_cast<size_t>(wc.wall[static_cast<size_t>(k)]);
       points.clear();
       geometry::collect_surface_points(model.walls[w].shape, s.walls[w].to_local(p.position[i]), p.radius[i], points,

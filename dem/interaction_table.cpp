@@ -1,5 +1,7 @@
 #include "dem/interaction_table.h"
 
+#include <cmath>
+
 #include "dem/contact_kernels.h"
 
 namespace rollsim::dem {
@@ -21,6 +23,8 @@ std::vector<PairConstants> InteractionTable::derive(const std::vector<Material>&
       c.friction_static = entry->friction_static;
       c.friction_rolling = entry->friction_rolling;
       c.surface_energy_J_m2 = entry->surface_energy_J_m2;
+      c.damping_factor = -2.0 * std::sqrt(5.0 / 6.0) * c.beta;
+      c.tangential_damping_ratio = std::sqrt(4.0 * c.G_star / c.E_star);
     }
   }
   return out;

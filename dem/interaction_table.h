@@ -25,6 +25,9 @@ struct PairConstants {
   double friction_static = 0.0;
   double friction_rolling = 0.0;
   double surface_energy_J_m2 = 0.0;
+  // precomputed for the force loop
+  double damping_factor = 0.0;             // -2 sqrt(5/6) beta >= 0: c = damping_factor sqrt(S m*)
+  double tangential_damping_ratio = 0.0;   // sqrt(S_t / S_n) = sqrt(4 G* / E*): c_t = c_n * this
 };
 
 class InteractionTable {

@@ -29,7 +29,11 @@ bool NeighborSearch::needs_rebuild(const Particles& p, const std::vector<Wall>& 
     const double d = (p.position[static_cast<size_t>(i)] - position_at_build_[static_cast<size_t>(i)]).squaredNorm();
     max_sq = std::max(max_sq, d);
   }
-  const double particle_move = std::sqrt(max_sq);
+  return needs_rebuild(std::sqrt(max_sq), walls, ws);
+}
+
+bool NeighborSearch::needs_rebuild(double particle_move, const std::vector<Wall>& walls,
+                                   const std::vector<WallState>& ws) const {
   if (2.0 * particle_move > skin_) return true;
   for (size_t w = 0; w < walls.size(); ++w)
     if (particle_move + wall_surface_displacement(walls[w], ws[w]) > skin_) return true;
@@ -100,7 +104,7 @@ void NeighborSearch::build_pairs(const Particles& p, PairList& pairs, const Pair
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   const auto& dims = grid_.dims();
   // Old histories are addressed by old indices: row (min) then partner (max).
-  auto old_history = [&](ParticleIndex a_old, ParticleIndex b_old, ContactHistory& out) {
+  auto old_history = [&](ParticleIndex a_old, ParticleIndex b_old, ContactHistory& out, std::uint8_t& touching) {
     if (old.row_start.empty()) return false;
     const bool flipped = a_old > b_old;
     const ParticleIndex lo = flipped ? b_old : a_old, hi = flipped ? a_old : b_old;
@@ -109,6 +113,7 @@ void NeighborSearch::build_pairs(const Particles& p, PairList& pairs, const Pair
     const auto it = std::lower_bound(first, last, hi);
     if (it == last || *it != hi) return false;
     out = old.history[static_cast<size_t>(it - old.partner.begin())];
+    touching = old.touching[static_cast<size_t>(it - old.partner.begin())];
     if (flipped) out.flip();
     return true;
   };
@@ -156,9 +161,14 @@ void NeighborSearch::build_pairs(const Particles& p, PairList& pairs, const Pair
     const ParticleIndex i_old = order[static_cast<size_t>(i)];
     for_each_candidate(i, [&](std::int32_t j) {
       pairs.partner[static_cast<size_t>(k)] = j;
+      const size_t jj = static_cast<size_t>(j), ii = static_cast<size_t>(i);
+      pairs.r_star[static_cast<size_t>(k)] = p.radius[ii] * p.radius[jj] / (p.radius[ii] + p.radius[jj]);
+      pairs.m_star[static_cast<size_t>(k)] = 1.0 / (p.inv_mass[ii] + p.inv_mass[jj]);
       ContactHistory h;
-      if (!old_history(i_old, order[static_cast<size_t>(j)], h)) h = ContactHistory{};
+      std::uint8_t touching = 0;
+      if (!old_history(i_old, order[static_cast<size_t>(j)], h, touching)) h = ContactHistory{};
       pairs.history[static_cast<size_t>(k)] = h;
+      pairs.touching[static_cast<size_t>(k)] = touching;
       ++k;
     });
   }
@@ -209,15 +219,18 @@ void NeighborSearch::build_wall_candidates(const Particles& p, WallContactList& 
       wc.wall[static_cast<size_t>(k)] = w;
       wc.feature[static_cast<size_t>(k)] = f;
       ContactHistory h;
+      std::uint8_t touching = 0;
       if (!old.row_start.empty()) {
         for (std::int32_t q = old.row_start[static_cast<size_t>(i_old)]; q < old.row_start[static_cast<size_t>(i_old) + 1];
              ++q)
           if (old.wall[static_cast<size_t>(q)] == w && old.feature[static_cast<size_t>(q)] == f) {
             h = old.history[static_cast<size_t>(q)];
+            touching = old.touching[static_cast<size_t>(q)];
             break;
           }
       }
       wc.history[static_cast<size_t>(k)] = h;
+      wc.touching[static_cast<size_t>(k)] = touching;
       ++k;
     }
   }

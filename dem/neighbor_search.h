@@ -29,6 +29,11 @@ class NeighborSearch {
   // True when a new contact could have appeared since the last build: a particle moved more than half
   // the skin, or a particle and a wall surface together moved more than the skin.
   bool needs_rebuild(const Particles& p, const std::vector<Wall>& walls, const std::vector<WallState>& ws) const;
+  // The same, given the largest particle displacement since the build (m), as kick_drift measures it.
+  bool needs_rebuild(double max_particle_displacement_m, const std::vector<Wall>& walls,
+                     const std::vector<WallState>& ws) const;
+  // Particle positions at the last build (empty before the first).
+  const std::vector<Vec3>& build_positions() const { return position_at_build_; }
 
   // Rebuilds both lists, permuting the particles into cell order. Returns the permutation as
   // new index k <- old index order[k] (for other per-particle state to follow).

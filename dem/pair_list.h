@@ -16,8 +16,11 @@ struct PairList {
   std::vector<ParticleIndex> partner;   // j of each pair, j > i, increasing within a row
   std::vector<std::int32_t> col_start;  // N+1: transpose, pairs in which p is the partner
   std::vector<std::int32_t> col_pair;   // pair indices, increasing within a column
+  std::vector<double> r_star;           // m, effective radius r_i r_j / (r_i + r_j), fixed for the pair
+  std::vector<double> m_star;           // kg, effective mass, fixed for the pair
   // state carried across steps
   std::vector<ContactHistory> history;
+  std::vector<std::uint8_t> touching;  // 1: in contact at the last force evaluation
   // per-step results
   std::vector<Vec3> force_on_i;   // N, on i; j receives the opposite
   std::vector<Vec3> torque_on_i;  // N m
@@ -26,7 +29,10 @@ struct PairList {
   size_t size() const { return partner.size(); }
   void resize_pairs(size_t n) {
     partner.resize(n);
+    r_star.resize(n);
+    m_star.resize(n);
     history.resize(n);
+    touching.resize(n);
     force_on_i.resize(n);
     torque_on_i.resize(n);
     torque_on_j.resize(n);
@@ -34,7 +40,7 @@ struct PairList {
   // Count of pairs in contact during the last force evaluation.
   size_t touching_count() const {
     size_t c = 0;
-    for (const auto& h : history) c += h.touching() ? 1 : 0;
+    for (auto t : touching) c += t;
     return c;
   }
 };

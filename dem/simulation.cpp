@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "dem/contact_forces.h"
 #include "dem/integrator.h"
@@ -21,7 +22,9 @@ Simulation::Simulation(Model model, State state)
     : model_(std::move(model)),
       state_(std::move(state)),
       neighbors_(model_.domain_lo, model_.domain_hi,
-                 model_.skin_m > 0 ? model_.skin_m : default_skin(state_.particles)) {
+                 model_.skin_m > 0 ? model_.skin_m : default_skin(state_.particles)),
+      start_time_s_(state_.time_s),
+      start_step_(state_.step) {
   if (model_.pair_constants.empty()) model_.finalize();
   if (state_.walls.size() != model_.walls.size()) {  // a fresh run (a restart brings its wall states)
     state_.walls.assign(model_.walls.size(), WallState{});
@@ -39,8 +42,13 @@ void Simulation::update_walls(double t) {
   for (size_t w = 0; w < model_.walls.size(); ++w) kinematic_pose(model_.walls[w], t, state_.walls[w]);
 }
 
-void Simulation::rebuild_if_needed(bool force) {
-  if (!force && !neighbors_.needs_rebuild(state_.particles, model_.walls, state_.walls)) return;
+void Simulation::rebuild_if_needed(bool force, double max_displacement_m) {
+  if (!force) {
+    const bool needed = max_displacement_m >= 0
+                            ? neighbors_.needs_rebuild(max_displacement_m, model_.walls, state_.walls)
+                            : neighbors_.needs_rebuild(state_.particles, model_.walls, state_.walls);
+    if (!needed) return;
+  }
   const auto& order = neighbors_.rebuild(state_.particles, state_.pairs, state_.wall_contacts, model_.walls,
                                          state_.walls, state_.step);
   for (auto& cb : reorder_callbacks_) cb(order);
@@ -63,14 +71,14 @@ void Simulation::refresh_forces() {
 
 void Simulation::step() {
   const double dt = model_.time_step_s;
-  half_kick(state_.particles, dt);
-  drift(state_.particles, dt);
-  state_.time_s += dt;
+  // opening half kick and drift, measuring how far particles moved since the neighbour list was built
+  const double max_sq = kick_drift(state_.particles, dt, neighbors_.build_positions());
   ++state_.step;
+  state_.time_s = start_time_s_ + static_cast<double>(state_.step - start_step_) * dt;
   update_walls(state_.time_s);
-  rebuild_if_needed(false);
-  compute_forces(model_, state_);
-  half_kick(state_.particles, dt);
+  rebuild_if_needed(false, std::sqrt(max_sq));
+  // forces at the new positions, and the closing half kick in the same pass
+  compute_forces(model_, state_, dt);
 }
 
 void Simulation::advance(std::int64_t steps) {

@@ -21,7 +21,7 @@ class Simulation {
   Simulation(Model model, State state);
 
   // Advances one time step:
-  //   half_kick -> drift -> move walls -> neighbour list if needed -> forces -> half_kick
+  //   half kick + drift -> move walls -> neighbour list if needed -> forces + half kick
   void step();
   void advance(std::int64_t steps);
 
@@ -42,11 +42,15 @@ class Simulation {
 
  private:
   void update_walls(double t);
-  void rebuild_if_needed(bool force);
+  // max_displacement_m < 0: measure it here.
+  void rebuild_if_needed(bool force, double max_displacement_m = -1.0);
 
   Model model_;
   State state_;
   NeighborSearch neighbors_;
+  // time is start + (step - start_step) * dt, not a running sum, so long runs do not drift
+  double start_time_s_;
+  std::int64_t start_step_;
   std::vector<std::function<void(const std::vector<ParticleIndex>&)>> reorder_callbacks_;
 };
 

@@ -53,7 +53,7 @@ TEST(NeighborSearch, HistoryFollowsPairsThroughReordering) {
     for (auto k = s.pairs.row_start[i]; k < s.pairs.row_start[i + 1]; ++k) {
       auto& h = s.pairs.history[static_cast<size_t>(k)];
       const size_t j = static_cast<size_t>(s.pairs.partner[static_cast<size_t>(k)]);
-      h.flags = ContactHistory::kTouching;
+      s.pairs.touching[static_cast<size_t>(k)] = 1;
       h.tangential_displacement = Vec3(static_cast<double>(p.id[i]), static_cast<double>(p.id[j]), 1.0);
     }
   // shuffle the particles (as if they had moved a lot) and rebuild: the ordering changes
@@ -69,7 +69,7 @@ TEST(NeighborSearch, HistoryFollowsPairsThroughReordering) {
     for (auto k = s.pairs.row_start[i]; k < s.pairs.row_start[i + 1]; ++k) {
       const auto& h = s.pairs.history[static_cast<size_t>(k)];
       const size_t j = static_cast<size_t>(s.pairs.partner[static_cast<size_t>(k)]);
-      ASSERT_TRUE(h.touching());
+      ASSERT_TRUE(s.pairs.touching[static_cast<size_t>(k)]);
       const Vec3 t = h.tangential_displacement;
       // either the same orientation (id_i, id_j, 1) or flipped: -(id_j, id_i, 1)
       if (t.z() > 0) {

@@ -1,0 +1,33 @@
+// rollsim bench settled-bed --init FILE.data [--settle-steps N] [--steps N] [--threads T]
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "app/command_registry.h"
+#include "app/settled_bed_benchmark.h"
+
+namespace {
+
+void add_bench_command(CLI::App& root) {
+  auto* bench = root.add_subcommand("bench", "Benchmarks that print figures (particle-steps per second, threads, memory)");
+  bench->require_subcommand(1);
+  auto* bed = bench->add_subcommand("settled-bed", "The settled-bed deck of ../shared/bench/settled-bed.md");
+  auto options = std::make_shared<rollsim::app::BenchmarkOptions>();
+  bed->add_option("--init", options->init_file, "LAMMPS atom_style sphere data file (gen_packing.py)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  bed->add_option("--settle-steps", options->settle_steps, "settling steps at dt = 1e-4 s")->capture_default_str();
+  bed->add_option("--warmup-steps", options->warmup_steps, "untimed steps at dt = 1e-5 s")->capture_default_str();
+  bed->add_option("--steps", options->timed_steps, "timed steps at dt = 1e-5 s")->capture_default_str();
+  bed->add_option("--threads", options->threads, "OpenMP threads (0: default)")->capture_default_str();
+  bed->add_option("--write-settled", options->write_settled,
+                  "write the settled bed here (LAMMPS data file; use it as --init with --settle-steps 0)");
+  bed->callback([options] {
+    const auto result = rollsim::app::run_settled_bed_benchmark(*options);
+    std::cout << rollsim::app::format_benchmark(result) << std::flush;
+  });
+}
+
+const rollsim::app::CommandRegistration registration{"bench", &add_bench_command};
+
+}  // namespace
