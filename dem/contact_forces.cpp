@@ -1,4 +1,5 @@
 #include "dem/contact_forces.h"
+#include "dem/parallel.h"
 
 #include <limits>
 
@@ -16,7 +17,7 @@ void pair_contacts(const Model& model, State& s) {
   const double dt = model.time_step_s;
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   const size_t nm = model.materials.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinItems)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const size_t i = static_cast<size_t>(ii);
     const Vec3 xi = p.position[i];
@@ -155,7 +156,7 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
   std::fill(wc.force_on_wall.begin(), wc.force_on_wall.end(), Vec3::Zero());
   std::fill(wc.couple_on_wall.begin(), wc.couple_on_wall.end(), Vec3::Zero());
   const double half = 0.5 * kick_dt;
-#pragma omp parallel
+#pragma omp parallel if (n >= kParallelMinItems)
   {
     std::vector<geometry::SurfacePoint> points;
     std::vector<std::uint8_t> touched_now;

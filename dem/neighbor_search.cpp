@@ -1,4 +1,5 @@
 #include "dem/neighbor_search.h"
+#include "dem/parallel.h"
 
 #include <omp.h>
 
@@ -24,7 +25,7 @@ bool NeighborSearch::needs_rebuild(const Particles& p, const std::vector<Wall>& 
   if (position_at_build_.size() != p.size()) return true;
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   double max_sq = 0.0;
-#pragma omp parallel for reduction(max : max_sq) schedule(static)
+#pragma omp parallel for reduction(max : max_sq) schedule(static) if (n >= kParallelMinItems)
   for (std::int64_t i = 0; i < n; ++i) {
     const double d = (p.position[static_cast<size_t>(i)] - position_at_build_[static_cast<size_t>(i)]).squaredNorm();
     max_sq = std::max(max_sq, d);
@@ -147,7 +148,7 @@ void NeighborSearch::build_pairs(const Particles& p, PairList& pairs, const Pair
   };
 
   pairs.row_start.assign(static_cast<size_t>(n) + 1, 0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinItems)
   for (std::int64_t i = 0; i < n; ++i) {
     std::int32_t count = 0;
     for_each_candidate(i, [&](std::int32_t) { ++count; });
@@ -155,7 +156,7 @@ void NeighborSearch::build_pairs(const Particles& p, PairList& pairs, const Pair
   }
   std::partial_sum(pairs.row_start.begin(), pairs.row_start.end(), pairs.row_start.begin());
   pairs.resize_pairs(static_cast<size_t>(pairs.row_start.back()));
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinItems)
   for (std::int64_t i = 0; i < n; ++i) {
     std::int32_t k = pairs.row_start[static_cast<size_t>(i)];
     const ParticleIndex i_old = order[static_cast<size_t>(i)];
@@ -189,7 +190,7 @@ void NeighborSearch::build_wall_candidates(const Particles& p, WallContactList& 
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   // Per particle, the (wall, feature) pairs within r + skin, in increasing (wall, feature) order.
   std::vector<std::vector<std::pair<std::int32_t, std::int32_t>>> found(static_cast<size_t>(n));
-#pragma omp parallel
+#pragma omp parallel if (n >= kParallelMinItems)
   {
     std::vector<geometry::SurfacePoint> points;
 #pragma omp for schedule(static)
@@ -211,7 +212,7 @@ void NeighborSearch::build_wall_candidates(const Particles& p, WallContactList& 
     wc.row_start[static_cast<size_t>(i) + 1] =
         wc.row_start[static_cast<size_t>(i)] + static_cast<std::int32_t>(found[static_cast<size_t>(i)].size());
   wc.resize_entries(static_cast<size_t>(wc.row_start.back()));
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinItems)
   for (std::int64_t i = 0; i < n; ++i) {
     const ParticleIndex i_old = order[static_cast<size_t>(i)];
     std::int32_t k = wc.row_start[static_cast<size_t>(i)];

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "dem/energy.h"
+#include "dem/parallel.h"
 #include "test_models.h"
 
 using namespace rollsim::dem;
@@ -16,14 +17,14 @@ using namespace rollsim::dem;
 namespace {
 
 Simulation box_of_spheres(const PairProperties& props, const ContactLaw& law, std::int64_t n, double dt,
-                          std::uint64_t seed, double height = 0.1) {
+                          std::uint64_t seed, double height = 0.1, double side = 0.1) {
   Model m = fixtures::two_material_model(props, law);
   m.gravity = Vec3(0, 0, -9.81);
   m.time_step_s = dt;
   m.domain_lo = Vec3(-0.01, -0.01, -0.01);
-  m.domain_hi = Vec3(0.11, 0.11, 0.3);
-  fixtures::add_open_box(m, 0.1, 0.1, 1);
-  State s = fixtures::random_packing(n, 0.005, 0.1, 0.1, height, seed);
+  m.domain_hi = Vec3(side + 0.01, side + 0.01, 0.3);
+  fixtures::add_open_box(m, side, side, 1);
+  State s = fixtures::random_packing(n, 0.005, side, side, height, seed);
   return Simulation(std::move(m), std::move(s));
 }
 
@@ -96,10 +97,12 @@ TEST(Conservation, EnergyDriftOfElasticFrictionlessSpheresIsBelowHalfAPercent) {
 TEST(Conservation, ResultIsIndependentOfThreadCount) {
   auto run = [](int threads) {
     omp_set_num_threads(threads);
-    auto sim = box_of_spheres({0.45, 0.32, 0.1}, {}, 800, 1e-4, 21, 0.2);
-    sim.advance(1200);
+    // above kParallelMinItems, so the loops really run on several threads
+    auto sim = box_of_spheres({0.45, 0.32, 0.1}, {}, 3000, 1e-4, 21, 0.2, 0.2);
+    sim.advance(600);
     return state_hash(sim.state());
   };
+  static_assert(3000 >= kParallelMinItems);
   const auto one = run(1);
   const auto two = run(2);
   const auto three = run(3);
