@@ -7,12 +7,17 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "dem/geometry/mass_properties.h"
 #include "dem/geometry/mesh_loader.h"
 #include "dem/geometry/shape_tessellation.h"
+
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
 
 namespace rollsim::dem::geometry {
 namespace {
@@ -184,6 +189,12 @@ TEST_F(GeometryMeshLoader, EveryTruncationFailsCleanlyOrLoads) {
     const std::string& full = files[f];
     for (size_t n = 0; n < full.size(); n += 1 + full.size() / 60) {
       const fs::path p = write(names[f], full.substr(0, n));
+#if defined(__SANITIZE_ADDRESS__)
+      // assimp 5.2's ascii STL reader leaks the mesh it was building when it rejects a cut file
+      // (assimp/assimp#5946): theirs, about 1 kB once per failed scene load, so not reported here.
+      std::optional<__lsan::ScopedDisabler> assimp_leak;
+      if (f == 1) assimp_leak.emplace();
+#endif
       try {
         load_triangle_mesh(p);
         ++loaded;
