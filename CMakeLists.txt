@@ -21,6 +21,9 @@ function(rollsim_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 endfunction()
 
+# sqrt and friends without errno: lets the compiler emit the bare instruction in the force loop
+# (IEEE results are unchanged; we never read errno).
+add_compile_options(-fno-math-errno)
 if(ROLLSIM_NATIVE)
   add_compile_options($<$<CONFIG:Release,RelWithDebInfo>:-march=native>)
 endif()
