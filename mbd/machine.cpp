@@ -1,0 +1,315 @@
+#include "mbd/machine.h"
+
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletCollisionCommon.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#ifndef BT_USE_DOUBLE_PRECISION
+#error "rollsim_mbd must be built against Bullet's double-precision (-float64) libraries"
+#endif
+
+namespace rollsim::mbd {
+
+namespace {
+
+static_assert(sizeof(btScalar) == sizeof(double), "Bullet must be the double-precision build");
+
+btVector3 bt(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+Vec3 eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+btQuaternion bt(const Quat& q) { return {q.x(), q.y(), q.z(), q.w()}; }
+btTransform bt(const Pose& p) { return btTransform(bt(p.orientation), bt(p.position)); }
+
+// Collision groups: rollers meet the ground and nothing else; the other links meet nothing.
+constexpr int kGroundGroup = 1, kRollerGroup = 2, kInertGroup = 4;
+
+// The tractor link is this much heavier than everything it carries, so the machine's reactions change its
+// speed by about a millionth within a step; its coordinate and speed are then reset to the prescribed ones.
+constexpr double kTractorMassFactor = 1e6;
+
+}  // namespace
+
+struct Machine::Bullet {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  std::unique_ptr<btMultiBody> body;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
+  std::vector<btMultiBodyJointMotor*> motors;  // per roller, null when free-rolling
+  std::unique_ptr<btRigidBody> ground;
+  btAlignedObjectArray<btQuaternion> scratch_rotations;
+  btAlignedObjectArray<btVector3> scratch_origins;
+
+  ~Bullet() {
+    for (auto& c : constraints) world.removeMultiBodyConstraint(c.get());
+    for (auto& c : colliders) world.removeCollisionObject(c.get());
+    if (ground) world.removeRigidBody(ground.get());
+    if (body) world.removeMultiBody(body.get());
+  }
+
+  btCollisionShape* keep(btCollisionShape* s) {
+    shapes.emplace_back(s);
+    return s;
+  }
+  // The body's collision shape in its body frame (Bullet's link frame).
+  btCollisionShape* link_shape(const RigidBodySpec& spec, const BodyFrame& frame) {
+    const CollisionShape& c = spec.collision;
+    btCollisionShape* in_shape_frame = nullptr;
+    switch (c.kind) {
+      case CollisionShape::Kind::none:
+        return keep(new btSphereShape(1e-3));  // motors need a collider; this one collides with nothing
+      case CollisionShape::Kind::cylinder: {
+        auto* cyl = new btCylinderShapeZ(btVector3(c.radius_m, c.radius_m, 0.5 * c.length_m));
+        cyl->setMargin(c.margin_m);
+        in_shape_frame = keep(cyl);
+        break;
+      }
+      case CollisionShape::Kind::convex_hull: {
+        auto* hull = new btConvexHullShape();
+        for (const auto& p : c.points_m) hull->addPoint(bt(p), false);
+        hull->recalcLocalAabb();
+        hull->optimizeConvexHull();
+        hull->setMargin(c.margin_m);
+        in_shape_frame = keep(hull);
+        break;
+      }
+    }
+    auto* compound = new btCompoundShape(false, 1);
+    compound->addChildShape(bt(frame.shape_in_body), in_shape_frame);
+    return keep(compound);
+  }
+};
+
+const std::string& Machine::body_name(std::size_t b) const {
+  static const std::string names[] = {"tractor", "hitch", "frame"};
+  if (b < kFirstRoller) return names[b];
+  return spec_.rollers.at(b - kFirstRoller).body.name;
+}
+
+Machine::Machine(MachineSpec spec, WorldSettings world) : spec_(std::move(spec)), world_(world) {
+  validate(spec_);
+  validate(world_);
+  const std::size_t n = body_count();
+  // Body frames and world poses of the body frames at t = 0.
+  RigidBodySpec tractor{"tractor", 1.0, Vec3::Zero(), Mat3::Identity(), {}, 0.0};
+  RigidBodySpec slider{"hitch", spec_.hitch.slider_mass_kg, Vec3::Zero(),
+                       Mat3(Vec3::Constant(spec_.hitch.slider_mass_kg * 1e-2).asDiagonal()), {}, 0.0};
+  double carried = slider.mass_kg + spec_.frame.body.mass_kg;
+  for (const auto& r : spec_.rollers) carried += r.body.mass_kg;
+  tractor_mass_kg_ = kTractorMassFactor * carried;
+  tractor.mass_kg = tractor_mass_kg_;
+  tractor.inertia_kg_m2 = Mat3::Identity() * tractor_mass_kg_;
+  frames_.resize(n);
+  frames_[kTractor] = mbd::body_frame(tractor);
+  frames_[kHitch] = mbd::body_frame(slider);
+  frames_[kFrame] = mbd::body_frame(spec_.frame.body);
+  for (std::size_t r = 0; r < spec_.rollers.size(); ++r) frames_[roller_body(r)] = mbd::body_frame(spec_.rollers[r].body);
+  std::vector<Pose> pose0(n);  // body frames in the world at t = 0
+  pose0[kTractor] = Pose{spec_.hitch.pivot_m, Quat::Identity()};
+  pose0[kHitch] = pose0[kTractor];
+  pose0[kFrame] = spec_.frame.shape_pose * frames_[kFrame].shape_in_body.inverse();
+  for (std::size_t r = 0; r < spec_.rollers.size(); ++r)
+    pose0[roller_body(r)] = spec_.rollers[r].shape_pose * frames_[roller_body(r)].shape_in_body.inverse();
+
+  bullet_ = std::make_unique<Bullet>();
+  Bullet& B = *bullet_;
+  B.world.setGravity(bt(world_.gravity_m_s2));
+  btContactSolverInfo& info = B.world.getSolverInfo();
+  info.m_numIterations = world_.solver_iterations;
+
+  const int links = static_cast<int>(n);
+  B.body = std::make_unique<btMultiBody>(links, 0.0, btVector3(0, 0, 0), /*fixedBase=*/true, /*canSleep=*/false);
+  btMultiBody& mb = *B.body;
+  mb.setBasePos(btVector3(0, 0, 0));
+  mb.setWorldToBaseRot(btQuaternion::getIdentity());
+  auto diag = [&](std::size_t b) { return bt(frames_[b].principal_moments); };
+  // rotParentToThis maps parent-frame coordinates to this frame's: Q_this^-1 Q_parent
+  auto rot = [&](std::size_t parent, std::size_t child) {
+    const Quat parent_q = parent == SIZE_MAX ? Quat::Identity() : pose0[parent].orientation;
+    return bt(Quat(pose0[child].orientation.conjugate() * parent_q).normalized());
+  };
+  // offset from the parent's centre of mass to a world point, in the parent's frame
+  auto from_parent = [&](std::size_t parent, const Vec3& world_point) {
+    return bt(pose0[parent].orientation.conjugate() * (world_point - pose0[parent].position));
+  };
+  auto body_dir = [&](std::size_t b, const Vec3& world_dir) { return bt(pose0[b].orientation.conjugate() * world_dir); };
+
+  // tractor: prismatic along x from the base (the world origin) to the hitch pivot
+  mb.setupPrismatic(static_cast<int>(kTractor), tractor_mass_kg_, diag(kTractor), -1, rot(SIZE_MAX, kTractor),
+                    btVector3(1, 0, 0), bt(pose0[kTractor].position), btVector3(0, 0, 0), true);
+  // hitch slider: prismatic along z on the tractor, centred on the pivot
+  mb.setupPrismatic(static_cast<int>(kHitch), slider.mass_kg, diag(kHitch), static_cast<int>(kTractor),
+                    rot(kTractor, kHitch), btVector3(0, 0, 1), btVector3(0, 0, 0), btVector3(0, 0, 0), true);
+  // frame: revolute about y through the pivot
+  mb.setupRevolute(static_cast<int>(kFrame), spec_.frame.body.mass_kg, diag(kFrame), static_cast<int>(kHitch),
+                   rot(kHitch, kFrame), body_dir(kFrame, Vec3::UnitY()), btVector3(0, 0, 0),
+                   bt(pose0[kFrame].orientation.conjugate() * (pose0[kFrame].position - spec_.hitch.pivot_m)), true);
+  // rollers: revolute about their axes through their centres of mass
+  for (std::size_t r = 0; r < spec_.rollers.size(); ++r) {
+    const std::size_t b = roller_body(r);
+    mb.setupRevolute(static_cast<int>(b), spec_.rollers[r].body.mass_kg, diag(b), static_cast<int>(kFrame),
+                     rot(kFrame, b), body_dir(b, spec_.rollers[r].axis), from_parent(kFrame, pose0[b].position),
+                     btVector3(0, 0, 0), true);
+  }
+  mb.finalizeMultiDof();
+  mb.setLinearDamping(0.0);
+  mb.setAngularDamping(0.0);
+  mb.setUseGyroTerm(true);
+  mb.setMaxCoordinateVelocity(1e6);
+  mb.setMaxAppliedImpulse(1e12);
+  mb.setHasSelfCollision(false);
+  B.world.addMultiBody(&mb);
+
+  // Colliders: every link needs one for its motor to act (../shared/toolchain.md).
+  for (std::size_t b = 0; b < n; ++b) {
+    const bool roller = b >= kFirstRoller;
+    const RigidBodySpec none{};
+    const RigidBodySpec& shape_spec = roller ? spec_.rollers[b - kFirstRoller].body : (b == kFrame ? spec_.frame.body : none);
+    btCollisionShape* shape = nullptr;
+    if (roller) {
+      shape = B.link_shape(shape_spec, frames_[b]);
+    } else {
+      shape = B.keep(new btSphereShape(1e-3));
+    }
+    auto col = std::make_unique<btMultiBodyLinkCollider>(&mb, static_cast<int>(b));
+    col->setCollisionShape(shape);
+    col->setWorldTransform(bt(pose0[b]));
+    col->setFriction(roller ? shape_spec.friction : 0.0);
+    col->setRestitution(0.0);
+    const int group = roller ? kRollerGroup : kInertGroup;
+    const int mask = (roller && world_.ground) ? kGroundGroup : 0;
+    B.world.addCollisionObject(col.get(), group, mask);
+    mb.getLink(static_cast<int>(b)).m_collider = col.get();
+    B.colliders.push_back(std::move(col));
+  }
+
+  // Hitch travel and pitch limits; roller motors.
+  auto limit = [&](std::size_t link, double lo, double hi) {
+    if (!std::isfinite(lo) && !std::isfinite(hi)) return;
+    const double big = 1e9;
+    auto c = std::make_unique<btMultiBodyJointLimitConstraint>(&mb, static_cast<int>(link), std::isfinite(lo) ? lo : -big,
+                                                              std::isfinite(hi) ? hi : big);
+    B.world.addMultiBodyConstraint(c.get());
+    B.constraints.push_back(std::move(c));
+  };
+  limit(kHitch, spec_.hitch.travel_min_m, spec_.hitch.travel_max_m);
+  limit(kFrame, spec_.hitch.pitch_min_rad, spec_.hitch.pitch_max_rad);
+  B.motors.assign(spec_.rollers.size(), nullptr);
+  for (std::size_t r = 0; r < spec_.rollers.size(); ++r) {
+    const RollerDrive& d = spec_.rollers[r].drive;
+    if (d.kind != RollerDrive::Kind::motor) continue;
+    auto m = std::make_unique<btMultiBodyJointMotor>(&mb, static_cast<int>(roller_body(r)), d.speed_rad_s,
+                                                     d.torque_limit_N_m * world_.time_step_s);
+    B.motors[r] = m.get();
+    B.world.addMultiBodyConstraint(m.get());
+    B.constraints.push_back(std::move(m));
+  }
+
+  if (world_.ground) {
+    btCollisionShape* plane = B.keep(new btStaticPlaneShape(btVector3(0, 0, 1), world_.ground->height_m));
+    btRigidBody::btRigidBodyConstructionInfo ci(0.0, nullptr, plane);
+    ci.m_friction = world_.ground->friction;
+    ci.m_restitution = 0.0;
+    B.ground = std::make_unique<btRigidBody>(ci);
+    B.world.addRigidBody(B.ground.get(), kGroundGroup, kRollerGroup);
+  }
+
+  pending_force_.assign(n, Vec3::Zero());
+  pending_torque_.assign(n, Vec3::Zero());
+  mb.setJointPos(static_cast<int>(kTractor), spec_.tractor.distance_m(0.0));
+  mb.setJointVel(static_cast<int>(kTractor), spec_.tractor.speed_at(0.0));
+  B.world.forwardKinematics();
+  mb.updateCollisionObjectWorldTransforms(B.scratch_rotations, B.scratch_origins);
+}
+
+Machine::~Machine() = default;
+
+void Machine::add_wrench(std::size_t b, const Vec3& f, const Vec3& t) {
+  pending_force_.at(b) += f;
+  pending_torque_.at(b) += t;
+}
+
+void Machine::step() {
+  Bullet& B = *bullet_;
+  btMultiBody& mb = *B.body;
+  const double dt = world_.time_step_s;
+  const double t0 = time_s_, t1 = static_cast<double>(steps_ + 1) * dt;
+  const TractorMotion& tm = spec_.tractor;
+  const int tractor = static_cast<int>(kTractor), hitch = static_cast<int>(kHitch);
+
+  // tractor: the prescribed coordinate and speed, and the force that accelerates its own (huge) mass
+  mb.setJointPos(tractor, tm.distance_m(t0));
+  mb.setJointVel(tractor, tm.speed_at(t0));
+  mb.addJointTorque(tractor, tractor_mass_kg_ * (tm.speed_at(t1) - tm.speed_at(t0)) / dt);
+  // down-force spring on the hitch slider
+  const DownForceSpring& s = spec_.hitch.down_force;
+  last_down_force_N_ = s.preload_N + s.stiffness_N_per_m * mb.getJointPos(hitch);
+  mb.addJointTorque(hitch, -last_down_force_N_);
+  for (std::size_t b = 0; b < body_count(); ++b) {
+    mb.addLinkForce(static_cast<int>(b), bt(pending_force_[b]));
+    mb.addLinkTorque(static_cast<int>(b), bt(pending_torque_[b]));
+    pending_force_[b].setZero();
+    pending_torque_[b].setZero();
+  }
+
+  B.world.stepSimulation(dt, 0, dt);
+
+  // what the prescription needed beyond the tractor's own inertia, then the prescribed state again
+  last_tractor_pull_N_ = tractor_mass_kg_ * (tm.speed_at(t1) - mb.getJointVel(tractor)) / dt;
+  mb.setJointPos(tractor, tm.distance_m(t1));
+  mb.setJointVel(tractor, tm.speed_at(t1));
+  B.world.forwardKinematics();
+  mb.updateCollisionObjectWorldTransforms(B.scratch_rotations, B.scratch_origins);
+  ++steps_;
+  time_s_ = t1;
+}
+
+BodyState Machine::body_state(std::size_t b) const {
+  const btMultiBody& mb = *bullet_->body;
+  const int link = static_cast<int>(b);
+  if (b >= body_count()) throw std::out_of_range("machine: no body " + std::to_string(b));
+  std::vector<btVector3> omega(body_count() + 1), vel(body_count() + 1);
+  mb.compTreeLinkVelocities(omega.data(), vel.data());
+  const btMatrix3x3 basis = mb.localFrameToWorld(link, btMatrix3x3::getIdentity());
+  btQuaternion q;
+  basis.getRotation(q);
+  BodyState s;
+  s.pose.position = eig(mb.localPosToWorld(link, btVector3(0, 0, 0)));
+  s.pose.orientation = Quat(q.w(), q.x(), q.y(), q.z()).normalized();
+  s.velocity = eig(mb.localDirToWorld(link, vel[b + 1]));
+  s.angular_velocity = eig(mb.localDirToWorld(link, omega[b + 1]));
+  return s;
+}
+
+Pose Machine::shape_pose(std::size_t b) const { return body_state(b).pose * frames_.at(b).shape_in_body; }
+
+double Machine::bullet_mass_kg(std::size_t b) const { return bullet_->body->getLinkMass(static_cast<int>(b)); }
+Vec3 Machine::bullet_inertia_kg_m2(std::size_t b) const { return eig(bullet_->body->getLinkInertia(static_cast<int>(b))); }
+
+double Machine::hitch_travel_m() const { return bullet_->body->getJointPos(static_cast<int>(kHitch)); }
+double Machine::hitch_velocity_m_s() const { return bullet_->body->getJointVel(static_cast<int>(kHitch)); }
+double Machine::pitch_rad() const { return bullet_->body->getJointPos(static_cast<int>(kFrame)); }
+double Machine::roller_angle_rad(std::size_t r) const { return bullet_->body->getJointPos(static_cast<int>(roller_body(r))); }
+double Machine::roller_speed_rad_s(std::size_t r) const { return bullet_->body->getJointVel(static_cast<int>(roller_body(r))); }
+double Machine::roller_drive_torque_N_m(std::size_t r) const {
+  btMultiBodyJointMotor* m = bullet_->motors.at(r);
+  return m ? m->getAppliedImpulse(0) / world_.time_step_s : 0.0;
+}
+
+}  // namespace rollsim::mbd

@@ -1,0 +1,88 @@
+#pragma once
+// The device in Bullet (double precision) as one articulated body, btMultiBody (Featherstone): a fixed
+// base at the world origin and a chain of links in reduced (joint) coordinates,
+//
+//   base -> tractor (prismatic x, prescribed) -> hitch slider (prismatic z) -> frame (revolute y, pitch)
+//        -> roller i (revolute about its axis, motor or free)
+//
+// so the joints hold exactly (no drift, no constraint softness) and the joint coordinates are the
+// outputs: hitch travel, pitch, roller angle and speed. docs/coupling.md gives the reasons for this
+// choice over rigid bodies with constraints.
+//
+// Bodies are numbered tractor 0, hitch 1, frame 2, rollers 3.. in MachineSpec order. A body's state is
+// that of its body frame (centre of mass, principal axes; rigid_body.h). External wrenches added with
+// add_wrench act during the next step() only: Bullet clears them after each step, so they are applied
+// afresh every time.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mbd/machine_spec.h"
+
+namespace rollsim::mbd {
+
+class Machine {
+ public:
+  static constexpr std::size_t kTractor = 0, kHitch = 1, kFrame = 2, kFirstRoller = 3;
+
+  // Throws std::invalid_argument for an invalid spec or world.
+  Machine(MachineSpec spec, WorldSettings world);
+  ~Machine();
+  Machine(const Machine&) = delete;
+  Machine& operator=(const Machine&) = delete;
+
+  // One Bullet step of world.time_step_s: the tractor's prescribed motion, the down-force spring, the
+  // wrenches added since the last step, gravity, joint motors and limits, rigid contacts.
+  void step();
+
+  // Force (at the centre of mass) and torque, world frame, on body b during the next step; accumulates.
+  void add_wrench(std::size_t body, const Vec3& force_N, const Vec3& torque_N_m);
+
+  double time_s() const { return time_s_; }
+  std::int64_t step_count() const { return steps_; }
+  double time_step_s() const { return world_.time_step_s; }
+  const MachineSpec& spec() const { return spec_; }
+
+  std::size_t body_count() const { return kFirstRoller + spec_.rollers.size(); }
+  static std::size_t roller_body(std::size_t roller) { return kFirstRoller + roller; }
+  const std::string& body_name(std::size_t body) const;
+  const BodyFrame& body_frame(std::size_t body) const { return frames_.at(body); }
+
+  BodyState body_state(std::size_t body) const;  // body frame, world
+  Pose shape_pose(std::size_t body) const;       // the body's shape frame, world
+
+  // What Bullet holds (read back from the btMultiBody, for checks against the geometry).
+  double bullet_mass_kg(std::size_t body) const;
+  Vec3 bullet_inertia_kg_m2(std::size_t body) const;  // diagonal, body axes
+
+  // Joint coordinates.
+  double hitch_travel_m() const;     // upward, from the start position
+  double hitch_velocity_m_s() const;
+  double pitch_rad() const;          // about +y, nose down positive
+  double roller_angle_rad(std::size_t roller) const;
+  double roller_speed_rad_s(std::size_t roller) const;  // relative to the frame, about the roller's axis
+  // Torque the roller's motor applied on it about its axis during the last step (0 when free-rolling).
+  double roller_drive_torque_N_m(std::size_t roller) const;
+  // The down-force spring's push during the last step (N, downward).
+  double down_force_N() const { return last_down_force_N_; }
+  // Force along +x the tractor exerted on the implement during the last step to keep its prescribed
+  // motion (N): the carried mass times the acceleration in the ramp, the machine's draft at speed.
+  double tractor_pull_N() const { return last_tractor_pull_N_; }
+
+ private:
+  struct Bullet;  // the Bullet objects, kept out of this header
+  MachineSpec spec_;
+  WorldSettings world_;
+  std::vector<BodyFrame> frames_;
+  std::vector<Vec3> pending_force_, pending_torque_;
+  std::unique_ptr<Bullet> bullet_;
+  double time_s_ = 0.0;
+  std::int64_t steps_ = 0;
+  double last_down_force_N_ = 0.0;
+  double last_tractor_pull_N_ = 0.0;
+  double tractor_mass_kg_ = 0.0;
+};
+
+}  // namespace rollsim::mbd
