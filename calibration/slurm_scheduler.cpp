@@ -100,7 +100,10 @@ SweepSummary run_sweep_slurm(const SweepPlan& plan, const SlurmOptions& options)
       std::filesystem::remove(row.dir / "summary.json");
       std::string script = "#!/bin/sh\n# rollsim sweep row " + std::to_string(row.number) + "\ncd " +
                            shell_quote(std::filesystem::current_path().string()) + " || exit 1\nexec";
-      for (const auto& arg : row.argv) script += " " + shell_quote(arg);
+      for (const auto& arg : row.argv) {
+        script += ' ';
+        script += shell_quote(arg);
+      }
       script += " >> " + shell_quote((row.dir / row_log_name()).string()) + " 2>&1\n";
       write_executable(row.dir / "run.sh", script);
     }

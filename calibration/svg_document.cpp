@@ -80,7 +80,7 @@ void SvgDocument::text(double x, double y, std::string_view text, double size, s
   body_ += fmt::format(R"(<text x="{:.2f}" y="{:.2f}" font-size="{}" text-anchor="{}" font-weight="{}")", x, y, size,
                        anchor, weight);
   if (rotate_deg != 0.0) body_ += fmt::format(R"svg( transform="rotate({} {:.2f} {:.2f})")svg", rotate_deg, x, y);
-  body_ += ">" + escape(text) + "</text>\n";
+  body_ += fmt::format(">{}</text>\n", escape(text));
 }
 
 std::string SvgDocument::str() const {

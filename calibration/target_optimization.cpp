@@ -101,7 +101,8 @@ std::string optimization_text(const FitReport& fit, const OptimizationReport& re
                         "[{}, {}] there\n",
                         format_fixed(set.sampled_min, 4), format_fixed(set.sampled_max, 4));
   }
-  text += "\n" + tables.solutions.plain();
+  text += '\n';
+  text += tables.solutions.plain();
   if (set.reachable) {
     text += fmt::format("\nExtent of the level set ({} sampled members):\n", set.members.size());
     text += tables.extent.plain();

@@ -50,13 +50,13 @@ std::string TextTable::markdown() const {
     return out;
   };
   std::string out = "|";
-  for (const auto& h : header) out += " " + escape(h) + " |";
+  for (const auto& h : header) out += fmt::format(" {} |", escape(h));
   out += "\n|";
   for (std::size_t c = 0; c < header.size(); ++c) out += is_right(*this, c) ? " ---: |" : " :--- |";
   out += '\n';
   for (const auto& row : rows) {
     out += "|";
-    for (std::size_t c = 0; c < header.size(); ++c) out += " " + escape(c < row.size() ? row[c] : "") + " |";
+    for (std::size_t c = 0; c < header.size(); ++c) out += fmt::format(" {} |", escape(c < row.size() ? row[c] : ""));
     out += '\n';
   }
   return out;

@@ -2,6 +2,8 @@
 // rotatability) and against the paper's own design tables (Tables 5, 7, 10).
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <set>
 
 #include "calibration/csv_table.h"
@@ -121,7 +123,7 @@ TEST(PlackettBurman, TwelveRunDesignIsThePapersTable7) {
   for (std::size_t r = 0; r < 12; ++r) {
     for (int c = 0; c < 11; ++c) {
       const double ours = c < 5 ? d.coded(static_cast<Eigen::Index>(r), c) : d.dummy_coded(static_cast<Eigen::Index>(r), c - 5);
-      EXPECT_EQ(ours, table.number(r, table.column("X" + std::to_string(c + 5)))) << "run " << r + 1 << " column " << c;
+      EXPECT_EQ(ours, table.number(r, table.column(fmt::format("X{}", c + 5)))) << "run " << r + 1 << " column " << c;
     }
   }
 }
