@@ -84,10 +84,10 @@ SweepSummary run_sweep_slurm(const SweepPlan& plan, const SlurmOptions& options)
   const auto before = collect_rows(plan);
   std::vector<int> unfinished;
   for (std::size_t i = 0; i < before.size(); ++i) {
-    if (before[i].state == RowState::finished) {
-      ++summary.finished_before;
-    } else {
+    if (before[i].state == RowState::pending) {
       unfinished.push_back(plan.rows[i].number);
+    } else {
+      ++summary.finished_before;
     }
   }
   spdlog::info("sweep: {} rows, {} already finished, {} to submit to Slurm", plan.rows.size(), summary.finished_before,
@@ -97,7 +97,6 @@ SweepSummary run_sweep_slurm(const SweepPlan& plan, const SlurmOptions& options)
     for (const int number : unfinished) {
       const SweepRow& row = plan.rows[static_cast<std::size_t>(number - 1)];
       prepare_row(row);
-      std::filesystem::remove(row.dir / "summary.json");
       std::string script = "#!/bin/sh\n# rollsim sweep row " + std::to_string(row.number) + "\ncd " +
                            shell_quote(std::filesystem::current_path().string()) + " || exit 1\nexec";
       for (const auto& arg : row.argv) {

@@ -139,7 +139,7 @@ std::vector<RowOutcome> collect_rows(const SweepPlan& plan) {
         outcome.state = RowState::finished;
       } catch (const InputError& e) {
         outcome.state = RowState::failed;
-        outcome.message = e.what();
+        outcome.message = std::string(e.what()) + " (the run finished and is not rerun: check --response)";
         outcome.responses.clear();
       }
     }

@@ -57,7 +57,8 @@ struct RowOutcome {
 };
 
 // Reads every row's directory. A row with summary.json is finished when all responses are in it and
-// failed (with the reason) when one is missing or not a number; a row without one is pending.
+// failed (with the reason) when one is missing or not a number; a row without one is pending. Only
+// pending rows are ever run: a failed one has a finished run and a wrong response key.
 std::vector<RowOutcome> collect_rows(const SweepPlan& plan);
 
 // Records a row's arguments in its directory before it runs (what plan_sweep checks on resume).

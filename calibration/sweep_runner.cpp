@@ -30,10 +30,12 @@ SweepSummary run_sweep_local(const SweepPlan& plan) {
   std::deque<std::size_t> pending;
   const auto before = collect_rows(plan);
   for (std::size_t i = 0; i < before.size(); ++i) {
-    if (before[i].state == RowState::finished) {
-      ++summary.finished_before;
-    } else {
+    // A run with a summary is finished even when a response is missing from it: rerunning would not
+    // help, the --response key is what needs fixing (finish_summary reports it).
+    if (before[i].state == RowState::pending) {
       pending.push_back(i);
+    } else {
+      ++summary.finished_before;
     }
   }
   spdlog::info("sweep: {} rows, {} already finished, {} to run, {} at a time", plan.rows.size(), summary.finished_before,
@@ -52,8 +54,6 @@ SweepSummary run_sweep_local(const SweepPlan& plan) {
       const SweepRow& row = plan.rows[pending.front()];
       pending.pop_front();
       prepare_row(row);
-      // A failed earlier attempt may have left a summary without responses: start clean.
-      std::filesystem::remove(row.dir / "summary.json");
       const pid_t pid = spawn_logged(row.argv, row.dir / row_log_name());
       ChildGuard::add(pid);
       running.push_back({pid, static_cast<std::size_t>(row.number - 1), clock::now()});

@@ -4,9 +4,9 @@
 
 namespace rollsim::calibration {
 
-// Starts every pending or failed row (finished rows are never rerun), waits for all, then collects and
-// writes OUT/results.csv. Progress goes to the log (spdlog). A run fails when it exits non-zero without
-// a summary.json, or writes one without the responses.
+// Starts every row without a summary.json (finished runs are never rerun), waits for all, then collects
+// and writes OUT/results.csv. Progress goes to the log (spdlog). A row fails when its run exits without a
+// summary.json (it runs again next time), or writes one without the responses (the key is wrong).
 SweepSummary run_sweep_local(const SweepPlan& plan);
 
 // Shared by both schedulers: collect, write results, and fill in the summary's end state.

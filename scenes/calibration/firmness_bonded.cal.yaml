@@ -5,8 +5,9 @@
 # the target (Table 10) and a quadratic response surface. The non-significant strengths stay at their
 # centre, 0.55 MPa, as in the paper.
 #   rollsim calibrate scenes/calibration/firmness_bonded.cal.yaml --jobs 4
-# The factor keys must name the penetration scene's keys (docs/scene-format.md); the response key is the
-# one the penetrometer writes into summary.json.
+# The bond keys are provisional: docs/scene-format.md has no bond parameters yet (they come with the
+# clod issue), and these must be renamed to its keys then; the response key is the one the penetrometer
+# writes into summary.json.
 name: clod firmness (Hertz-Mindlin with bonding), paper section 3.4
 description: >
   Bond normal and tangential stiffness, normal and tangential strength and bond radius, screened and
@@ -16,11 +17,11 @@ response: {key: penetration.firmness_30mm_kPa, name: firmness_kPa}
 target: {value: 201.6}
 jobs: 2
 factors:   # the paper's Table 3 levels -1 and +1, in SI units
-  - {name: bond_kn_N_m3, key: bonds.normal_stiffness_N_per_m3, low: 1.0e6, high: 7.0e6}
-  - {name: bond_kt_N_m3, key: bonds.tangential_stiffness_N_per_m3, low: 1.0e6, high: 7.0e6}
-  - {name: bond_sigma_n_Pa, key: bonds.normal_strength_Pa, low: 1.0e5, high: 1.0e6}
-  - {name: bond_sigma_t_Pa, key: bonds.tangential_strength_Pa, low: 1.0e5, high: 1.0e6}
-  - {name: bond_radius_m, key: bonds.bond_radius_m, low: 0.011, high: 0.015}
+  - {name: bond_kn_N_m3, key: interactions.0.bond.normal_stiffness_N_m3, low: 1.0e6, high: 7.0e6}
+  - {name: bond_kt_N_m3, key: interactions.0.bond.shear_stiffness_N_m3, low: 1.0e6, high: 7.0e6}
+  - {name: bond_sigma_n_Pa, key: interactions.0.bond.normal_strength_Pa, low: 1.0e5, high: 1.0e6}
+  - {name: bond_sigma_t_Pa, key: interactions.0.bond.shear_strength_Pa, low: 1.0e5, high: 1.0e6}
+  - {name: bond_radius_m, key: interactions.0.bond.radius_m, low: 0.011, high: 0.015}
 screening: {design: plackett_burman, runs: 12, significance: 0.05}
 steepest_ascent: {points: 5, step: 0.5, origin: low}
 response_surface: {design: box_behnken, centre_points: 5, model: quadratic}

@@ -2,8 +2,9 @@
 # clods against the measured stacking angle of 39.0 deg, by a rotatable central composite design
 # (Table 5: 16 factorial + 8 axial at alpha = 2 + 6 centre runs) and a quadratic response surface.
 #   rollsim calibrate scenes/calibration/stacking_angle_jkr.cal.yaml --jobs 4
-# The factor keys must name the stacking scene's keys (docs/scene-format.md); the response key is the
-# one the stacking box writes into summary.json.
+# The factor keys are docs/scene-format.md's `interactions` entries, with [soil, soil] listed first and
+# [soil, steel] second as in scenes/default.yaml; the response key is the one the stacking box writes
+# into summary.json. JKR needs `contact_law.cohesion: jkr` in the scene.
 name: stacking angle (Hertz-Mindlin with JKR), paper section 3.3
 description: >
   Soil-soil static and rolling friction, soil-steel static friction and the JKR surface energy of the
@@ -13,10 +14,10 @@ response: {key: stacking.angle_deg, name: stacking_angle_deg}
 target: {value: 39.0}
 jobs: 2
 factors:   # low and high are the paper's Table 3 levels -1 and +1
-  - {name: mu_s_soil_soil, key: interactions.soil_soil.static_friction, low: 0.3, high: 0.9}
-  - {name: mu_r_soil_soil, key: interactions.soil_soil.rolling_friction, low: 0.05, high: 0.15}
-  - {name: mu_s_soil_steel, key: interactions.soil_steel.static_friction, low: 0.4, high: 0.6}
-  - {name: surface_energy_J_m2, key: interactions.soil_soil.jkr_surface_energy_J_m2, low: 3.0, high: 9.0}
+  - {name: mu_s_soil_soil, key: interactions.0.friction_static, low: 0.3, high: 0.9}
+  - {name: mu_r_soil_soil, key: interactions.0.friction_rolling, low: 0.05, high: 0.15}
+  - {name: mu_s_soil_steel, key: interactions.1.friction_static, low: 0.4, high: 0.6}
+  - {name: surface_energy_J_m2, key: interactions.0.surface_energy_J_m2, low: 3.0, high: 9.0}
 response_surface: {design: central_composite, alpha: rotatable, centre_points: 6, model: quadratic}
 optimize: {region: cube, alternatives: 5}
 verify: {replicates: 3}      # the paper verified with one run (41.0 deg, +5.1 %)

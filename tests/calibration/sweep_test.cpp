@@ -148,6 +148,11 @@ TEST_F(Sweep, MissingResponseInSummaryIsAFailureNamingTheKeys) {
   ASSERT_EQ(summary.failures.size(), 1u);
   EXPECT_NE(summary.failures[0].find("no response 'pile.angle_deg'"), std::string::npos) << summary.failures[0];
   EXPECT_NE(summary.failures[0].find("other"), std::string::npos) << summary.failures[0];
+  // The run finished; only the response key was wrong, so running again does not repeat the run.
+  const SweepSummary again = run_sweep_local(plan_sweep(s));
+  EXPECT_EQ(again.ran, 0);
+  EXPECT_EQ(again.failures.size(), 1u);
+  EXPECT_EQ(starts().at("row-0001"), 1);
 }
 
 TEST_F(Sweep, ReplicateRowsGetDistinctSeedsAndSoDifferentResponses) {
