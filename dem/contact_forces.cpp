@@ -1,13 +1,25 @@
 #include "dem/contact_forces.h"
 #include "dem/parallel.h"
 
+#include <algorithm>
 #include <limits>
 
+#include "dem/bonds.h"
 #include "dem/contact_response.h"
+#include "dem/integrator.h"
 
 namespace rollsim::dem {
 
 namespace {
+
+// Interaction selection for cohesion (docs/contact-models.md): JKR acts between particles of different
+// bodies (clods) or free particles, with the surface energy of their material pair; particles of one clod
+// hold together through bonds (and Hertz-Mindlin where they overlap), not through JKR.
+inline double contact_surface_energy(const Model& model, const Particles& p, size_t i, size_t j) {
+  const std::int32_t bi = p.body[i];
+  if (bi >= 0 && bi == p.body[j]) return 0.0;
+  return model.pair(p.material[i], p.material[j]).surface_energy_J_m2;
+}
 
 // Stage 1: every pair of the half list, in parallel over rows; results go to the pair's own slots.
 template <class Law>
@@ -32,17 +44,32 @@ void pair_contacts(const Model& model, State& s) {
       const double rj = p.radius[j];
       const double rsum = ri + rj;
       const bool was_touching = pl.touching[kk] != 0;
+      [[maybe_unused]] double gamma = 0.0;  // JKR: surface energy of this contact
       if (dist2 >= rsum * rsum) {
-        if (was_touching) {  // contact broken: its history goes with it
-          pl.touching[kk] = 0;
-          pl.history[kk] = ContactHistory{};
+        bool holds = false;  // a JKR contact, once made, holds down to the negative overlap delta_c
+        if constexpr (Law::cohesion == CohesionPart::Jkr) {
+          if (was_touching) {
+            gamma = contact_surface_energy(model, p, i, j);
+            const PairConstants& c = model.pair_constants[mat_i + static_cast<size_t>(p.material[j])];
+            holds = gamma > 0.0 &&
+                    rsum - std::sqrt(dist2) > kernels::jkr_critical_overlap(c.E_star, pl.r_star[kk], gamma);
+          }
         }
-        continue;
+        if (!holds) {
+          if (was_touching) {  // contact broken: its history goes with it
+            pl.touching[kk] = 0;
+            pl.history[kk] = ContactHistory{};
+          }
+          continue;
+        }
+      } else {
+        if constexpr (Law::cohesion == CohesionPart::Jkr) gamma = contact_surface_energy(model, p, i, j);
       }
       const double dist = std::sqrt(dist2);
       const Vec3 nrm = d * (1.0 / dist);
       const double overlap = rsum - dist;
       ContactGeometry g;
+      g.surface_energy_J_m2 = gamma;
       g.normal = nrm;
       g.overlap = overlap;
       g.R_star = pl.r_star[kk];
@@ -89,11 +116,24 @@ void wall_contacts_of(const Model& model, State& s, size_t i, std::vector<geomet
     while (k_end < end && wc.wall[static_cast<size_t>(k_end)] == w) ++k_end;
     const Wall& wall = model.walls[static_cast<size_t>(w)];
     const WallState& ws = s.walls[static_cast<size_t>(w)];
+    const PairConstants& c = model.pair(p.material[i], wall.material);
+    double reach = ri;                          // m, from the centre: contacts to collect
+    [[maybe_unused]] double gamma = 0.0;        // JKR: surface energy of the particle-wall pair
+    [[maybe_unused]] double break_overlap = 0;  // JKR: delta_c, a made contact holds down to it
+    if constexpr (Law::cohesion == CohesionPart::Jkr) {
+      gamma = c.surface_energy_J_m2;
+      if (gamma > 0.0) {
+        break_overlap = kernels::jkr_critical_overlap(c.E_star, ri, gamma);
+        reach = ri - break_overlap;
+      }
+    }
     points.clear();
-    geometry::collect_surface_points(wall.shape, ws.to_local(p.position[i]), ri, points, /*deduplicate=*/true);
+    geometry::collect_surface_points(wall.shape, ws.to_local(p.position[i]), reach, points, /*deduplicate=*/true);
     for (const auto& sp : points) {
       const double overlap = ri - sp.distance;
-      if (!(overlap > 0.0)) continue;
+      if constexpr (Law::cohesion != CohesionPart::Jkr) {
+        if (!(overlap > 0.0)) continue;
+      }
       // this feature's history slot; a contact the skin guarantee missed gets a fresh record
       ContactHistory scratch;
       ContactHistory* h = &scratch;
@@ -106,6 +146,10 @@ void wall_contacts_of(const Model& model, State& s, size_t i, std::vector<geomet
           was_touching = wc.touching[slot] != 0;
           break;
         }
+      if constexpr (Law::cohesion == CohesionPart::Jkr) {
+        // made at zero overlap, held down to delta_c
+        if (!(overlap > 0.0) && !(was_touching && gamma > 0.0 && overlap > break_overlap)) continue;
+      }
       const Vec3 nrm = ws.to_world_direction(sp.normal);
       const Vec3 point = ws.to_world_point(sp.point);
       ContactGeometry g;
@@ -120,10 +164,10 @@ void wall_contacts_of(const Model& model, State& s, size_t i, std::vector<geomet
       g.inv_inertia_i = p.inv_inertia[i];
       g.inv_inertia_j = 0.0;
       g.rolling_inertia = 1.0 / p.inv_inertia[i] + p.mass[i] * ri * ri;
+      g.surface_energy_J_m2 = gamma;
       ContactKinematics kin;
       kin.relative_velocity = p.velocity[i] - g.arm_i * p.angular_velocity[i].cross(nrm) - ws.point_velocity(point);
       kin.relative_angular_velocity = p.angular_velocity[i] - ws.angular_velocity;
-      const PairConstants& c = model.pair(p.material[i], wall.material);
       const ContactResult r = evaluate_contact<Law>(model.law, c, g, kin, *h, was_touching, model.time_step_s);
       force += r.force_on_i;
       torque += r.torque_on_i;
@@ -216,8 +260,27 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
 
 }  // namespace
 
+double contact_range_extra_m(const Model& model, const Particles& particles) {
+  if (model.law.cohesion != CohesionPart::Jkr) return 0.0;
+  double r_max = 0.0;
+  for (double r : particles.radius) r_max = std::max(r_max, r);
+  double extra = 0.0;
+  for (const auto& c : model.pair_constants)
+    if (c.surface_energy_J_m2 > 0.0 && c.E_star > 0.0)
+      extra = std::max(extra, -kernels::jkr_critical_overlap(c.E_star, r_max, c.surface_energy_J_m2));
+  return extra;
+}
+
 void compute_forces(const Model& model, State& s, double kick_dt) {
-  dispatch_contact_law(model.law, [&](auto law) { compute_forces_with<decltype(law)>(model, s, kick_dt); });
+  if (s.bonds.empty()) {
+    if (kick_dt > 0.0) s.bonds.broken_last = 0;
+    dispatch_contact_law(model.law, [&](auto law) { compute_forces_with<decltype(law)>(model, s, kick_dt); });
+    return;
+  }
+  // with bonds the closing half kick waits for the bond forces (one more sweep over the particles)
+  dispatch_contact_law(model.law, [&](auto law) { compute_forces_with<decltype(law)>(model, s, 0.0); });
+  add_bond_forces(model, s.particles, s.bonds, /*advance=*/kick_dt > 0.0);
+  if (kick_dt > 0.0) half_kick(s.particles, kick_dt);
 }
 
 }  // namespace rollsim::dem

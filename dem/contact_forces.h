@@ -10,4 +10,9 @@ namespace rollsim::dem {
 // pass over the particles, which saves a sweep over memory per step.
 void compute_forces(const Model& model, State& state, double kick_dt = 0.0);
 
+// How far beyond touching a contact can hold (m): with JKR cohesion the largest |delta_c| over the material
+// pairs with a surface energy, for the largest particle radius (a wall contact, R* = r, holds longest);
+// 0 otherwise. The neighbour lists must reach this far beyond r_i + r_j + skin.
+double contact_range_extra_m(const Model& model, const Particles& particles);
+
 }  // namespace rollsim::dem

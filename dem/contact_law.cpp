@@ -20,6 +20,11 @@ const std::vector<ContactPartInfo>& part_table() {
       {ContactSlot::Rolling, "epsd", static_cast<int>(RollingPart::ElasticPlasticSpringDashpot),
        "rolling spring torque (3)", "elastic-plastic spring-dashpot (Ai et al. 2011, type C)"},
       {ContactSlot::Cohesion, "none", static_cast<int>(CohesionPart::None), "", "no cohesion"},
+      {ContactSlot::Cohesion, "jkr", static_cast<int>(CohesionPart::Jkr), "",
+       "JKR adhesion from the pair surface energy (EDEM Hertz-Mindlin with JKR); contacts survive to delta_c < 0"},
+      {ContactSlot::Bond, "none", static_cast<int>(BondPart::None), "", "no bonds"},
+      {ContactSlot::Bond, "parallel_bond", static_cast<int>(BondPart::ParallelBond), "bond list (normal and shear force, twist and bending moment)",
+       "Potyondy & Cundall parallel bond inside clods (EDEM Hertz-Mindlin with Bonding), breaks at sigma_c / tau_c"},
   };
   return table;
 }
@@ -31,6 +36,7 @@ std::string_view slot_name(ContactSlot slot) {
     case ContactSlot::Tangential: return "tangential";
     case ContactSlot::Rolling: return "rolling";
     case ContactSlot::Cohesion: return "cohesion";
+    case ContactSlot::Bond: return "bond";
   }
   return "?";
 }
@@ -56,6 +62,12 @@ void validate(const ContactLaw& law) {
   if (law.rolling == RollingPart::ElasticPlasticSpringDashpot &&
       !(law.rolling_damping_ratio >= 0.0 && law.rolling_damping_ratio <= 1.0))
     throw std::invalid_argument("rolling part 'epsd' needs a damping ratio in [0, 1]");
+  if (law.bond == BondPart::ParallelBond) {
+    if (!(law.bond_formation_time_s >= 0.0))
+      throw std::invalid_argument("bond part 'parallel_bond' needs a bond formation time >= 0");
+    if (!(law.bond_contact_radius_factor >= 1.0))
+      throw std::invalid_argument("bond part 'parallel_bond' needs a contact radius factor >= 1 (contact radius / radius)");
+  }
 }
 
 std::string describe(const ContactLaw& law) {
@@ -65,6 +77,7 @@ std::string describe(const ContactLaw& law) {
   s += " tangential=" + std::string(name_of(ContactSlot::Tangential, static_cast<int>(law.tangential)));
   s += " rolling=" + std::string(name_of(ContactSlot::Rolling, static_cast<int>(law.rolling)));
   s += " cohesion=" + std::string(name_of(ContactSlot::Cohesion, static_cast<int>(law.cohesion)));
+  s += " bond=" + std::string(name_of(ContactSlot::Bond, static_cast<int>(law.bond)));
   return s;
 }
 

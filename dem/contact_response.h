@@ -1,49 +1,57 @@
 #pragma once
 // The contact law evaluated for one contact: the parts of ContactLaw in their slots, applied in order
-// normal -> damping -> tangential -> rolling. Used unchanged for particle-particle and particle-wall
-// contacts (a wall is R_j = m_j = infinity). The parts are template parameters, so each combination in
-// use is compiled into its own loop without branches or dead work (see dispatch_contact_law).
+// normal (+ cohesion) -> damping -> tangential -> rolling. Used unchanged for particle-particle and
+// particle-wall contacts (a wall is R_j = m_j = infinity). The parts are template parameters, so each
+// combination in use is compiled into its own loop without branches or dead work (see dispatch_contact_law).
 #include <cmath>
+#include <type_traits>
 
 #include "dem/contact_history.h"
 #include "dem/contact_law.h"
 #include "dem/interaction_table.h"
+#include "dem/jkr.h"
 #include "dem/types.h"
 
 namespace rollsim::dem {
 
 // The law's parts as compile-time values.
-template <DampingPart D, TangentialPart T, RollingPart R>
+template <DampingPart D, TangentialPart T, RollingPart R, CohesionPart C = CohesionPart::None>
 struct StaticLaw {
   static constexpr DampingPart damping = D;
   static constexpr TangentialPart tangential = T;
   static constexpr RollingPart rolling = R;
+  static constexpr CohesionPart cohesion = C;
 };
 
 // Calls f(StaticLaw<...>{}) for the law's parts (one instantiation per combination).
 template <class F>
 decltype(auto) dispatch_contact_law(const ContactLaw& law, F&& f) {
-  auto with_rolling = [&](auto d, auto t) -> decltype(auto) {
+  auto with_rolling = [&](auto d, auto t, auto c) -> decltype(auto) {
     constexpr DampingPart D = decltype(d)::value;
     constexpr TangentialPart T = decltype(t)::value;
+    constexpr CohesionPart C = decltype(c)::value;
     switch (law.rolling) {
       case RollingPart::ConstantDirectionalTorque:
-        return f(StaticLaw<D, T, RollingPart::ConstantDirectionalTorque>{});
+        return f(StaticLaw<D, T, RollingPart::ConstantDirectionalTorque, C>{});
       case RollingPart::ElasticPlasticSpringDashpot:
-        return f(StaticLaw<D, T, RollingPart::ElasticPlasticSpringDashpot>{});
+        return f(StaticLaw<D, T, RollingPart::ElasticPlasticSpringDashpot, C>{});
       case RollingPart::None:
       default:
-        return f(StaticLaw<D, T, RollingPart::None>{});
+        return f(StaticLaw<D, T, RollingPart::None, C>{});
     }
   };
-  auto with_tangential = [&](auto d) -> decltype(auto) {
+  auto with_tangential = [&](auto d, auto c) -> decltype(auto) {
     if (law.tangential == TangentialPart::MindlinNoSlip)
-      return with_rolling(d, std::integral_constant<TangentialPart, TangentialPart::MindlinNoSlip>{});
-    return with_rolling(d, std::integral_constant<TangentialPart, TangentialPart::None>{});
+      return with_rolling(d, std::integral_constant<TangentialPart, TangentialPart::MindlinNoSlip>{}, c);
+    return with_rolling(d, std::integral_constant<TangentialPart, TangentialPart::None>{}, c);
   };
-  if (law.damping == DampingPart::HertzRestitution)
-    return with_tangential(std::integral_constant<DampingPart, DampingPart::HertzRestitution>{});
-  return with_tangential(std::integral_constant<DampingPart, DampingPart::None>{});
+  auto with_damping = [&](auto c) -> decltype(auto) {
+    if (law.damping == DampingPart::HertzRestitution)
+      return with_tangential(std::integral_constant<DampingPart, DampingPart::HertzRestitution>{}, c);
+    return with_tangential(std::integral_constant<DampingPart, DampingPart::None>{}, c);
+  };
+  if (law.cohesion == CohesionPart::Jkr) return with_damping(std::integral_constant<CohesionPart, CohesionPart::Jkr>{});
+  return with_damping(std::integral_constant<CohesionPart, CohesionPart::None>{});
 }
 
 struct ContactGeometry {
@@ -59,6 +67,8 @@ struct ContactGeometry {
   double inv_inertia_j;  // 1/(kg m^2), 0 for a wall
   // EPSD rolling only: rolling inertia I_r = 1/(1/(I_i + m_i r_i^2) + 1/(I_j + m_j r_j^2)), kg m^2
   double rolling_inertia;
+  // JKR cohesion only: surface energy gamma of this contact, J/m^2 (0: no adhesion, the Hertz law)
+  double surface_energy_J_m2;
 };
 
 struct ContactKinematics {
@@ -70,7 +80,7 @@ struct ContactResult {
   Vec3 force_on_i;              // N
   Vec3 torque_on_i;             // N m about i's centre
   Vec3 torque_on_j;             // N m about j's centre (a wall: the pure couple on it)
-  double normal_force_elastic;  // N
+  double normal_force_elastic;  // N, Hertz or JKR (negative: adhesive)
 };
 
 // was_touching: the contact existed at the previous step (its history is valid).
@@ -80,20 +90,45 @@ template <class Law>
                                                              ContactHistory& h, bool was_touching, double dt) {
   const Vec3& n = g.normal;
 
-  // normal: Hertz, F = 4/3 E* sqrt(R*) delta^1.5, tangent stiffness S_n = 2 E* sqrt(R* delta)
-  const double sqrt_Rd = std::sqrt(g.R_star * g.overlap);
-  const double fn_elastic = 4.0 / 3.0 * c.E_star * sqrt_Rd * g.overlap;  // N
-  const double vn = k.relative_velocity.dot(n);                            // m/s, < 0 approaching
+  // normal: Hertz, F = 4/3 E* sqrt(R*) delta^1.5 = 4/3 E* a delta with the contact radius a = sqrt(R* delta);
+  // or JKR (cohesion part), F = -4 sqrt(pi gamma E*) a^1.5 + 4 E* a^3 / (3 R*) with a solved from delta.
+  // Damping and tangential stiffness use S_n = 2 E* a, S_t = 8 G* a (for Hertz the same as 2 E* sqrt(R* delta)).
+  double contact_radius;            // a, m
+  double fn_elastic;                // N
+  double fn_friction_offset = 0.0;  // N, JKR only: added to the normal force in the Coulomb and rolling limits
+  if constexpr (Law::cohesion == CohesionPart::Jkr) {
+    const double gamma = g.surface_energy_J_m2;
+    if (gamma > 0.0) {
+      contact_radius = kernels::jkr_contact_radius(c.E_star, g.R_star, gamma, g.overlap);
+      fn_elastic = kernels::jkr_force(c.E_star, g.R_star, gamma, contact_radius);
+      // Thornton & Yin (1991), as LAMMPS granular does: |F_n + 2 F_pull-off| >= F_pull-off > 0 on the stable
+      // branch, so an adhesive contact resists sliding and rolling even at zero or tensile load
+      fn_friction_offset = 2.0 * kernels::jkr_pull_off_force(g.R_star, gamma);
+    } else {
+      contact_radius = std::sqrt(g.R_star * g.overlap);
+      fn_elastic = 4.0 / 3.0 * c.E_star * contact_radius * g.overlap;
+    }
+  } else {
+    contact_radius = std::sqrt(g.R_star * g.overlap);
+    fn_elastic = 4.0 / 3.0 * c.E_star * contact_radius * g.overlap;  // N
+  }
+  // the normal forces the Coulomb and rolling limits use: the total and the elastic one (+ 2 F_pull-off for JKR)
+  auto with_offset = [&](double f) {
+    if constexpr (Law::cohesion == CohesionPart::Jkr) return f + fn_friction_offset;
+    return f;
+  };
+  const double vn = k.relative_velocity.dot(n);  // m/s, < 0 approaching
   double fn = fn_elastic;
   double damping_n = 0.0;  // N s/m
   if constexpr (Law::damping == DampingPart::HertzRestitution) {
     // c_n = -2 sqrt(5/6) beta sqrt(S_n m*)
-    damping_n = c.damping_factor * std::sqrt(2.0 * c.E_star * sqrt_Rd * g.m_star);
+    damping_n = c.damping_factor * std::sqrt(2.0 * c.E_star * contact_radius * g.m_star);
     fn -= damping_n * vn;
   }
   Vec3 force = fn * n;
 
-  // tangential: Mindlin no-slip spring with history, Coulomb limit on the total normal force
+  // tangential: Mindlin no-slip spring with history, Coulomb limit on the total normal force (+ 2 F_pull-off
+  // with JKR)
   Vec3 torque_i = Vec3::Zero(), torque_j = Vec3::Zero();
   if constexpr (Law::tangential == TangentialPart::MindlinNoSlip) {
     const Vec3 vt = k.relative_velocity - vn * n;
@@ -108,9 +143,9 @@ template <class Law>
       s.setZero();
     }
     s += vt * dt;
-    const double St = 8.0 * c.G_star * sqrt_Rd;  // N/m
+    const double St = 8.0 * c.G_star * contact_radius;  // N/m
     Vec3 ft = -St * s;
-    const double limit = c.friction_static * std::abs(fn);
+    const double limit = c.friction_static * std::abs(with_offset(fn));
     const double ft2 = ft.squaredNorm();
     if (ft2 > limit * limit) {
       // sliding: the spring sits at the Coulomb limit (damping off while sliding, as LIGGGHTS does)
@@ -133,8 +168,9 @@ template <class Law>
     const double w2 = wr.squaredNorm();
     if (c.friction_rolling > 0.0 && w2 > 0.0) {
       const double wmag = std::sqrt(w2);
-      double Ti = c.friction_rolling * fn_elastic * g.radius_i;  // N m on i
-      double Tj = c.friction_rolling * fn_elastic * g.radius_j;
+      const double fn_rolling = with_offset(fn_elastic);
+      double Ti = c.friction_rolling * fn_rolling * g.radius_i;  // N m on i
+      double Tj = c.friction_rolling * fn_rolling * g.radius_j;
       // A constant torque would reverse a nearly stopped rotation within one step and then chatter;
       // cap it at what stops the relative rotation in this step (no effect while rolling).
       const double stop_rate = (Ti * g.inv_inertia_i + Tj * g.inv_inertia_j) * dt;  // rad/s
@@ -151,10 +187,10 @@ template <class Law>
       const Vec3& wr = k.relative_angular_velocity;
       const Vec3 w_roll = wr - n * n.dot(wr);  // twisting excluded
       Vec3 m = was_touching ? Vec3(h.rolling_torque - n * n.dot(h.rolling_torque)) : Vec3::Zero();
-      const double Sn = 2.0 * c.E_star * sqrt_Rd;
+      const double Sn = 2.0 * c.E_star * contact_radius;
       const double kr = 2.25 * Sn * c.friction_rolling * c.friction_rolling * g.R_star * g.R_star;  // N m/rad
       m -= kr * w_roll * dt;
-      const double m_max = c.friction_rolling * g.R_star * fn_elastic;
+      const double m_max = c.friction_rolling * g.R_star * with_offset(fn_elastic);
       const double m2 = m.squaredNorm();
       Vec3 m_total = m;
       if (m2 > m_max * m_max) {

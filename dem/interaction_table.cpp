@@ -23,6 +23,7 @@ std::vector<PairConstants> InteractionTable::derive(const std::vector<Material>&
       c.friction_static = entry->friction_static;
       c.friction_rolling = entry->friction_rolling;
       c.surface_energy_J_m2 = entry->surface_energy_J_m2;
+      c.bond = entry->bond;
       c.damping_factor = -2.0 * std::sqrt(5.0 / 6.0) * c.beta;
       c.tangential_damping_ratio = std::sqrt(4.0 * c.G_star / c.E_star);
     }

@@ -10,11 +10,23 @@
 
 namespace rollsim::dem {
 
+// Parallel bond between two particles of one clod (Potyondy & Cundall 2004 as EDEM's "Hertz-Mindlin with
+// Bonding" writes it; dem/bonds.h). All zero: the pair never bonds.
+struct BondProperties {
+  double normal_stiffness_N_m3 = 0.0;   // S_n, normal stiffness per unit area (N/m^3)
+  double shear_stiffness_N_m3 = 0.0;    // S_t, tangential stiffness per unit area (N/m^3)
+  double normal_strength_Pa = 0.0;      // sigma_c, normal (tensile) ultimate stress
+  double shear_strength_Pa = 0.0;       // tau_c, tangential ultimate stress
+  double radius_m = 0.0;                // R_B, bonded disc radius
+  bool enabled() const { return normal_stiffness_N_m3 > 0.0 && radius_m > 0.0; }
+};
+
 struct PairProperties {
   double restitution = 0.5;         // coefficient of restitution e, in (0, 1]
   double friction_static = 0.5;     // Coulomb sliding friction mu_s >= 0
   double friction_rolling = 0.0;    // rolling friction mu_r >= 0 (dimensionless)
   double surface_energy_J_m2 = 0.0; // JKR surface energy gamma >= 0 (0: no cohesion)
+  BondProperties bond{};            // bonds inside a clod (enabled only with the law's bond part)
 };
 
 // Constants the force loop needs for one material pair, derived once at set-up.
@@ -25,6 +37,7 @@ struct PairConstants {
   double friction_static = 0.0;
   double friction_rolling = 0.0;
   double surface_energy_J_m2 = 0.0;
+  BondProperties bond{};
   // precomputed for the force loop
   double damping_factor = 0.0;             // -2 sqrt(5/6) beta >= 0: c = damping_factor sqrt(S m*)
   double tangential_damping_ratio = 0.0;   // sqrt(S_t / S_n) = sqrt(4 G* / E*): c_t = c_n * this

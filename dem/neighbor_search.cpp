@@ -53,7 +53,8 @@ const std::vector<ParticleIndex>& NeighborSearch::rebuild(Particles& p, PairList
   const double volume = (hi_ - lo_).prod();
   const double max_cells = std::max(4096.0, 8.0 * static_cast<double>(n));
   const double sparse_size = std::cbrt(volume / max_cells);
-  grid_.reset(lo_, hi_, std::max({2.0 * r_max + skin_, sparse_size, 1e-9}));
+  const double reach = skin_ + extra_;  // beyond r_i + r_j
+  grid_.reset(lo_, hi_, std::max({2.0 * r_max + reach, sparse_size, 1e-9}));
 
   // Stage 1: bin the particles (counting sort by cell; stable, so the order is deterministic).
   const int cells = grid_.cell_count();
@@ -119,6 +120,7 @@ void NeighborSearch::build_pairs(const Particles& p, PairList& pairs, const Pair
     return true;
   };
 
+  const double reach = skin_ + extra_;
   // Two passes over the same stencil (count, then fill) give compressed rows without locks.
   auto for_each_candidate = [&](std::int64_t i, auto&& visit) {
     const Vec3& xi = p.position[static_cast<size_t>(i)];
@@ -139,7 +141,7 @@ void NeighborSearch::build_pairs(const Particles& p, PairList& pairs, const Pair
                                                             static_cast<std::int32_t>(i + 1));
           const std::int32_t end = cell_start_[static_cast<size_t>(cell) + 1];
           for (std::int32_t j = begin; j < end; ++j) {
-            const double cut = ri + p.radius[static_cast<size_t>(j)] + skin_;
+            const double cut = ri + p.radius[static_cast<size_t>(j)] + reach;
             if ((xi - p.position[static_cast<size_t>(j)]).squaredNorm() < cut * cut) visit(j);
           }
         }
@@ -199,8 +201,8 @@ void NeighborSearch::build_wall_candidates(const Particles& p, WallContactList& 
       for (size_t w = 0; w < walls.size(); ++w) {
         points.clear();
         const Vec3 local = ws[w].to_local(p.position[static_cast<size_t>(i)]);
-        geometry::collect_surface_points(walls[w].shape, local, p.radius[static_cast<size_t>(i)] + skin_, points,
-                                         /*deduplicate=*/false);
+        const double range = p.radius[static_cast<size_t>(i)] + (skin_ + extra_);
+        geometry::collect_surface_points(walls[w].shape, local, range, points, /*deduplicate=*/false);
         for (const auto& sp : points) mine.emplace_back(static_cast<std::int32_t>(w), sp.feature);
       }
       std::sort(mine.begin(), mine.end());

@@ -25,6 +25,10 @@ class NeighborSearch {
       : lo_(domain_lo), hi_(domain_hi), skin_(skin_m) {}
 
   double skin() const { return skin_; }
+  // Range beyond r_i + r_j + skin (and r_i + skin for walls) that candidate lists must also cover: contacts
+  // that hold at a negative overlap (JKR, down to delta_c) must stay in the lists across a rebuild.
+  void set_contact_range_extra(double extra_m) { extra_ = extra_m; }
+  double contact_range_extra() const { return extra_; }
 
   // True when a new contact could have appeared since the last build: a particle moved more than half
   // the skin, or a particle and a wall surface together moved more than the skin.
@@ -53,6 +57,7 @@ class NeighborSearch {
 
   Vec3 lo_, hi_;
   double skin_;
+  double extra_ = 0.0;
   CellGrid grid_;
   std::vector<std::int32_t> cell_start_;
   std::vector<std::int32_t> cell_of_;

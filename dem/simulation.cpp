@@ -26,6 +26,7 @@ Simulation::Simulation(Model model, State state)
       start_time_s_(state_.time_s),
       start_step_(state_.step) {
   if (model_.pair_constants.empty()) model_.finalize();
+  neighbors_.set_contact_range_extra(contact_range_extra_m(model_, state_.particles));
   if (state_.walls.size() != model_.walls.size()) {  // a fresh run (a restart brings its wall states)
     state_.walls.assign(model_.walls.size(), WallState{});
     for (size_t w = 0; w < model_.walls.size(); ++w) {
@@ -51,6 +52,7 @@ void Simulation::rebuild_if_needed(bool force, double max_displacement_m) {
   }
   const auto& order = neighbors_.rebuild(state_.particles, state_.pairs, state_.wall_contacts, model_.walls,
                                          state_.walls, state_.step);
+  state_.bonds.remap(order);
   for (auto& cb : reorder_callbacks_) cb(order);
   const auto& outside = neighbors_.outside();
   if (!outside.empty()) {
@@ -71,6 +73,10 @@ void Simulation::refresh_forces() {
 
 void Simulation::step() {
   const double dt = model_.time_step_s;
+  // bonds inside clods form once, unstressed, at the bond formation time
+  if (model_.law.bond == BondPart::ParallelBond && !state_.bonds.formed &&
+      state_.time_s >= model_.law.bond_formation_time_s)
+    form_bonds(model_, state_.particles, state_.bonds);
   // opening half kick and drift, measuring how far particles moved since the neighbour list was built
   const double max_sq = kick_drift(state_.particles, dt, neighbors_.build_positions());
   ++state_.step;

@@ -1,8 +1,9 @@
 #pragma once
 // Everything that changes while a run steps (MuJoCo's mjData): time, particles, wall poses and
-// wrenches, and the contact lists with their histories.
+// wrenches, the contact lists with their histories, and the bonds inside clods.
 #include <vector>
 
+#include "dem/bonds.h"
 #include "dem/pair_list.h"
 #include "dem/particles.h"
 #include "dem/wall.h"
@@ -17,6 +18,7 @@ struct State {
   std::vector<WallState> walls;  // one per Model::walls entry
   PairList pairs;
   WallContactList wall_contacts;
+  BondList bonds;  // parallel bonds (dem/bonds.h); particle indices follow every rebuild
 };
 
 }  // namespace rollsim::dem

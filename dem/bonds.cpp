@@ -1,0 +1,293 @@
+#include "dem/bonds.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+
+#include "dem/cell_grid.h"
+#include "dem/model.h"
+#include "dem/parallel.h"
+
+namespace rollsim::dem {
+
+void BondList::add(ParticleIndex a, ParticleIndex b) {
+  i.push_back(std::min(a, b));
+  j.push_back(std::max(a, b));
+  normal_force.push_back(0.0);
+  shear_force.push_back(Vec3::Zero());
+  twist_moment.push_back(0.0);
+  bending_moment.push_back(Vec3::Zero());
+  force_on_i.push_back(Vec3::Zero());
+  torque_on_i.push_back(Vec3::Zero());
+  torque_on_j.push_back(Vec3::Zero());
+  broken_now.push_back(0);
+}
+
+void BondList::index(size_t n) {
+  row_start.assign(n + 1, 0);
+  for (size_t b = 0; b < size(); ++b) {
+    ++row_start[static_cast<size_t>(i[b]) + 1];
+    ++row_start[static_cast<size_t>(j[b]) + 1];
+  }
+  std::partial_sum(row_start.begin(), row_start.end(), row_start.begin());
+  entry_bond.resize(2 * size());
+  entry_sign.resize(2 * size());
+  std::vector<std::int32_t> fill(row_start.begin(), row_start.end() - 1);
+  for (size_t b = 0; b < size(); ++b) {  // increasing b within every row
+    const auto ki = static_cast<size_t>(fill[static_cast<size_t>(i[b])]++);
+    entry_bond[ki] = static_cast<std::int32_t>(b);
+    entry_sign[ki] = 1;
+    const auto kj = static_cast<size_t>(fill[static_cast<size_t>(j[b])]++);
+    entry_bond[kj] = static_cast<std::int32_t>(b);
+    entry_sign[kj] = -1;
+  }
+}
+
+void BondList::remap(const std::vector<ParticleIndex>& order) {
+  if (empty()) return;
+  std::vector<ParticleIndex> new_index(order.size());
+  for (size_t k = 0; k < order.size(); ++k) new_index[static_cast<size_t>(order[k])] = static_cast<ParticleIndex>(k);
+  for (size_t b = 0; b < size(); ++b) {
+    ParticleIndex a = new_index[static_cast<size_t>(i[b])], c = new_index[static_cast<size_t>(j[b])];
+    if (a > c) {
+      // i and j swap: the state is "on i" and the axis "from j to i", so the force and moment vectors on the
+      // new i are the opposite ones (the scalar normal force and twist, measured along the axis, stay)
+      std::swap(a, c);
+      shear_force[b] = -shear_force[b];
+      bending_moment[b] = -bending_moment[b];
+    }
+    i[b] = a;
+    j[b] = c;
+  }
+  index(order.size());
+}
+
+void BondList::remove_broken(size_t n) {
+  size_t w = 0;
+  for (size_t b = 0; b < size(); ++b) {
+    if (broken_now[b]) continue;
+    i[w] = i[b];
+    j[w] = j[b];
+    normal_force[w] = normal_force[b];
+    shear_force[w] = shear_force[b];
+    twist_moment[w] = twist_moment[b];
+    bending_moment[w] = bending_moment[b];
+    force_on_i[w] = force_on_i[b];
+    torque_on_i[w] = torque_on_i[b];
+    torque_on_j[w] = torque_on_j[b];
+    broken_now[w] = 0;
+    ++w;
+  }
+  for (auto* v : {&i, &j}) v->resize(w);
+  normal_force.resize(w);
+  shear_force.resize(w);
+  twist_moment.resize(w);
+  bending_moment.resize(w);
+  force_on_i.resize(w);
+  torque_on_i.resize(w);
+  torque_on_j.resize(w);
+  broken_now.resize(w);
+  index(n);
+}
+
+std::int64_t form_bonds(const Model& model, const Particles& p, BondList& bonds) {
+  const size_t n = p.size();
+  const double f = model.law.bond_contact_radius_factor;
+  double r_max = 0.0;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (size_t k = 0; k < n; ++k) {
+    if (p.body[k] < 0) continue;
+    r_max = std::max(r_max, p.radius[k]);
+    lo = lo.cwiseMin(p.position[k]);
+    hi = hi.cwiseMax(p.position[k]);
+  }
+  std::vector<std::pair<ParticleIndex, ParticleIndex>> found;
+  if (r_max > 0.0) {
+    const double reach = 2.0 * f * r_max;
+    CellGrid grid(lo, hi, reach);
+    std::vector<std::int32_t> cell_start(static_cast<size_t>(grid.cell_count()) + 1, 0), sorted;
+    for (size_t k = 0; k < n; ++k)
+      if (p.body[k] >= 0) ++cell_start[static_cast<size_t>(grid.index_of(p.position[k])) + 1];
+    std::partial_sum(cell_start.begin(), cell_start.end(), cell_start.begin());
+    sorted.resize(static_cast<size_t>(cell_start.back()));
+    std::vector<std::int32_t> fill(cell_start.begin(), cell_start.end() - 1);
+    for (size_t k = 0; k < n; ++k)
+      if (p.body[k] >= 0) sorted[static_cast<size_t>(fill[static_cast<size_t>(grid.index_of(p.position[k]))]++)] =
+                              static_cast<std::int32_t>(k);
+    const auto& dims = grid.dims();
+    for (size_t a = 0; a < n; ++a) {
+      if (p.body[a] < 0) continue;
+      const auto c = grid.coords(p.position[a]);
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int x = c[0] + dx, y = c[1] + dy, z = c[2] + dz;
+            if (x < 0 || y < 0 || z < 0 || x >= dims[0] || y >= dims[1] || z >= dims[2]) continue;
+            const auto cell = static_cast<size_t>(grid.index({x, y, z}));
+            for (std::int32_t q = cell_start[cell]; q < cell_start[cell + 1]; ++q) {
+              const auto b = static_cast<size_t>(sorted[static_cast<size_t>(q)]);
+              if (b <= a || p.body[b] != p.body[a]) continue;
+              if (!model.pair(p.material[a], p.material[b]).bond.enabled()) continue;
+              const double cut = f * (p.radius[a] + p.radius[b]);
+              if ((p.position[a] - p.position[b]).squaredNorm() < cut * cut)
+                found.emplace_back(static_cast<ParticleIndex>(a), static_cast<ParticleIndex>(b));
+            }
+          }
+    }
+  }
+  std::sort(found.begin(), found.end());
+  for (const auto& [a, b] : found) bonds.add(a, b);
+  bonds.formed = true;
+  bonds.index(n);
+  return static_cast<std::int64_t>(found.size());
+}
+
+BondStress bond_stress(double R, double normal_force, const Vec3& shear_force, double twist_moment,
+                       const Vec3& bending_moment) {
+  const double A = std::numbers::pi * R * R, J = 0.5 * std::numbers::pi * R * R * R * R;
+  return {-normal_force / A + 2.0 * bending_moment.norm() * R / J,
+          shear_force.norm() / A + std::abs(twist_moment) * R / J};
+}
+
+namespace {
+
+// A vector of the old bond plane, brought into the current one: projected with its length kept, then turned
+// about the axis by the pair's mean spin over the step (so the state turns with a pair that spins as a whole).
+inline Vec3 carry_into_plane(const Vec3& v, const Vec3& n, double spin_angle) {
+  const double len2 = v.squaredNorm();
+  if (len2 == 0.0) return v;
+  Vec3 u = v - n * n.dot(v);
+  const double new2 = u.squaredNorm();
+  if (new2 == 0.0) return Vec3::Zero();
+  if (new2 != len2) u *= std::sqrt(len2 / new2);
+  if (spin_angle != 0.0) u = u * std::cos(spin_angle) + n.cross(u) * std::sin(spin_angle);
+  return u;
+}
+
+}  // namespace
+
+void add_bond_forces(const Model& model, Particles& p, BondList& bl, bool advance) {
+  const std::int64_t nb = static_cast<std::int64_t>(bl.size());
+  const double dt = advance ? model.time_step_s : 0.0;
+  std::int64_t broken = 0;
+#pragma omp parallel for schedule(static) reduction(+ : broken) if (nb >= kParallelMinItems)
+  for (std::int64_t bb = 0; bb < nb; ++bb) {
+    const size_t b = static_cast<size_t>(bb);
+    const size_t i = static_cast<size_t>(bl.i[b]), j = static_cast<size_t>(bl.j[b]);
+    const BondProperties& prop = model.pair(p.material[i], p.material[j]).bond;
+    const double R = prop.radius_m;
+    const double A = std::numbers::pi * R * R, J = 0.5 * std::numbers::pi * R * R * R * R;
+    const Vec3 d = p.position[i] - p.position[j];
+    const double dist = d.norm();
+    const Vec3 n = d / dist;  // from j to i
+    // bond centre: the point dividing the centre line in the ratio of the radii
+    const double arm_i = dist * p.radius[i] / (p.radius[i] + p.radius[j]), arm_j = dist - arm_i;
+    double fn = bl.normal_force[b], mn = bl.twist_moment[b];
+    Vec3 ft = bl.shear_force[b], mt = bl.bending_moment[b];
+    if (advance) {
+      const Vec3& wi = p.angular_velocity[i];
+      const Vec3& wj = p.angular_velocity[j];
+      const double spin = 0.5 * (wi + wj).dot(n) * dt;
+      ft = carry_into_plane(ft, n, spin);
+      mt = carry_into_plane(mt, n, spin);
+      const Vec3 v = p.velocity[i] - p.velocity[j] - (arm_i * wi + arm_j * wj).cross(n);
+      const double vn = v.dot(n);
+      const Vec3 vt = v - vn * n;
+      const Vec3 w = wi - wj;
+      const double wn = w.dot(n);
+      const Vec3 wt = w - wn * n;
+      fn -= vn * prop.normal_stiffness_N_m3 * A * dt;
+      ft -= vt * (prop.shear_stiffness_N_m3 * A * dt);
+      mn -= wn * prop.shear_stiffness_N_m3 * J * dt;
+      mt -= wt * (prop.normal_stiffness_N_m3 * 0.5 * J * dt);
+      const double sigma = -fn / A + 2.0 * mt.norm() * R / J;
+      const double tau = ft.norm() / A + std::abs(mn) * R / J;
+      if (sigma > prop.normal_strength_Pa || tau > prop.shear_strength_Pa) {
+        bl.broken_now[b] = 1;
+        ++broken;
+        bl.force_on_i[b].setZero();
+        bl.torque_on_i[b].setZero();
+        bl.torque_on_j[b].setZero();
+        continue;
+      }
+      bl.normal_force[b] = fn;
+      bl.shear_force[b] = ft;
+      bl.twist_moment[b] = mn;
+      bl.bending_moment[b] = mt;
+    }
+    const Vec3 moment = mn * n + mt;  // on i
+    const Vec3 nxft = n.cross(ft);
+    bl.force_on_i[b] = fn * n + ft;
+    bl.torque_on_i[b] = -arm_i * nxft + moment;
+    bl.torque_on_j[b] = -arm_j * nxft - moment;
+  }
+
+  // each particle sums its bonds in increasing bond order
+  const std::int64_t n = static_cast<std::int64_t>(p.size());
+#pragma omp parallel for schedule(static) if (n >= kParallelMinItems)
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const size_t i = static_cast<size_t>(ii);
+    const std::int32_t begin = bl.row_start[i], end = bl.row_start[i + 1];
+    if (begin == end) continue;
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    for (std::int32_t e = begin; e < end; ++e) {
+      const size_t b = static_cast<size_t>(bl.entry_bond[static_cast<size_t>(e)]);
+      if (bl.entry_sign[static_cast<size_t>(e)] > 0) {
+        f += bl.force_on_i[b];
+        t += bl.torque_on_i[b];
+      } else {
+        f -= bl.force_on_i[b];
+        t += bl.torque_on_j[b];
+      }
+    }
+    p.force[i] += f;
+    p.torque[i] += t;
+  }
+  if (advance) {
+    bl.broken_last = broken;
+    bl.broken_total += broken;
+    if (broken > 0) bl.remove_broken(p.size());
+  }
+}
+
+std::vector<std::int32_t> bonded_fragments(const Particles& p, const BondList& bl,
+                                           std::vector<std::int64_t>& fragment_sizes) {
+  const size_t n = p.size();
+  // union-find over the bonds
+  std::vector<std::int32_t> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](std::int32_t x) {
+    while (parent[static_cast<size_t>(x)] != x) {
+      parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+      x = parent[static_cast<size_t>(x)];
+    }
+    return x;
+  };
+  for (size_t b = 0; b < bl.size(); ++b) {
+    const std::int32_t a = find(bl.i[b]), c = find(bl.j[b]);
+    if (a != c) parent[static_cast<size_t>(std::max(a, c))] = std::min(a, c);
+  }
+  std::vector<std::int64_t> count(n, 0);
+  for (size_t k = 0; k < n; ++k)
+    if (p.body[k] >= 0) ++count[static_cast<size_t>(find(static_cast<std::int32_t>(k)))];
+  // roots ordered by size (largest first), ties by root index: deterministic labels
+  std::vector<std::int32_t> roots;
+  for (size_t k = 0; k < n; ++k)
+    if (count[k] > 0) roots.push_back(static_cast<std::int32_t>(k));
+  std::stable_sort(roots.begin(), roots.end(), [&](std::int32_t a, std::int32_t c) {
+    return count[static_cast<size_t>(a)] > count[static_cast<size_t>(c)];
+  });
+  std::vector<std::int32_t> label_of_root(n, -1);
+  fragment_sizes.clear();
+  for (size_t r = 0; r < roots.size(); ++r) {
+    label_of_root[static_cast<size_t>(roots[r])] = static_cast<std::int32_t>(r);
+    fragment_sizes.push_back(count[static_cast<size_t>(roots[r])]);
+  }
+  std::vector<std::int32_t> label(n, -1);
+  for (size_t k = 0; k < n; ++k)
+    if (p.body[k] >= 0) label[k] = label_of_root[static_cast<size_t>(find(static_cast<std::int32_t>(k)))];
+  return label;
+}
+
+}  // namespace rollsim::dem

@@ -1,0 +1,62 @@
+#pragma once
+// JKR adhesion (Johnson, Kendall & Roberts 1971) in the form EDEM's "Hertz-Mindlin with JKR" writes it,
+// as small stateless functions (../shared/physics.md):
+//   F     = -4 sqrt(pi gamma E*) a^(3/2) + 4 E* a^3 / (3 R*)        (positive: repulsive)
+//   delta = a^2 / R* - sqrt(4 pi gamma a / E*)
+// gamma is the surface energy input (J/m^2); with these two formulas the work of adhesion is w = 2 gamma.
+// Derived closed forms (each tested): zero-load overlap delta_0 = a_0^2 / (3 R*) with a_0^3 = 9 pi gamma R*^2 / E*;
+// load-controlled pull-off force -3 pi gamma R* (at a^3 = a_0^3 / 4); displacement-controlled break at
+// delta_c = -3 a_c^2 / R*, a_c^3 = pi gamma R*^2 / (4 E*), where the force is -(5/3) pi gamma R*.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace rollsim::dem::kernels {
+
+// JKR normal force at contact radius a   [N]
+inline double jkr_force(double E_star, double R_star, double gamma, double a) {
+  return -4.0 * std::sqrt(std::numbers::pi * gamma * E_star) * a * std::sqrt(a) + 4.0 * E_star * a * a * a / (3.0 * R_star);
+}
+
+// Overlap at contact radius a   [m]
+inline double jkr_overlap(double E_star, double R_star, double gamma, double a) {
+  return a * a / R_star - std::sqrt(4.0 * std::numbers::pi * gamma * a / E_star);
+}
+
+// Contact radius where d delta / d a = 0: the end of the stable branch, a_c^3 = pi gamma R*^2 / (4 E*)   [m]
+inline double jkr_critical_contact_radius(double E_star, double R_star, double gamma) {
+  return std::cbrt(std::numbers::pi * gamma * R_star * R_star / (4.0 * E_star));
+}
+
+// The negative overlap at which a contact breaks, delta_c = -3 a_c^2 / R* (0 without adhesion)   [m]
+inline double jkr_critical_overlap(double E_star, double R_star, double gamma) {
+  const double ac = jkr_critical_contact_radius(E_star, R_star, gamma);
+  return -3.0 * ac * ac / R_star;
+}
+
+// Load-controlled pull-off force magnitude 3 pi gamma R* (the minimum of F on the stable branch)   [N]
+inline double jkr_pull_off_force(double R_star, double gamma) { return 3.0 * std::numbers::pi * gamma * R_star; }
+
+// Contact radius on the stable branch (the larger root) for an overlap delta >= delta_c   [m]
+// With s = sqrt(a) the overlap relation is the depressed quartic s^4 - p s - q = 0, p = R* sqrt(4 pi gamma / E*),
+// q = R* delta, solved in closed form (Ferrari): m is the real root of the resolvent cubic
+// m^3 + q m - p^2/8 = 0 and s = (sqrt(2m) + sqrt(2p / sqrt(2m) - 2m)) / 2. For delta >= delta_c the cubic has
+// exactly one real root (its discriminant is >= 0, zero at delta_c), found by Cardano's formula written
+// without cancellation. Below delta_c (no contact exists) it returns a_c. gamma must be > 0.
+inline double jkr_contact_radius(double E_star, double R_star, double gamma, double delta) {
+  const double p = R_star * std::sqrt(4.0 * std::numbers::pi * gamma / E_star);
+  const double q = R_star * delta;
+  const double half_Q = p * p / 16.0;                       // -Q/2 of the cubic m^3 + P m + Q, P = q, Q = -p^2/8
+  const double disc = half_Q * half_Q + q * q * q / 27.0;   // (Q/2)^2 + (P/3)^3
+  if (disc < 0.0) return jkr_critical_contact_radius(E_star, R_star, gamma);
+  // m = u + v with u = cbrt(-Q/2 + sqrt(D)) > 0 and u v = -P/3; m = (u^3 + v^3) / (u^2 - u v + v^2) and
+  // u^3 + v^3 = -Q = p^2/8 avoids the cancellation of u + v when P >> 0 (large overlaps).
+  const double u = std::cbrt(half_Q + std::sqrt(disc));
+  const double v = -q / (3.0 * u);
+  const double m = (p * p / 8.0) / (u * u - u * v + v * v);
+  const double w = std::sqrt(2.0 * m);
+  const double s = 0.5 * (w + std::sqrt(std::max(0.0, 2.0 * p / w - w * w)));
+  return s * s;
+}
+
+}  // namespace rollsim::dem::kernels
