@@ -67,3 +67,13 @@ TEST(RollingResistance, NoRollingResistanceKeepsRolling) {
   // without a rolling part the only loss is contact damping of the resting contact: negligible
   EXPECT_LT(a, 0.01 * 5.0 / 7.0 * 0.1 * 9.81);
 }
+
+TEST(RollingResistance, ElasticPlasticSpringDashpotFullyMobilisedDeceleratesLikeCdt) {
+  // while rolling, the EPSD spring sits at its limit mu_r R* F_n (R* = R on a wall): the same 5/7 mu_r g
+  const double mu_r = 0.1;
+  const double a = rolling_deceleration(RollingPart::ElasticPlasticSpringDashpot, mu_r);
+  const double theory = 5.0 / 7.0 * mu_r * 9.81;
+  std::printf("EPSD rolling deceleration %.5f m/s^2, theory %.5f (error %.3f %%)\n", a, theory,
+              100 * (a / theory - 1));
+  EXPECT_NEAR(a / theory, 1.0, 0.02);
+}
