@@ -41,7 +41,7 @@ std::string fit_section(const FitReport& fit) {
     coding.rows.push_back({f.name, format_significant(f.centre, 6), format_significant(f.half_range, 6)});
   }
   md += coding.markdown() + "\n";
-  md += "Coded equation:\n\n    " + coded_equation(fit.fit, 4) + "\n\n";
+  md += "Coded equation:\n\n    " + coded_equation(fit.fit, 6) + "\n\n";
   md += "Coefficients:\n\n" + tables.coefficients.markdown() + "\n";
   md += "ANOVA (partial sums of squares):\n\n" + tables.anova.markdown() + "\n";
   md += "Fit statistics:\n\n" + tables.statistics.markdown() + "\n";

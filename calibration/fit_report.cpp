@@ -41,11 +41,12 @@ CodingSource parse_coding_source(const std::string& name) {
 }
 
 std::vector<std::string> anova_cells(const AnovaRow& row) {
+  // Significant digits, not decimals: a response in metres has sums of squares of 1e-5.
   return {row.source,
-          format_fixed(row.ss, 4),
+          format_significant(row.ss, 6),
           std::to_string(row.df),
-          row.ms ? format_fixed(*row.ms, 4) : "",
-          row.f ? format_fixed(*row.f, 4) : "",
+          row.ms ? format_significant(*row.ms, 6) : "",
+          row.f ? format_significant(*row.f, 6) : "",
           row.p ? format_p_value(*row.p) : ""};
 }
 
@@ -181,18 +182,18 @@ FitTables fit_tables(const FitReport& report) {
   FitTables tables;
   tables.coefficients.header = {"Term", "Coefficient", "Std error", "95% CI low", "95% CI high", "VIF"};
   for (const auto& c : report.fit.coefficient_table()) {
-    tables.coefficients.rows.push_back({c.name, format_fixed(c.estimate, 4), format_fixed(c.std_error, 4),
-                                        format_fixed(c.ci_low, 4), format_fixed(c.ci_high, 4),
+    tables.coefficients.rows.push_back({c.name, format_significant(c.estimate, 6), format_significant(c.std_error, 6),
+                                        format_significant(c.ci_low, 6), format_significant(c.ci_high, 6),
                                         std::isnan(c.vif) ? "" : format_fixed(c.vif, 4)});
   }
   tables.anova.header = {"Source", "Sum of squares", "df", "Mean square", "F", "p"};
   for (const auto& row : report.anova.rows()) tables.anova.rows.push_back(anova_cells(row));
   const FitStatistics& s = report.statistics;
   tables.statistics.header = {"Statistic", "Value"};
-  tables.statistics.rows = {{"Std. Dev.", format_fixed(s.std_dev, 4)},
-                            {"Mean", format_fixed(s.mean, 4)},
+  tables.statistics.rows = {{"Std. Dev.", format_significant(s.std_dev, 6)},
+                            {"Mean", format_significant(s.mean, 6)},
                             {"C.V. %", format_fixed(s.cv_pct, 2)},
-                            {"PRESS", format_fixed(s.press, 4)},
+                            {"PRESS", format_significant(s.press, 6)},
                             {"R^2", format_fixed(s.r2, 4)},
                             {"Adjusted R^2", format_fixed(s.adj_r2, 4)},
                             {"Predicted R^2", format_fixed(s.pred_r2, 4)},
@@ -200,11 +201,11 @@ FitTables fit_tables(const FitReport& report) {
   return tables;
 }
 
-std::string coded_equation(const ResponseSurfaceFit& fit, int decimals) {
+std::string coded_equation(const ResponseSurfaceFit& fit, int digits) {
   std::string equation = fit.data.response_name + " =";
   for (std::size_t t = 0; t < fit.terms.size(); ++t) {
     const double b = fit.coefficients(static_cast<Eigen::Index>(t));
-    const std::string magnitude = format_fixed(std::abs(b), decimals);
+    const std::string magnitude = format_significant(std::abs(b), digits);
     if (t == 0) {
       equation += fmt::format(" {}{}", b < 0 ? "-" : "", magnitude);
     } else {
@@ -223,7 +224,7 @@ std::string fit_report_text(const FitReport& report) {
     text += fmt::format("  {:<24} centre {:<12} half range {}\n", f.name, format_significant(f.centre, 6),
                         format_significant(f.half_range, 6));
   }
-  text += "\nCoded equation:\n  " + coded_equation(report.fit, 4) + "\n\n";
+  text += "\nCoded equation:\n  " + coded_equation(report.fit, 6) + "\n\n";
   text += "Coefficients:\n" + tables.coefficients.plain() + "\n";
   text += "ANOVA (partial sums of squares):\n" + tables.anova.plain() + "\n";
   text += tables.statistics.plain();

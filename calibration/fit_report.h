@@ -38,8 +38,8 @@ struct FitTables {
   TextTable statistics;
 };
 FitTables fit_tables(const FitReport& report);
-// The coded equation, "y = 44.17 + 4.08 A + ...", at the given number of decimals.
-std::string coded_equation(const ResponseSurfaceFit& fit, int decimals);
+// The coded equation, "y = 44.1667 + 4.08333 A + ...", to the given significant digits.
+std::string coded_equation(const ResponseSurfaceFit& fit, int digits);
 // Tables, equation and warnings for a terminal.
 std::string fit_report_text(const FitReport& report);
 

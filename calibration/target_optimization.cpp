@@ -64,7 +64,7 @@ OptimizationTables optimization_tables(const FitReport& fit, const OptimizationR
   auto add = [&](const std::string& label, const Eigen::VectorXd& x) {
     std::vector<std::string> row{label};
     for (const double v : real_settings(fit, x)) row.push_back(format_significant(v, 5));
-    row.push_back(format_fixed(surface.value(x), 4));
+    row.push_back(format_significant(surface.value(x), 6));
     row.push_back(format_fixed(x.norm(), 4));
     tables.solutions.rows.push_back(std::move(row));
   };
@@ -99,7 +99,7 @@ std::string optimization_text(const FitReport& fit, const OptimizationReport& re
   if (!set.reachable) {
     text += fmt::format("warning: the target is not reached inside the search region; the surface spans about "
                         "[{}, {}] there\n",
-                        format_fixed(set.sampled_min, 4), format_fixed(set.sampled_max, 4));
+                        format_significant(set.sampled_min, 6), format_significant(set.sampled_max, 6));
   }
   text += '\n';
   text += tables.solutions.plain();
