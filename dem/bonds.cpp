@@ -96,8 +96,10 @@ std::int64_t form_bonds(const Model& model, const Particles& p, BondList& bonds)
   const double f = model.law.bond_contact_radius_factor;
   double r_max = 0.0;
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  // members of rigid clumps are never bonded
+  auto bondable = [&](size_t k) { return p.body[k] >= 0 && p.clump[k] < 0; };
   for (size_t k = 0; k < n; ++k) {
-    if (p.body[k] < 0) continue;
+    if (!bondable(k)) continue;
     r_max = std::max(r_max, p.radius[k]);
     lo = lo.cwiseMin(p.position[k]);
     hi = hi.cwiseMax(p.position[k]);
@@ -108,16 +110,16 @@ std::int64_t form_bonds(const Model& model, const Particles& p, BondList& bonds)
     CellGrid grid(lo, hi, reach);
     std::vector<std::int32_t> cell_start(static_cast<size_t>(grid.cell_count()) + 1, 0), sorted;
     for (size_t k = 0; k < n; ++k)
-      if (p.body[k] >= 0) ++cell_start[static_cast<size_t>(grid.index_of(p.position[k])) + 1];
+      if (bondable(k)) ++cell_start[static_cast<size_t>(grid.index_of(p.position[k])) + 1];
     std::partial_sum(cell_start.begin(), cell_start.end(), cell_start.begin());
     sorted.resize(static_cast<size_t>(cell_start.back()));
     std::vector<std::int32_t> fill(cell_start.begin(), cell_start.end() - 1);
     for (size_t k = 0; k < n; ++k)
-      if (p.body[k] >= 0) sorted[static_cast<size_t>(fill[static_cast<size_t>(grid.index_of(p.position[k]))]++)] =
+      if (bondable(k)) sorted[static_cast<size_t>(fill[static_cast<size_t>(grid.index_of(p.position[k]))]++)] =
                               static_cast<std::int32_t>(k);
     const auto& dims = grid.dims();
     for (size_t a = 0; a < n; ++a) {
-      if (p.body[a] < 0) continue;
+      if (!bondable(a)) continue;
       const auto c = grid.coords(p.position[a]);
       for (int dz = -1; dz <= 1; ++dz)
         for (int dy = -1; dy <= 1; ++dy)

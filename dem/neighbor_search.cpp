@@ -125,6 +125,7 @@ void NeighborSearch::build_pairs(const Particles& p, PairList& pairs, const Pair
   auto for_each_candidate = [&](std::int64_t i, auto&& visit) {
     const Vec3& xi = p.position[static_cast<size_t>(i)];
     const double ri = p.radius[static_cast<size_t>(i)];
+    const std::int32_t ci = p.clump[static_cast<size_t>(i)];
     const auto c = grid_.coords(xi);
     // z, y, x loops in increasing order visit cells in increasing index: partners come out sorted.
     for (int dz = -1; dz <= 1; ++dz) {
@@ -141,6 +142,7 @@ void NeighborSearch::build_pairs(const Particles& p, PairList& pairs, const Pair
                                                             static_cast<std::int32_t>(i + 1));
           const std::int32_t end = cell_start_[static_cast<size_t>(cell) + 1];
           for (std::int32_t j = begin; j < end; ++j) {
+            if (ci >= 0 && p.clump[static_cast<size_t>(j)] == ci) continue;  // one rigid clump: no contact
             const double cut = ri + p.radius[static_cast<size_t>(j)] + reach;
             if ((xi - p.position[static_cast<size_t>(j)]).squaredNorm() < cut * cut) visit(j);
           }

@@ -2,7 +2,8 @@
 // Linked cells plus a Verlet skin: the pair list holds every pair closer than r_i + r_j + skin and is
 // rebuilt only when some particle (or wall surface) may have moved far enough to bring a new pair into
 // contact. Each rebuild also sorts the particles by cell, so that neighbours are near in memory, and
-// carries every contact history over to the new indices. O(N) per rebuild.
+// carries every contact history over to the new indices. O(N) per rebuild. Two members of one rigid clump
+// are never a pair.
 #include <vector>
 
 #include "dem/cell_grid.h"

@@ -28,6 +28,7 @@ void Particles::permute(const std::vector<ParticleIndex>& order) {
   permute_array(material, order, si);
   permute_array(id, order, sl);
   permute_array(body, order, si);
+  permute_array(clump, order, si);
 }
 
 void Particles::reserve(size_t n) {
@@ -43,6 +44,7 @@ void Particles::reserve(size_t n) {
   material.reserve(n);
   id.reserve(n);
   body.reserve(n);
+  clump.reserve(n);
 }
 
 }  // namespace rollsim::dem

@@ -26,6 +26,10 @@ struct Particles {
   // cold
   std::vector<ParticleId> id;          // stable identity
   std::vector<std::int32_t> body;      // clod / body id, -1 for a free sphere
+  // rigid clump (dem/clumps.h) the particle is a member of, -1 for none. A member moves with its clump; its
+  // inv_mass is the clump's (the effective mass of its contacts, as EDEM takes for multi-sphere particles)
+  // while mass stays its own share (gravity, output).
+  std::vector<std::int32_t> clump;
 
   size_t size() const { return position.size(); }
 
@@ -45,6 +49,7 @@ struct Particles {
     material.push_back(mat);
     id.push_back(pid);
     body.push_back(body_id);
+    clump.push_back(-1);
     return static_cast<ParticleIndex>(size() - 1);
   }
 

@@ -53,6 +53,7 @@ void Simulation::rebuild_if_needed(bool force, double max_displacement_m) {
   const auto& order = neighbors_.rebuild(state_.particles, state_.pairs, state_.wall_contacts, model_.walls,
                                          state_.walls, state_.step);
   state_.bonds.remap(order);
+  state_.clumps.remap(order);
   for (auto& cb : reorder_callbacks_) cb(order);
   const auto& outside = neighbors_.outside();
   if (!outside.empty()) {
@@ -69,6 +70,7 @@ void Simulation::rebuild_if_needed(bool force, double max_displacement_m) {
 void Simulation::refresh_forces() {
   rebuild_if_needed(state_.pairs.row_start.size() != state_.particles.size() + 1);
   compute_forces(model_, state_);
+  if (!state_.clumps.empty()) gather_clump_forces(state_.clumps, state_.particles);
 }
 
 void Simulation::step() {
@@ -78,13 +80,20 @@ void Simulation::step() {
       state_.time_s >= model_.law.bond_formation_time_s)
     form_bonds(model_, state_.particles, state_.bonds);
   // opening half kick and drift, measuring how far particles moved since the neighbour list was built
-  const double max_sq = kick_drift(state_.particles, dt, neighbors_.build_positions());
+  double max_sq = kick_drift(state_.particles, dt, neighbors_.build_positions());
+  // rigid clumps move their members (which the sphere kick above moved too, to be overwritten here)
+  if (!state_.clumps.empty())
+    max_sq = std::max(max_sq, clump_kick_drift(state_.clumps, state_.particles, dt, neighbors_.build_positions()));
   ++state_.step;
   state_.time_s = start_time_s_ + static_cast<double>(state_.step - start_step_) * dt;
   update_walls(state_.time_s);
   rebuild_if_needed(false, std::sqrt(max_sq));
   // forces at the new positions, and the closing half kick in the same pass
   compute_forces(model_, state_, dt);
+  if (!state_.clumps.empty()) {
+    gather_clump_forces(state_.clumps, state_.particles);
+    clump_kick(state_.clumps, state_.particles, dt);
+  }
 }
 
 void Simulation::advance(std::int64_t steps) {

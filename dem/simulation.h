@@ -21,7 +21,8 @@ class Simulation {
   Simulation(Model model, State state);
 
   // Advances one time step:
-  //   half kick + drift -> move walls -> neighbour list if needed -> forces + half kick
+  //   bonds at their formation time -> half kick + drift (spheres, then rigid clumps) -> move walls ->
+  //   neighbour list if needed -> forces (contacts, walls, bonds, gravity) + half kick (spheres, then clumps)
   void step();
   void advance(std::int64_t steps);
 

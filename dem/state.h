@@ -1,9 +1,10 @@
 #pragma once
 // Everything that changes while a run steps (MuJoCo's mjData): time, particles, wall poses and
-// wrenches, the contact lists with their histories, and the bonds inside clods.
+// wrenches, the contact lists with their histories, the bonds inside clods and the rigid clumps.
 #include <vector>
 
 #include "dem/bonds.h"
+#include "dem/clumps.h"
 #include "dem/pair_list.h"
 #include "dem/particles.h"
 #include "dem/wall.h"
@@ -18,7 +19,8 @@ struct State {
   std::vector<WallState> walls;  // one per Model::walls entry
   PairList pairs;
   WallContactList wall_contacts;
-  BondList bonds;  // parallel bonds (dem/bonds.h); particle indices follow every rebuild
+  BondList bonds;    // parallel bonds (dem/bonds.h); particle indices follow every rebuild
+  ClumpList clumps;  // rigid multi-sphere clumps (dem/clumps.h); the same
 };
 
 }  // namespace rollsim::dem
