@@ -139,33 +139,41 @@ void CoSimulation::check_stability(Coupled& c) {
   const dem::Particles& p = s.particles;
   const std::int32_t wall = static_cast<std::int32_t>(c.wall);
   const std::int32_t wall_material = m.walls[c.wall].material;
-  double K = 0.0, added = 0.0;
+  double K = 0.0, added = 0.0, weight = 0.0;
+  Vec3 centroid = Vec3::Zero(), total = Vec3::Zero();
   std::int32_t contacts = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     bool counted = false;
     for (std::int32_t e = wc.row_start[i]; e < wc.row_start[i + 1]; ++e) {
       const std::size_t ee = static_cast<std::size_t>(e);
       if (!wc.touching[ee] || wc.wall[ee] != wall) continue;
-      K += hertz_tangent_stiffness(wc.force_on_wall[ee].norm(), m.pair(p.material[i], wall_material).E_star, p.radius[i]);
+      const double f = wc.force_on_wall[ee].norm();
+      K += hertz_tangent_stiffness(f, m.pair(p.material[i], wall_material).E_star, p.radius[i]);
+      centroid += f * wc.contact_point[ee];
+      weight += f;
+      total += wc.force_on_wall[ee];
       ++contacts;
       if (!counted) added += p.mass[i];
       counted = true;
     }
   }
-  // the body's lightest way to move against its contacts: translation (M) or turning about an axis
-  // through its centre of mass with the contacts at its farthest point (I_min / r^2)
-  const double M = machine_.bullet_mass_kg(c.body);
-  const dem::Wall& w = m.walls[c.wall];
-  const mbd::Pose shape_in_body = machine_.body_frame(c.body).shape_in_body;
-  const double reach = dem::geometry::bounding_radius(w.shape) + shape_in_body.position.norm();
-  const double I_min = machine_.bullet_inertia_kg_m2(c.body).minCoeff();
-  const double M_eff = std::isfinite(reach) && reach > 0 ? std::min(M, I_min / (reach * reach)) : M;
+  // What the contacts push against: the machine's effective mass at their force-weighted centre, the
+  // least over the direction of their resultant and the two across it (rotation about the joints included).
+  double M_eff = machine_.bullet_mass_kg(c.body);  // without contacts: the body's own
+  if (weight > 0) {
+    M_eff = std::numeric_limits<double>::infinity();
+    centroid /= weight;
+    const Vec3 n = total.norm() > 0 ? Vec3(total.normalized()) : Vec3(Vec3::UnitZ());
+    const Vec3 t1 = n.unitOrthogonal(), t2 = n.cross(t1);
+    for (const Vec3& d : {n, t1, t2}) M_eff = std::min(M_eff, machine_.effective_mass_kg(c.body, centroid, d));
+  }
   StabilityFigures& f = c.stability;
   f.contact_stiffness_N_m = K;
   f.contacts = contacts;
   f.frequency_ratio = coupling_step_s() * std::sqrt(K / M_eff);
   f.added_mass_kg = added;
-  f.added_mass_ratio = added / M;
+  f.added_mass_ratio = added / M_eff;
+  f.effective_mass_kg = M_eff;
   f.max_frequency_ratio = std::max(f.max_frequency_ratio, f.frequency_ratio);
   f.max_added_mass_ratio = std::max(f.max_added_mass_ratio, f.added_mass_ratio);
 
@@ -189,9 +197,9 @@ void CoSimulation::check_stability(Coupled& c) {
   if (f.added_mass_ratio > settings_.max_added_mass_ratio)
     throw StabilityError(fmt::format(
         "coupling unstable for body '{}' at t = {:.4g} s: the particles touching it weigh {:.3g} kg, {:.3g} x its "
-        "mass {:.3g} kg (limit {:.3g}); an explicit coupling cannot carry a body lighter than the soil it drags. "
-        "Make the body heavier.",
-        name, machine_.time_s(), added, f.added_mass_ratio, M, settings_.max_added_mass_ratio));
+        "effective mass {:.3g} kg (limit {:.3g}); an explicit coupling cannot carry a body lighter than the soil it "
+        "drags. Make the body heavier.",
+        name, machine_.time_s(), added, f.added_mass_ratio, M_eff, settings_.max_added_mass_ratio));
 }
 
 }  // namespace rollsim::coupling

@@ -54,6 +54,7 @@ struct CoupledBodySpec {
 // Stability figures of one coupled body at the last coupling step, and the worst so far.
 struct StabilityFigures {
   double contact_stiffness_N_m = 0.0;  // K: sum of the Hertz tangent stiffnesses of its contacts
+  double effective_mass_kg = 0.0;      // M: the machine's effective mass where the contacts act
   double frequency_ratio = 0.0;        // h sqrt(K / M)
   double bound = 0.0;                  // the scheme's bound on it for this k
   double added_mass_kg = 0.0;          // mass of the particles touching it

@@ -15,6 +15,7 @@
 #include <btBulletCollisionCommon.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #ifndef BT_USE_DOUBLE_PRECISION
@@ -298,6 +299,23 @@ BodyState Machine::body_state(std::size_t b) const {
 }
 
 Pose Machine::shape_pose(std::size_t b) const { return body_state(b).pose * frames_.at(b).shape_in_body; }
+
+double Machine::effective_mass_kg(std::size_t b, const Vec3& point, const Vec3& direction) const {
+  btMultiBody& mb = *bullet_->body;
+  const int dofs = 6 + mb.getNumDofs();
+  btAlignedObjectArray<btScalar> scratch_r;
+  btAlignedObjectArray<btVector3> scratch_v;
+  btAlignedObjectArray<btMatrix3x3> scratch_m;
+  // the articulated inertias at the current pose (dt = 0: nothing is integrated)
+  mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(0.0, scratch_r, scratch_v, scratch_m, false, false, false);
+  std::vector<btScalar> jac(static_cast<std::size_t>(dofs)), response(static_cast<std::size_t>(dofs));
+  mb.fillContactJacobianMultiDof(static_cast<int>(b), bt(point), bt(direction.normalized()), jac.data(), scratch_r,
+                                 scratch_v, scratch_m);
+  mb.calcAccelerationDeltasMultiDof(jac.data(), response.data(), scratch_r, scratch_v);
+  double inverse = 0.0;
+  for (int i = 0; i < dofs; ++i) inverse += jac[static_cast<std::size_t>(i)] * response[static_cast<std::size_t>(i)];
+  return inverse > 0 ? 1.0 / inverse : std::numeric_limits<double>::infinity();
+}
 
 double Machine::bullet_mass_kg(std::size_t b) const { return bullet_->body->getLinkMass(static_cast<int>(b)); }
 Vec3 Machine::bullet_inertia_kg_m2(std::size_t b) const { return eig(bullet_->body->getLinkInertia(static_cast<int>(b))); }

@@ -53,6 +53,12 @@ class Machine {
   BodyState body_state(std::size_t body) const;  // body frame, world
   Pose shape_pose(std::size_t body) const;       // the body's shape frame, world
 
+  // Effective mass (kg) of the whole articulated machine at a world point of a body along a world
+  // direction: 1 / (J M^-1 J^T) in Bullet's joint space, what a contact there pushes against. Joint
+  // limits and motors are constraints, not joints: a locked pitch or a motor-held spin do not stiffen it.
+  // +infinity where no joint lets the point move that way.
+  double effective_mass_kg(std::size_t body, const Vec3& point_m, const Vec3& direction) const;
+
   // What Bullet holds (read back from the btMultiBody, for checks against the geometry).
   double bullet_mass_kg(std::size_t body) const;
   Vec3 bullet_inertia_kg_m2(std::size_t body) const;  // diagonal, body axes

@@ -41,7 +41,7 @@ inline double surface_height(const dem::Particles& p, double L, double W) {
 // n spheres of 5 mm radius dropped into an L x W box from a loose random packing and settled for settle_s.
 inline Bed settled_bed(double L, double W, std::int64_t n, double settle_s, std::uint64_t seed = 7) {
   const double r = 0.005;
-  const double fill_height = n * (4.0 / 3.0 * std::numbers::pi * r * r * r) / (0.30 * L * W);
+  const double fill_height = n * (4.0 / 3.0 * std::numbers::pi * r * r * r) / (0.22 * L * W);
   Bed bed{soil_and_steel(L, W, fill_height + 0.3), dem::fixtures::random_packing(n, r, L, W, fill_height, seed), L, W, 0};
   bed.model.time_step_s = dem::time_step_limits(bed.model, bed.state.particles).recommended_s;
   dem::Simulation sim(bed.model, std::move(bed.state));

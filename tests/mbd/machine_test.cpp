@@ -152,6 +152,30 @@ TEST(Machine, DrivenRollerOnARigidPlaneReachesTheMotorSpeedWhenFrictionAllows) {
   EXPECT_NEAR(jammed.roller_drive_torque_N_m(0), 50.0, 1e-9);
 }
 
+// A vertical push at the hitch pivot lifts the slider and the frame, which pitches about the pivot (the
+// roller spins freely about a parallel axis, so it pitches as a point mass). With q = (z, theta):
+// M = [[m_s + m, -m dx], [-m dx, m (dx^2 + dz^2) + I_c]], m_eff = det M / M_11.
+TEST(Machine, EffectiveMassIsTheArticulatedOne) {
+  const MachineSpec spec = one_roller_machine();
+  const Machine m(spec, world(1e-3));
+  const double ms = spec.hitch.slider_mass_kg, mf = spec.frame.body.mass_kg, mr = spec.rollers[0].body.mass_kg;
+  const Vec3 pivot = spec.hitch.pivot_m, xf = spec.frame.shape_pose.position, xr = spec.rollers[0].shape_pose.position;
+  const double mass = mf + mr;
+  const Vec3 com = (mf * xf + mr * xr) / mass;
+  const auto sq_xz = [](const Vec3& d) { return d.x() * d.x() + d.z() * d.z(); };
+  const double Ic = spec.frame.body.inertia_kg_m2(1, 1) + mf * sq_xz(xf - com) + mr * sq_xz(xr - com);
+  const double dx = com.x() - pivot.x(), d2 = sq_xz(com - pivot);
+  const double expected = ms + mass - mass * mass * dx * dx / (mass * d2 + Ic);
+  // (the tractor is 1e6 times heavier than what it carries, not infinitely: hence 1e-6)
+  EXPECT_NEAR(m.effective_mass_kg(Machine::kHitch, pivot, Vec3::UnitZ()), expected, 1e-6 * expected);
+  // nothing lets the roller move sideways
+  EXPECT_GT(m.effective_mass_kg(Machine::roller_body(0), xr, Vec3::UnitY()), 1e12);
+  // a tangential push at the roller's bottom also spins it: lighter than a push through its centre
+  const Vec3 bottom = xr - Vec3(0, 0, 0.065);
+  EXPECT_LT(m.effective_mass_kg(Machine::roller_body(0), bottom, Vec3::UnitX()),
+            m.effective_mass_kg(Machine::roller_body(0), xr, Vec3::UnitX()));
+}
+
 TEST(Machine, RefusesBadSpecs) {
   MachineSpec spec = one_roller_machine();
   spec.rollers[0].body.mass_kg = -1;
