@@ -1,0 +1,361 @@
+#include "app/run_driver.h"
+
+#include <fmt/format.h>
+#include <omp.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <limits>
+#include <optional>
+
+#include "app/progress_bar.h"
+#include "app/scene_compiler.h"
+#include "dem/energy.h"
+#include "dem/io/hdf5_run_writer.h"
+#include "dem/io/xdmf_writer.h"
+#include "dem/simulation.h"
+#include "rollsim_version.h"
+
+namespace rollsim::app {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// --- StepBinnedMean -----------------------------------------------------------------------------
+
+StepBinnedMean::StepBinnedMean(std::size_t width, std::size_t max_bins)
+    : width_(width), max_bins_(std::max<std::size_t>(2, max_bins - max_bins % 2)) {}
+
+void StepBinnedMean::add(std::span<const double> row) {
+  std::size_t bin = static_cast<std::size_t>(rows_ / bin_steps_);
+  if (bin == max_bins_) {  // full: merge neighbouring bins, each now twice as long
+    for (std::size_t b = 0; b < max_bins_ / 2; ++b)
+      for (std::size_t c = 0; c < width_; ++c)
+        sums_[b * width_ + c] = sums_[2 * b * width_ + c] + sums_[(2 * b + 1) * width_ + c];
+    sums_.resize(max_bins_ / 2 * width_);
+    bin_steps_ *= 2;
+    bin = static_cast<std::size_t>(rows_ / bin_steps_);
+  }
+  if (sums_.size() < (bin + 1) * width_) sums_.resize((bin + 1) * width_, 0.0);
+  for (std::size_t c = 0; c < width_; ++c) sums_[bin * width_ + c] += row[c];
+  ++rows_;
+}
+
+std::vector<double> StepBinnedMean::mean_from(std::int64_t first, std::int64_t* first_counted) const {
+  std::vector<double> mean(width_, 0.0);
+  if (first_counted) *first_counted = 0;
+  if (rows_ == 0) return mean;
+  const std::int64_t last_bin = (rows_ - 1) / bin_steps_;
+  const std::int64_t bin = std::min(last_bin, (std::max<std::int64_t>(first, 0) + bin_steps_ - 1) / bin_steps_);
+  const std::int64_t start = bin * bin_steps_;
+  for (std::int64_t b = bin; b <= last_bin; ++b)
+    for (std::size_t c = 0; c < width_; ++c) mean[c] += sums_[static_cast<std::size_t>(b) * width_ + c];
+  for (double& m : mean) m /= static_cast<double>(rows_ - start);
+  if (first_counted) *first_counted = start;
+  return mean;
+}
+
+// --- the run ------------------------------------------------------------------------------------
+
+SceneSpec load_scene(const fs::path& scene_file, std::span<const std::string> overrides) {
+  YamlDocument document = YamlDocument::from_file(scene_file);
+  document.apply_overrides(overrides);
+  SceneSpec spec = read_scene(document);
+  if (!overrides.empty()) spec.scene_text = document.dump();
+  return spec;
+}
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+json xyz(const dem::Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+// Due at the first step at or past each multiple k >= 1 of the interval (to within half a step), so
+// output lands on the steps nearest the asked times however the interval and dt divide.
+class Schedule {
+ public:
+  explicit Schedule(std::optional<double> interval_s) : interval_(interval_s) {}
+  bool due(double t, double dt) {
+    if (!interval_) return false;
+    if (static_cast<double>(k_) * *interval_ > t + 0.5 * dt) return false;
+    while (static_cast<double>(k_) * *interval_ <= t + 0.5 * dt) ++k_;
+    return true;
+  }
+
+ private:
+  std::optional<double> interval_;
+  std::int64_t k_ = 1;
+};
+
+void write_json_atomically(const fs::path& file, const json& value) {
+  const fs::path partial = file.string() + ".partial";
+  const std::string text = value.dump(2) + "\n";
+  std::FILE* f = std::fopen(partial.c_str(), "wb");
+  if (f == nullptr) throw dem::io::OutputError(partial, std::strerror(errno));
+  bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  ok = std::fflush(f) == 0 && ok;
+  ok = ::fsync(::fileno(f)) == 0 && ok;
+  ok = std::fclose(f) == 0 && ok;
+  if (!ok) {
+    std::remove(partial.c_str());
+    throw dem::io::OutputError(partial, "cannot write the summary");
+  }
+  std::error_code ec;
+  fs::rename(partial, file, ec);
+  if (ec) throw dem::io::OutputError(file, "cannot rename " + partial.filename().string() + ": " + ec.message());
+}
+
+struct SnapshotFields {
+  bool velocity, angular_velocity, force, material, body;
+  explicit SnapshotFields(const std::vector<std::string>& names) {
+    const auto has = [&](const char* n) { return std::find(names.begin(), names.end(), n) != names.end(); };
+    velocity = has("velocity");
+    angular_velocity = has("angular_velocity");
+    force = has("force");
+    material = has("material");
+    body = has("body");
+  }
+};
+
+const std::vector<std::string> kWallColumns{"time_s",       "force_x_N",    "force_y_N",    "force_z_N",
+                                            "torque_x_N_m", "torque_y_N_m", "torque_z_N_m", "position_x_m",
+                                            "position_y_m", "position_z_m"};
+const std::vector<std::string> kEnergyColumns{"time_s",          "kinetic_J",        "translational_J",
+                                              "rotational_J",    "gravitational_J",  "normal_elastic_J",
+                                              "tangential_elastic_J", "total_J"};
+
+json energy_json(const dem::EnergyBreakdown& e) {
+  return {{"kinetic_J", e.kinetic_J()},           {"translational_J", e.translational_J},
+          {"rotational_J", e.rotational_J},       {"gravitational_J", e.gravitational_J},
+          {"normal_elastic_J", e.normal_elastic_J}, {"tangential_elastic_J", e.tangential_elastic_J},
+          {"total_J", e.total_J()}};
+}
+
+// The stepping loop with its output: snapshots, series, stop criterion, per-wall tail means.
+class RunLoop {
+ public:
+  RunLoop(const SceneSpec& spec, dem::Simulation& sim, dem::io::Hdf5RunWriter& writer)
+      : spec_(spec),
+        sim_(sim),
+        writer_(writer),
+        fields_(spec.output.fields),
+        wall_sums_(6 * sim.model().walls.size()) {}
+
+  void run() {
+    const double dt = sim_.model().time_step_s;
+    const TimeSpec& time = spec_.time;
+    const double end_time = time.duration_s ? *time.duration_s : time.stop_when->max_time_s;
+    max_steps_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(end_time / dt - 1e-9)));
+    Schedule snapshots(spec_.output.snapshot_interval_s), series(spec_.output.series_interval_s);
+    Schedule checks(time.stop_when ? std::optional<double>(time.stop_when->check_every_s) : std::nullopt);
+    write_snapshot();
+    write_series();
+    ProgressBar bar(std::cerr, 0, max_steps_, static_cast<double>(max_steps_) * dt, progress_options_for_stderr());
+    const auto t0 = std::chrono::steady_clock::now();
+    stop_reason_ = time.duration_s ? "duration" : "max_time";
+    std::vector<double> row(6 * sim_.model().walls.size());
+    while (sim_.state().step < max_steps_) {
+      sim_.step();
+      const auto& state = sim_.state();
+      for (std::size_t w = 0; w < state.walls.size(); ++w) {
+        for (int c = 0; c < 3; ++c) {
+          row[6 * w + static_cast<std::size_t>(c)] = state.walls[w].force[c];
+          row[6 * w + 3 + static_cast<std::size_t>(c)] = state.walls[w].torque[c];
+        }
+      }
+      wall_sums_.add(row);
+      const double t = state.time_s;
+      if (series.due(t, dt)) write_series();
+      if (snapshots.due(t, dt)) write_snapshot();
+      if (checks.due(t, dt) && t >= time.stop_when->min_time_s - 0.5 * dt &&
+          dem::compute_energy(sim_.model(), state).kinetic_J() < time.stop_when->kinetic_energy_below_J) {
+        stop_reason_ = "kinetic_energy_below";
+        break;
+      }
+      bar.update(state.step, t);
+    }
+    if (last_series_step_ != sim_.state().step) write_series();
+    if (last_snapshot_step_ != sim_.state().step) write_snapshot();
+    bar.finish(sim_.state().step, sim_.state().time_s);
+    stepping_wall_s_ = seconds_since(t0);
+  }
+
+  // The run's figures for summary.json (keys documented in docs/output-format.md).
+  void fill_summary(json& s) const {
+    const auto& state = sim_.state();
+    const auto& p = state.particles;
+    const double n = static_cast<double>(p.size());
+    s["steps"] = state.step;
+    s["simulated_time_s"] = state.time_s;
+    s["stop_reason"] = stop_reason_;
+    s["stepping_wall_time_s"] = stepping_wall_s_;
+    s["particle_steps_per_s"] = stepping_wall_s_ > 0 ? n * static_cast<double>(state.step) / stepping_wall_s_ : 0.0;
+    const dem::EnergyBreakdown energy = dem::compute_energy(sim_.model(), state);
+    s["kinetic_energy_J"] = energy.kinetic_J();
+    s["energy"] = energy_json(energy);
+    s["neighbor_rebuilds"] = sim_.neighbors().stats().rebuilds;
+    s["contacts_per_particle"] =
+        n > 0 ? (2.0 * static_cast<double>(state.pairs.touching_count()) +
+                 static_cast<double>(state.wall_contacts.touching_count())) / n
+              : 0.0;
+    dem::Vec3 lo = dem::Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      lo = lo.cwiseMin(p.position[i] - dem::Vec3::Constant(p.radius[i]));
+      hi = hi.cwiseMax(p.position[i] + dem::Vec3::Constant(p.radius[i]));
+    }
+    s["particle_bounds"] = {{"lo_m", xyz(lo)}, {"hi_m", xyz(hi)}};
+
+    // The last 10 % of the steps, to within 1/1024 of the run (StepBinnedMean).
+    std::int64_t first = 0;
+    const auto mean = wall_sums_.mean_from(static_cast<std::int64_t>(std::floor(0.9 * static_cast<double>(state.step))), &first);
+    const double dt = sim_.model().time_step_s;
+    s["mean_window"] = {{"from_s", static_cast<double>(first) * dt},
+                        {"to_s", state.time_s},
+                        {"steps", wall_sums_.rows() - first}};
+    json walls = json::object();
+    for (std::size_t w = 0; w < state.walls.size(); ++w) {
+      const auto& ws = state.walls[w];
+      const dem::Vec3 mean_force(mean[6 * w], mean[6 * w + 1], mean[6 * w + 2]);
+      const dem::Vec3 mean_torque(mean[6 * w + 3], mean[6 * w + 4], mean[6 * w + 5]);
+      walls[sim_.model().walls[w].name] = {{"force_N", xyz(ws.force)},
+                                           {"torque_N_m", xyz(ws.torque)},
+                                           {"mean_force_N", xyz(mean_force)},
+                                           {"mean_torque_N_m", xyz(mean_torque)},
+                                           {"position_m", xyz(ws.position)}};
+    }
+    s["walls"] = walls;
+    s["snapshots"] = writer_.snapshot_count();
+  }
+
+ private:
+  void write_snapshot() {
+    const auto& state = sim_.state();
+    const auto& p = state.particles;
+    dem::io::ParticleSnapshotView v;
+    v.time_s = state.time_s;
+    v.step = state.step;
+    v.count = p.size();
+    v.position_m = dem::io::flat_xyz(p.position);
+    v.radius_m = p.radius;
+    v.id = p.id;
+    if (fields_.velocity) v.velocity_m_s = dem::io::flat_xyz(p.velocity);
+    if (fields_.angular_velocity) v.angular_velocity_rad_s = dem::io::flat_xyz(p.angular_velocity);
+    if (fields_.force) v.force_N = dem::io::flat_xyz(p.force);
+    if (fields_.material) v.material = p.material;
+    if (fields_.body) v.body = p.body;
+    writer_.append_particle_snapshot(v);
+    last_snapshot_step_ = state.step;
+  }
+
+  void write_series() {
+    const auto& state = sim_.state();
+    const bool first = last_series_step_ < 0;
+    for (std::size_t w = 0; w < state.walls.size(); ++w) {
+      const auto& ws = state.walls[w];
+      const double values[] = {state.time_s,    ws.force.x(),    ws.force.y(),    ws.force.z(),    ws.torque.x(),
+                               ws.torque.y(),   ws.torque.z(),   ws.position.x(), ws.position.y(), ws.position.z()};
+      writer_.append_series_row("wall_" + sim_.model().walls[w].name,
+                                first ? std::span<const std::string>(kWallColumns) : std::span<const std::string>(),
+                                values);
+    }
+    const dem::EnergyBreakdown e = dem::compute_energy(sim_.model(), state);
+    const double values[] = {state.time_s,    e.kinetic_J(),      e.translational_J,      e.rotational_J,
+                             e.gravitational_J, e.normal_elastic_J, e.tangential_elastic_J, e.total_J()};
+    writer_.append_series_row("energy", first ? std::span<const std::string>(kEnergyColumns) : std::span<const std::string>(),
+                              values);
+    last_series_step_ = state.step;
+  }
+
+  const SceneSpec& spec_;
+  dem::Simulation& sim_;
+  dem::io::Hdf5RunWriter& writer_;
+  SnapshotFields fields_;
+  StepBinnedMean wall_sums_;
+  std::int64_t max_steps_ = 0;
+  std::int64_t last_snapshot_step_ = -1, last_series_step_ = -1;
+  std::string stop_reason_;
+  double stepping_wall_s_ = 0.0;
+};
+
+std::string joined(std::span<const std::string> items, std::string_view separator) {
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "" : std::string(separator)) + item;
+  return out;
+}
+
+}  // namespace
+
+RunResult run_scene(const RunOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  const int threads = omp_get_max_threads();
+
+  // Everything that can be refused is refused before the output folder exists.
+  const SceneSpec spec = load_scene(options.scene_file, options.overrides);
+  CompiledScene compiled = compile(spec);
+  const dem::TimeStepLimits limits = compiled.limits;
+  const std::string law = dem::describe(compiled.model.law);
+  dem::Simulation sim(std::move(compiled.model), std::move(compiled.state));
+  const double setup_wall_s = seconds_since(t0);
+  const double dt = sim.model().time_step_s;
+  spdlog::info("scene '{}': {} particles, {} walls, dt = {:.4g} s ({:.3f} of the Rayleigh time {:.4g} s), {} threads",
+               spec.name, sim.state().particles.size(), sim.model().walls.size(), dt, dt / limits.rayleigh_time_s,
+               limits.rayleigh_time_s, threads);
+
+  RunResult result;
+  result.output_dir = options.output_dir.empty() ? fs::path("out") / spec.name : options.output_dir;
+  const fs::path& dir = result.output_dir;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw dem::io::OutputError(dir, "cannot create the output folder: " + ec.message());
+  fs::remove(dir / "summary.json", ec);  // a rerun in the same folder must not leave the old one behind
+
+  dem::io::RunMetadata metadata;
+  metadata.scene_text = spec.scene_text;
+  metadata.version = ROLLSIM_VERSION;
+  metadata.seed = spec.seed;
+  metadata.extra = {{"scene_name", spec.name},
+                    {"scene_file", options.scene_file.string()},
+                    {"overrides", joined(options.overrides, "\n")},
+                    {"threads", std::to_string(threads)},
+                    {"time_step_s", fmt::format("{}", dt)},
+                    {"rayleigh_time_s", fmt::format("{}", limits.rayleigh_time_s)},
+                    {"contact_law", law}};
+  dem::io::Hdf5RunWriter writer(dir / "run.h5", metadata);
+
+  RunLoop loop(spec, sim, writer);
+  loop.run();
+  writer.close();
+
+  json& s = result.summary;
+  s["format"] = "rollsim-summary 1";
+  s["scene"] = spec.name;
+  s["scene_file"] = options.scene_file.string();
+  s["overrides"] = options.overrides;
+  s["version"] = ROLLSIM_VERSION;
+  s["seed"] = spec.seed;
+  s["threads"] = threads;
+  s["particles"] = sim.state().particles.size();
+  s["time_step_s"] = dt;
+  s["rayleigh_time_s"] = limits.rayleigh_time_s;
+  s["time_step_rayleigh_fraction"] = dt / limits.rayleigh_time_s;
+  s["contact_law"] = law;
+  s["setup_wall_time_s"] = setup_wall_s;
+  loop.fill_summary(s);
+  s["files"] = {{"hdf5", "run.h5"}, {"xdmf", dem::io::xdmf_path_for("run.h5").string()}};
+  s["wall_time_s"] = seconds_since(t0);
+  write_json_atomically(dir / "summary.json", s);
+  return result;
+}
+
+}  // namespace rollsim::app

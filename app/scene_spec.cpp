@@ -1,0 +1,542 @@
+#include "app/scene_spec.h"
+
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <set>
+#include <stdexcept>
+
+#include "dem/io/hdf5_run_layout.h"
+
+namespace rollsim::app {
+
+SceneKey::SceneKey(YamlSection section, std::string key) : section_(std::move(section)), key_(std::move(key)) {}
+
+void SceneKey::fail(const std::string& reason) const {
+  if (section_) section_->fail(key_, reason);
+  throw SceneError("", 0, 0, key_, reason);
+}
+
+std::string SceneKey::path() const { return section_ ? section_->key_path(key_) : key_; }
+
+const std::vector<std::string>& snapshot_field_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& field : dem::io::layout::kParticleFields) out.emplace_back(field.name);
+    return out;
+  }();
+  return names;
+}
+
+namespace {
+
+using dem::Vec3;
+using Keys = std::initializer_list<std::string_view>;
+
+// Declares the keys a map may hold and refuses any other before the values are read, so that a
+// misspelt key is reported as such ("did you mean ...?") rather than as a required key missing.
+void expect_keys(const YamlSection& section, Keys keys) {
+  for (const std::string_view key : keys) section.has(key);
+  section.reject_unknown_keys();
+}
+
+// Exactly one of two keys; returns true for the first.
+bool one_of(const YamlSection& section, std::string_view first, std::string_view second) {
+  const bool a = section.has(first), b = section.has(second);
+  if (a && b) section.fail(second, "give either '" + std::string(first) + "' or '" + std::string(second) + "', not both");
+  if (!a && !b) section.fail(first, "one of '" + std::string(first) + "' and '" + std::string(second) + "' is required");
+  return a;
+}
+
+bool is_plain_name(std::string_view name, std::string_view extra_characters = "") {
+  if (name.empty()) return false;
+  return std::all_of(name.begin(), name.end(), [&](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           extra_characters.find(c) != std::string_view::npos;
+  });
+}
+
+// The part names of one slot of the contact law, from dem::part_table().
+std::vector<std::string_view> part_names(dem::ContactSlot slot) {
+  std::vector<std::string_view> names;
+  for (const auto& part : dem::part_table())
+    if (part.slot == slot) names.push_back(part.name);
+  return names;
+}
+
+// Reads one slot's part name and returns its enum value.
+template <class E>
+E read_part(const YamlSection& law, dem::ContactSlot slot, E fallback) {
+  const auto names = part_names(slot);
+  std::size_t fallback_index = 0;
+  for (const auto& part : dem::part_table())
+    if (part.slot == slot && part.value == static_cast<int>(fallback))
+      fallback_index = static_cast<std::size_t>(std::find(names.begin(), names.end(), part.name) - names.begin());
+  const std::size_t index = law.optional_choice(dem::slot_name(slot), names, fallback_index);
+  return static_cast<E>(dem::find_part(slot, names[index]).value);
+}
+
+dem::ContactLaw read_contact_law(const YamlSection& root) {
+  dem::ContactLaw law;
+  const auto section = root.optional_section("contact_law");
+  if (!section) return law;
+  expect_keys(*section, {"normal", "damping", "tangential", "rolling", "cohesion", "rolling_damping_ratio"});
+  law.normal = read_part(*section, dem::ContactSlot::Normal, law.normal);
+  law.damping = read_part(*section, dem::ContactSlot::Damping, law.damping);
+  law.tangential = read_part(*section, dem::ContactSlot::Tangential, law.tangential);
+  law.rolling = read_part(*section, dem::ContactSlot::Rolling, law.rolling);
+  law.cohesion = read_part(*section, dem::ContactSlot::Cohesion, law.cohesion);
+  if (section->has("rolling_damping_ratio")) {
+    if (law.rolling != dem::RollingPart::ElasticPlasticSpringDashpot)
+      section->fail("rolling_damping_ratio", "only used by 'rolling: epsd'");
+    law.rolling_damping_ratio = section->required<double>("rolling_damping_ratio", Range::closed(0.0, 1.0));
+  }
+  return law;
+}
+
+TimeSpec read_time(const YamlSection& root) {
+  const YamlSection time = root.section("time");
+  expect_keys(time, {"step_s", "safety_fraction", "allow_unstable_step", "duration_s", "stop_when"});
+  TimeSpec spec;
+  spec.step_at = SceneKey(time, "step_s");
+  spec.safety_fraction_at = SceneKey(time, "safety_fraction");
+  if (time.has("step_s")) {
+    // A number of seconds or the word auto.
+    const std::string text = time.optional<std::string>("step_s", "auto");
+    if (text != "auto") {
+      try {
+        spec.step_s = time.required<double>("step_s", Range::positive());
+      } catch (const SceneError&) {
+        time.fail("step_s", "must be a time step in seconds > 0 or 'auto', got '" + text + "'");
+      }
+    }
+  }
+  spec.safety_fraction = time.optional<double>("safety_fraction", 0.2, Range::open_closed(0.0, 1.0));
+  spec.allow_unstable_step = time.optional<bool>("allow_unstable_step", false);
+  if (spec.step_s && time.has("safety_fraction"))
+    time.fail("safety_fraction", "only used with 'step_s: auto'");
+  if (one_of(time, "duration_s", "stop_when")) {
+    spec.duration_s = time.required<double>("duration_s", Range::positive());
+  } else {
+    const YamlSection stop = time.section("stop_when");
+    expect_keys(stop, {"kinetic_energy_below_J", "check_every_s", "min_time_s", "max_time_s"});
+    StopWhenSpec s;
+    s.kinetic_energy_below_J = stop.required<double>("kinetic_energy_below_J", Range::positive());
+    s.check_every_s = stop.optional<double>("check_every_s", 0.01, Range::positive());
+    s.min_time_s = stop.optional<double>("min_time_s", 0.0, Range::non_negative());
+    s.max_time_s = stop.required<double>("max_time_s", Range::positive());
+    if (!(s.max_time_s > s.min_time_s))
+      stop.fail("max_time_s", "must be greater than min_time_s (" + std::to_string(s.min_time_s) + " s)");
+    spec.stop_when = s;
+  }
+  return spec;
+}
+
+// orientation: {axis_angle_deg: [ax, ay, az, deg]} or {quaternion: [w, x, y, z]}
+dem::Quat read_orientation(const YamlSection& wall) {
+  const auto section = wall.optional_section("orientation");
+  if (!section) return dem::Quat::Identity();
+  expect_keys(*section, {"axis_angle_deg", "quaternion"});
+  if (one_of(*section, "axis_angle_deg", "quaternion")) {
+    const auto v = section->required<std::vector<double>>("axis_angle_deg");
+    if (v.size() != 4) section->fail("axis_angle_deg", "must be [axis_x, axis_y, axis_z, angle_deg]");
+    const Vec3 axis(v[0], v[1], v[2]);
+    if (!(axis.norm() > 0)) section->fail("axis_angle_deg", "the rotation axis must not be zero");
+    return dem::Quat(Eigen::AngleAxisd(v[3] * std::numbers::pi / 180.0, axis.normalized()));
+  }
+  const auto v = section->required<std::vector<double>>("quaternion");
+  if (v.size() != 4) section->fail("quaternion", "must be [w, x, y, z]");
+  const dem::Quat q(v[0], v[1], v[2], v[3]);
+  if (!(q.norm() > 0)) section->fail("quaternion", "must not be zero");
+  return q.normalized();
+}
+
+dem::geometry::BodyModel read_body_model(const YamlSection& shape) {
+  return shape.optional_enum("model", dem::geometry::BodyModel::solid,
+                             {{"solid", dem::geometry::BodyModel::solid}, {"shell", dem::geometry::BodyModel::thin_shell}});
+}
+
+// End-disc flags of a shell; a solid always has its discs, so asking for them is an error.
+bool read_disc(const YamlSection& shape, std::string_view key, dem::geometry::BodyModel model) {
+  if (model == dem::geometry::BodyModel::solid) {
+    if (shape.has(key)) shape.fail(key, "only for 'model: shell' (a solid has both end discs)");
+    return true;
+  }
+  return shape.optional<bool>(key, false);
+}
+
+// Box faces by name: -x +x -y +y -z +z (BoxFace order).
+constexpr std::array<std::string_view, 6> kBoxFaceNames{"-x", "+x", "-y", "+y", "-z", "+z"};
+
+template <class Build>
+auto built(const YamlSection& shape, std::string_view key, Build build) {
+  try {
+    return build();
+  } catch (const std::invalid_argument& e) {
+    shape.fail(key, e.what());
+  }
+}
+
+ShapeSpec read_shape(const YamlSection& wall) {
+  namespace g = dem::geometry;
+  const YamlSection shape = wall.section("shape");
+  enum class Type { plane, plate, box, cylinder, frustum, mesh };
+  // Without a type, a misspelt 'type' is reported as unknown (the keys of every type are known here).
+  if (!shape.has("type"))
+    expect_keys(shape, {"point", "normal", "centre", "axis_u", "size_m", "open_faces", "radius_m", "length_m", "model",
+                        "disc_at_minus_z", "disc_at_plus_z", "r0_m", "z0_m", "r1_m", "z1_m", "disc_at_z0", "disc_at_z1",
+                        "file", "scale"});
+  const Type type = shape.required_enum<Type>("type", {{"plane", Type::plane},
+                                                       {"plate", Type::plate},
+                                                       {"box", Type::box},
+                                                       {"cylinder", Type::cylinder},
+                                                       {"frustum", Type::frustum},
+                                                       {"mesh", Type::mesh}});
+  switch (type) {
+    case Type::plane: {
+      expect_keys(shape, {"type", "point", "normal"});
+      const Vec3 point = shape.optional<Vec3>("point", Vec3::Zero());
+      const Vec3 normal = shape.required<Vec3>("normal");
+      return built(shape, "normal", [&] { return g::InfinitePlane(point, normal); });
+    }
+    case Type::plate: {
+      expect_keys(shape, {"type", "centre", "normal", "axis_u", "size_m"});
+      const Vec3 centre = shape.optional<Vec3>("centre", Vec3::Zero());
+      const Vec3 normal = shape.optional<Vec3>("normal", Vec3::UnitZ());
+      const Vec3 axis_u = shape.optional<Vec3>("axis_u", Vec3::UnitX());
+      const auto size = shape.required<std::vector<double>>("size_m", Range::positive());
+      if (size.size() != 2) shape.fail("size_m", "must be [size_u, size_v], the plate's edge lengths in m");
+      return built(shape, "axis_u", [&] { return g::RectanglePlate(centre, normal, axis_u, 0.5 * size[0], 0.5 * size[1]); });
+    }
+    case Type::box: {
+      expect_keys(shape, {"type", "size_m", "open_faces"});
+      const Vec3 size = shape.required<Vec3>("size_m", Range::positive());
+      std::array<bool, 6> enabled{true, true, true, true, true, true};
+      for (const std::string& face : shape.optional<std::vector<std::string>>("open_faces", {})) {
+        const auto it = std::find(kBoxFaceNames.begin(), kBoxFaceNames.end(), face);
+        if (it == kBoxFaceNames.end())
+          shape.fail("open_faces", "faces are named -x, +x, -y, +y, -z, +z; got '" + face + "'");
+        enabled[static_cast<std::size_t>(it - kBoxFaceNames.begin())] = false;
+      }
+      return built(shape, "open_faces", [&] { return g::Box(0.5 * size, enabled); });
+    }
+    case Type::cylinder: {
+      expect_keys(shape, {"type", "radius_m", "length_m", "model", "disc_at_minus_z", "disc_at_plus_z"});
+      const double radius = shape.required<double>("radius_m", Range::positive());
+      const double length = shape.required<double>("length_m", Range::positive());
+      const auto model = read_body_model(shape);
+      const bool minus = read_disc(shape, "disc_at_minus_z", model), plus = read_disc(shape, "disc_at_plus_z", model);
+      return built(shape, "radius_m", [&] {
+        return model == g::BodyModel::solid ? g::Cylinder::solid(radius, length) : g::Cylinder::shell(radius, length, minus, plus);
+      });
+    }
+    case Type::frustum: {
+      expect_keys(shape, {"type", "r0_m", "z0_m", "r1_m", "z1_m", "model", "disc_at_z0", "disc_at_z1"});
+      const double r0 = shape.required<double>("r0_m", Range::non_negative());
+      const double z0 = shape.required<double>("z0_m");
+      const double r1 = shape.required<double>("r1_m", Range::non_negative());
+      const double z1 = shape.required<double>("z1_m");
+      if (!(z1 > z0)) shape.fail("z1_m", "must be greater than z0_m");
+      const auto model = read_body_model(shape);
+      const bool d0 = read_disc(shape, "disc_at_z0", model), d1 = read_disc(shape, "disc_at_z1", model);
+      return built(shape, "r0_m", [&] {
+        return model == g::BodyModel::solid ? g::Frustum::solid(r0, z0, r1, z1) : g::Frustum::shell(r0, z0, r1, z1, d0, d1);
+      });
+    }
+    case Type::mesh: {
+      expect_keys(shape, {"type", "file", "scale"});
+      MeshFileSpec mesh;
+      mesh.file = shape.required_file("file");
+      mesh.scale_to_m = shape.optional<double>("scale", 1.0, Range::positive());
+      return mesh;
+    }
+  }
+  shape.fail("type", "unknown shape type");
+}
+
+WallSpec read_wall(const YamlSection& wall) {
+  expect_keys(wall, {"name", "material", "shape", "position", "orientation", "motion", "torque_reference"});
+  WallSpec spec;
+  spec.name = wall.required<std::string>("name");
+  if (!is_plain_name(spec.name))
+    wall.fail("name", "wall names are letters, digits and '_' (they name the wall's series in run.h5), got '" +
+                          spec.name + "'");
+  spec.name_at = SceneKey(wall, "name");
+  spec.material = wall.required<std::string>("material");
+  spec.material_at = SceneKey(wall, "material");
+  spec.shape = read_shape(wall);
+  spec.shape_at = SceneKey(wall, "shape");
+  spec.position = wall.optional<Vec3>("position", Vec3::Zero());
+  spec.orientation = read_orientation(wall);
+  spec.torque_reference = wall.optional<Vec3>("torque_reference", spec.position);
+  if (const auto motion = wall.optional_section("motion")) {
+    expect_keys(*motion, {"velocity_m_s", "angular_velocity_rad_s", "rotation_centre", "start_s", "stop_s"});
+    spec.motion.kind = dem::WallMotion::Kind::Kinematic;
+    spec.motion.velocity = motion->optional<Vec3>("velocity_m_s", Vec3::Zero());
+    spec.motion.angular_velocity = motion->optional<Vec3>("angular_velocity_rad_s", Vec3::Zero());
+    spec.motion.rotation_centre = motion->optional<Vec3>("rotation_centre", spec.position);
+    spec.motion.start_time_s = motion->optional<double>("start_s", 0.0, Range::non_negative());
+    spec.motion.stop_time_s = motion->optional<double>("stop_s", std::numeric_limits<double>::infinity(),
+                                                       Range::greater_than(spec.motion.start_time_s));
+  }
+  return spec;
+}
+
+dem::FillRegion read_fill_region(const YamlSection& fill) {
+  const YamlSection region = fill.section("region");
+  if (!region.has("type")) expect_keys(region, {"lo", "hi", "radius_m"});
+  dem::FillRegion out;
+  out.kind = region.required_enum<dem::FillRegion::Kind>(
+      "type", {{"box", dem::FillRegion::Kind::Box}, {"cylinder", dem::FillRegion::Kind::Cylinder}});
+  if (out.kind == dem::FillRegion::Kind::Box)
+    expect_keys(region, {"type", "lo", "hi"});
+  else
+    expect_keys(region, {"type", "lo", "hi", "radius_m"});
+  out.lo = region.required<Vec3>("lo");
+  out.hi = region.required<Vec3>("hi");
+  if (out.kind == dem::FillRegion::Kind::Box) {
+    if ((out.hi.array() <= out.lo.array()).any()) region.fail("hi", "must be above lo in x, y and z");
+  } else {
+    // lo and hi are the centres of the bottom and top faces: the axis is vertical.
+    if (out.lo.x() != out.hi.x() || out.lo.y() != out.hi.y())
+      region.fail("hi", "a cylinder region's axis is vertical: lo and hi (its bottom and top centres) must share x and y");
+    if (!(out.hi.z() > out.lo.z())) region.fail("hi", "must be above lo in z");
+    out.cylinder_radius_m = region.required<double>("radius_m", Range::positive());
+  }
+  return out;
+}
+
+FillSourceSpec read_fill(const YamlSection& fill, std::uint64_t default_seed) {
+  expect_keys(fill, {"region", "sizes", "fractions", "count", "solid_fraction", "material", "min_gap_m", "seed"});
+  FillSourceSpec spec;
+  dem::FillRequest& q = spec.request;
+  q.region = read_fill_region(fill);
+  spec.region_at = SceneKey(fill, "region");
+  const auto sizes = fill.section_list("sizes");
+  if (sizes.empty()) fill.fail("sizes", "needs at least one size class");
+  double fraction_sum = 0.0;
+  for (const YamlSection& size : sizes) {
+    expect_keys(size, {"diameter_m", "radius_m", "fraction"});
+    dem::SizeClass c;
+    c.radius_m = one_of(size, "diameter_m", "radius_m") ? 0.5 * size.required<double>("diameter_m", Range::positive())
+                                                         : size.required<double>("radius_m", Range::positive());
+    c.fraction = size.optional<double>("fraction", 1.0, Range::non_negative());
+    fraction_sum += c.fraction;
+    q.sizes.push_back(c);
+  }
+  if (!(fraction_sum > 0)) fill.fail("sizes", "the fractions sum to zero");
+  q.by_volume = fill.optional_enum("fractions", false, {{"number", false}, {"volume", true}});
+  spec.amount_at = SceneKey(fill, one_of(fill, "count", "solid_fraction") ? "count" : "solid_fraction");
+  if (fill.has("count"))
+    q.count = fill.required<std::int64_t>("count", Range::positive());
+  else
+    q.solid_fraction = fill.required<double>("solid_fraction", Range::open(0.0, 0.74));
+  q.min_gap_m = fill.optional<double>("min_gap_m", 0.0, Range::non_negative());
+  q.seed = static_cast<std::uint64_t>(
+      fill.optional<std::int64_t>("seed", static_cast<std::int64_t>(default_seed), Range::non_negative()));
+  spec.material = fill.required<std::string>("material");
+  spec.material_at = SceneKey(fill, "material");
+  return spec;
+}
+
+LammpsSourceSpec read_lammps(const YamlSection& source) {
+  expect_keys(source, {"file", "material"});
+  LammpsSourceSpec spec;
+  spec.file = source.required_file("file");
+  spec.file_at = SceneKey(source, "file");
+  spec.material = source.required<std::string>("material");
+  spec.material_at = SceneKey(source, "material");
+  return spec;
+}
+
+std::vector<ParticleSourceSpec> read_particles(const YamlSection& root, std::uint64_t seed) {
+  const auto items = root.section_list("particles");
+  if (items.empty()) root.fail("particles", "needs at least one particle source (fill or lammps_data)");
+  std::vector<ParticleSourceSpec> out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const YamlSection& item = items[i];
+    expect_keys(item, {"fill", "lammps_data"});
+    if (one_of(item, "fill", "lammps_data"))
+      out.emplace_back(read_fill(item.section("fill"), seed + i));  // each fill its own default seed
+    else
+      out.emplace_back(read_lammps(item.section("lammps_data")));
+  }
+  return out;
+}
+
+OutputSpec read_output(const YamlSection& root) {
+  OutputSpec spec;
+  spec.fields = snapshot_field_names();
+  const auto output = root.optional_section("output");
+  if (!output) return spec;
+  expect_keys(*output, {"snapshot_interval_s", "series_interval_s", "fields"});
+  if (output->has("snapshot_interval_s"))
+    spec.snapshot_interval_s = output->required<double>("snapshot_interval_s", Range::positive());
+  spec.series_interval_s = output->optional<double>("series_interval_s", spec.series_interval_s, Range::positive());
+  if (output->has("fields")) {
+    const auto asked = output->required<std::vector<std::string>>("fields");
+    std::set<std::string> wanted{"position", "radius", "id"};  // needed to draw and to restart a bed
+    for (const std::string& field : asked) {
+      const auto& names = snapshot_field_names();
+      if (std::find(names.begin(), names.end(), field) == names.end()) {
+        std::string allowed;
+        for (const auto& name : names) allowed += (allowed.empty() ? "" : ", ") + name;
+        output->fail("fields", "unknown field '" + field + "' (fields: " + allowed + ")");
+      }
+      wanted.insert(field);
+    }
+    spec.fields.clear();
+    for (const auto& name : snapshot_field_names())
+      if (wanted.count(name) > 0) spec.fields.push_back(name);
+  }
+  return spec;
+}
+
+// The material names of a scene, checked where they are used.
+class MaterialNames {
+ public:
+  explicit MaterialNames(const std::vector<MaterialSpec>& materials) {
+    for (const auto& m : materials) names_.push_back(m.material.name);
+  }
+  void check(const std::string& name, const SceneKey& at) const {
+    if (std::find(names_.begin(), names_.end(), name) != names_.end()) return;
+    std::string known;
+    for (const auto& n : names_) known += (known.empty() ? "'" : ", '") + n + "'";
+    at.fail("unknown material '" + name + "' (materials: " + known + ")");
+  }
+
+ private:
+  std::vector<std::string> names_;
+};
+
+std::vector<MaterialSpec> read_materials(const YamlSection& root) {
+  std::vector<MaterialSpec> out;
+  for (const auto& [name, section] : root.named_sections("materials")) {
+    expect_keys(section, {"density_kg_m3", "shear_modulus_Pa", "poisson_ratio"});
+    MaterialSpec m;
+    m.material.name = name;
+    m.material.density_kg_m3 = section.required<double>("density_kg_m3", Range::positive());
+    m.material.shear_modulus_Pa = section.required<double>("shear_modulus_Pa", Range::positive());
+    m.material.poisson_ratio = section.required<double>("poisson_ratio", Range::open(-1.0, 0.5));
+    m.at = SceneKey(section, "density_kg_m3");
+    out.push_back(m);
+  }
+  if (out.empty()) root.fail("materials", "needs at least one material");
+  return out;
+}
+
+std::vector<InteractionSpec> read_interactions(const YamlSection& root, const MaterialNames& names,
+                                               const dem::ContactLaw& law) {
+  std::vector<InteractionSpec> out;
+  std::map<std::pair<std::string, std::string>, std::string> seen;  // sorted pair -> its key path
+  for (const YamlSection& item : root.section_list("interactions")) {
+    expect_keys(item, {"pair", "restitution", "friction_static", "friction_rolling", "surface_energy_J_m2"});
+    InteractionSpec spec;
+    spec.at = SceneKey(item, "pair");
+    const auto pair = item.required<std::vector<std::string>>("pair");
+    if (pair.size() != 2) item.fail("pair", "must name two materials: [a, b]");
+    spec.pair = {pair[0], pair[1]};
+    names.check(pair[0], spec.at);
+    names.check(pair[1], spec.at);
+    const auto sorted = std::minmax(pair[0], pair[1]);
+    const auto [previous, inserted] = seen.emplace(std::pair(sorted.first, sorted.second), spec.at.path());
+    if (!inserted) item.fail("pair", "the pair " + pair[0] + "-" + pair[1] + " is already given at " + previous->second);
+    dem::PairProperties& p = spec.properties;
+    p.restitution = item.required<double>("restitution", Range::open_closed(0.0, 1.0));
+    p.friction_static = item.required<double>("friction_static", Range::non_negative());
+    p.friction_rolling = item.required<double>("friction_rolling", Range::non_negative());
+    p.surface_energy_J_m2 = item.optional<double>("surface_energy_J_m2", 0.0, Range::non_negative());
+    if (p.surface_energy_J_m2 > 0 && law.cohesion == dem::CohesionPart::None)
+      item.fail("surface_energy_J_m2", "has no effect with contact_law.cohesion 'none'; remove it or choose a cohesion part");
+    out.push_back(spec);
+  }
+  return out;
+}
+
+// Every pair of materials that can meet needs an interaction: particles with particles, particles
+// with walls (walls never touch each other).
+void check_pairs_complete(const SceneSpec& spec, const YamlSection& root) {
+  auto has_pair = [&](const std::string& a, const std::string& b) {
+    return std::any_of(spec.interactions.begin(), spec.interactions.end(), [&](const InteractionSpec& i) {
+      return (i.pair[0] == a && i.pair[1] == b) || (i.pair[0] == b && i.pair[1] == a);
+    });
+  };
+  std::vector<std::string> particle_materials;
+  for (const auto& source : spec.particles) {
+    const std::string& m = std::visit([](const auto& s) -> const std::string& { return s.material; }, source);
+    if (std::find(particle_materials.begin(), particle_materials.end(), m) == particle_materials.end())
+      particle_materials.push_back(m);
+  }
+  auto missing = [&](const std::string& a, const std::string& b, const std::string& why) {
+    root.fail("interactions", "no interaction for the pair [" + a + ", " + b + "] (" + why +
+                                  "); every pair of materials that can meet needs restitution and friction");
+  };
+  for (std::size_t i = 0; i < particle_materials.size(); ++i)
+    for (std::size_t j = i; j < particle_materials.size(); ++j) {
+      const auto& a = particle_materials[i];
+      const auto& b = particle_materials[j];
+      if (!has_pair(a, b))
+        missing(a, b, a == b ? "particles of '" + a + "' meet each other" : "particles of '" + a + "' meet particles of '" + b + "'");
+    }
+  for (const auto& wall : spec.walls)
+    for (const auto& p : particle_materials)
+      if (!has_pair(p, wall.material))
+        missing(p, wall.material, "particles of '" + p + "' meet wall '" + wall.name + "' of '" + wall.material + "'");
+}
+
+}  // namespace
+
+SceneSpec read_scene(const YamlDocument& document) {
+  const YamlSection root = document.root();
+  expect_keys(root, {"name", "description", "seed", "time", "gravity_m_s2", "domain", "neighbor", "contact_law",
+                     "materials", "interactions", "walls", "particles", "output"});
+  SceneSpec spec;
+  spec.source_name = document.source_name();
+  spec.name = std::filesystem::path(document.source_name()).stem().string();
+  spec.name = root.optional<std::string>("name", spec.name);
+  if (!is_plain_name(spec.name, "-.") || spec.name.front() == '.')
+    root.fail("name", "a scene name is letters, digits, '_', '-' and '.' (it names the output folder), got '" +
+                          spec.name + "'");
+  spec.description = root.optional<std::string>("description", "");
+  spec.seed = static_cast<std::uint64_t>(root.optional<std::int64_t>("seed", 12345, Range::non_negative()));
+  spec.time = read_time(root);
+  spec.gravity = root.optional<Vec3>("gravity_m_s2", spec.gravity);
+
+  const YamlSection domain = root.section("domain");
+  expect_keys(domain, {"lo", "hi"});
+  spec.domain_lo = domain.required<Vec3>("lo");
+  spec.domain_hi = domain.required<Vec3>("hi");
+  if ((spec.domain_hi.array() <= spec.domain_lo.array()).any()) domain.fail("hi", "must be above lo in x, y and z");
+  spec.domain_at = SceneKey(root, "domain");
+
+  if (const auto neighbor = root.optional_section("neighbor")) {
+    expect_keys(*neighbor, {"skin_m"});
+    if (neighbor->has("skin_m")) spec.skin_m = neighbor->required<double>("skin_m", Range::positive());
+  }
+  spec.law = read_contact_law(root);
+  spec.materials = read_materials(root);
+  const MaterialNames names(spec.materials);
+  spec.interactions = read_interactions(root, names, spec.law);
+
+  std::set<std::string> wall_names;
+  for (const YamlSection& wall : root.optional_section_list("walls")) {
+    WallSpec w = read_wall(wall);
+    names.check(w.material, w.material_at);
+    if (!wall_names.insert(w.name).second) w.name_at.fail("another wall is named '" + w.name + "'");
+    spec.walls.push_back(std::move(w));
+  }
+  spec.particles = read_particles(root, spec.seed);
+  for (const auto& source : spec.particles)
+    std::visit([&](const auto& s) { names.check(s.material, s.material_at); }, source);
+  spec.output = read_output(root);
+
+  document.reject_unknown_keys();
+  check_pairs_complete(spec, root);
+  spec.scene_text = document.text();
+  return spec;
+}
+
+}  // namespace rollsim::app

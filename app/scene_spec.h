@@ -1,0 +1,141 @@
+#pragma once
+// A scene as plain data (MuJoCo's mjSpec): what the YAML file says, checked key by key, before any
+// solver state exists. read_scene() fills it from a YamlDocument; compile() (scene_compiler.h) turns
+// it into a dem::Model and dem::State. Every value that a later check can refuse keeps a SceneKey, so
+// an error found while compiling (a mesh that does not load, a dt above the stable bound, a region too
+// small for its spheres) still names the file, the line and the key.
+//
+// The keys, their units, defaults and ranges are documented in docs/scene-format.md.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "app/yaml_document.h"
+#include "dem/contact_law.h"
+#include "dem/geometry/shape.h"
+#include "dem/interaction_table.h"
+#include "dem/material.h"
+#include "dem/region_fill.h"
+#include "dem/types.h"
+#include "dem/wall.h"
+
+namespace rollsim::app {
+
+// Where a value came from: a key of a map in the scene file. Default-constructed (a spec built in
+// code) it has no place, and its errors carry only the key path.
+class SceneKey {
+ public:
+  SceneKey() = default;
+  SceneKey(YamlSection section, std::string key);
+  explicit SceneKey(std::string key_path) : key_(std::move(key_path)) {}
+
+  // Throws SceneError at this key (file:line:column: key 'a.b': reason).
+  [[noreturn]] void fail(const std::string& reason) const;
+  std::string path() const;  // "walls[1].shape.file"
+
+ private:
+  std::optional<YamlSection> section_;
+  std::string key_;
+};
+
+struct MaterialSpec {
+  dem::Material material;
+  SceneKey at;  // materials.<name>
+};
+
+struct InteractionSpec {
+  std::array<std::string, 2> pair;  // material names, in file order
+  dem::PairProperties properties;
+  SceneKey at;  // interactions[i].pair
+};
+
+// A mesh wall before its file is read: compile() loads it (dem/geometry/mesh_loader.h).
+struct MeshFileSpec {
+  std::filesystem::path file;  // absolute, resolved against the scene file's folder; exists
+  double scale_to_m = 1.0;     // multiplies every coordinate (1e-3 for a CAD export in mm)
+};
+
+// The analytic shapes are built (and checked by their constructors) while reading.
+using ShapeSpec = std::variant<dem::geometry::InfinitePlane, dem::geometry::RectanglePlate, dem::geometry::Box,
+                               dem::geometry::Cylinder, dem::geometry::Frustum, MeshFileSpec>;
+
+struct WallSpec {
+  std::string name;      // [A-Za-z0-9_]+, unique: it names the wall's series in run.h5
+  std::string material;  // a key of materials
+  ShapeSpec shape;
+  dem::Vec3 position = dem::Vec3::Zero();  // m, world frame origin of the shape's local frame
+  dem::Quat orientation = dem::Quat::Identity();
+  dem::WallMotion motion;                  // Fixed unless a motion section is given
+  dem::Vec3 torque_reference = dem::Vec3::Zero();  // m, world frame at t = 0
+  SceneKey name_at, material_at, shape_at;
+};
+
+struct FillSourceSpec {
+  dem::FillRequest request;  // region, sizes, fractions, count or solid fraction, gap, seed
+  std::string material;
+  SceneKey region_at, amount_at, material_at;  // amount: count or solid_fraction
+};
+
+struct LammpsSourceSpec {
+  std::filesystem::path file;  // absolute; exists
+  std::string material;
+  SceneKey file_at, material_at;
+};
+
+using ParticleSourceSpec = std::variant<FillSourceSpec, LammpsSourceSpec>;
+
+// Stop once the kinetic energy has fallen below a threshold (a bed at rest).
+struct StopWhenSpec {
+  double kinetic_energy_below_J = 0.0;  // total translational + rotational kinetic energy, J
+  double check_every_s = 0.01;          // simulated seconds between checks
+  double min_time_s = 0.0;              // never stop before this
+  double max_time_s = 0.0;              // stop here even if still moving
+};
+
+struct TimeSpec {
+  std::optional<double> step_s;        // s; nullopt: "auto" = safety_fraction x Rayleigh time
+  double safety_fraction = 0.2;        // of the Rayleigh time, for "auto"
+  bool allow_unstable_step = false;    // accept a dt above the stable bound (0.4 T_R), with a warning
+  std::optional<double> duration_s;    // exactly one of duration_s and stop_when
+  std::optional<StopWhenSpec> stop_when;
+  SceneKey step_at, safety_fraction_at;
+};
+
+struct OutputSpec {
+  std::optional<double> snapshot_interval_s;  // s; nullopt: only the first and the last snapshot
+  double series_interval_s = 1e-3;            // s, wall and energy series rows
+  std::vector<std::string> fields;            // snapshot fields; always holds position, radius and id
+};
+
+struct SceneSpec {
+  std::string name;               // the scene's name (default: the file's stem): out/<name>, summary.json
+  std::string description;
+  std::string source_name;        // the scene file as named in messages
+  std::string scene_text;         // the scene as run: the file, or the tree after --set overrides
+  std::uint64_t seed = 12345;
+  TimeSpec time;
+  dem::Vec3 gravity = dem::Vec3(0, 0, -9.81);  // m/s^2
+  dem::Vec3 domain_lo = dem::Vec3::Zero(), domain_hi = dem::Vec3::Ones();  // m
+  SceneKey domain_at;
+  std::optional<double> skin_m;   // Verlet skin, m; nullopt: the solver's default
+  dem::ContactLaw law;
+  std::vector<MaterialSpec> materials;
+  std::vector<InteractionSpec> interactions;
+  std::vector<WallSpec> walls;
+  std::vector<ParticleSourceSpec> particles;
+  OutputSpec output;
+};
+
+// The snapshot fields a run can write, in file order (dem/io/hdf5_run_layout.h).
+const std::vector<std::string>& snapshot_field_names();
+
+// Reads and checks every key of the scene; throws SceneError at the first problem. Checks that need
+// no file beyond the scene (names, ranges, cross references, missing interaction pairs) are made here;
+// meshes and LAMMPS files are only checked to exist.
+SceneSpec read_scene(const YamlDocument& document);
+
+}  // namespace rollsim::app

@@ -1,0 +1,291 @@
+// The scene reader and compiler in process: keys land where they belong in the SceneSpec and in the
+// dem::Model and State, defaults are the documented ones, errors found while compiling still point at
+// their key, and the shipped scenes (scenes/default.yaml, scenes/examples/) compile.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include "app/run_driver.h"
+#include "app/scene_compiler.h"
+#include "app/scene_spec.h"
+#include "dem/io/lammps_data_writer.h"
+#include "tests/app/tiny_scene.h"
+#include "tests/support/scratch_dir.h"
+
+namespace rollsim::app {
+namespace {
+
+namespace fs = std::filesystem;
+using dem::Vec3;
+
+class SceneCompiler : public ::testing::Test {
+ protected:
+  SceneCompiler() { test::write_lid_stl(dir_ / "lid.stl"); }
+
+  SceneSpec read(const std::string& text, const std::vector<std::string>& overrides = {}) {
+    YamlDocument doc = YamlDocument::from_string(text, "scene.yaml", dir_.path());
+    doc.apply_overrides(overrides);
+    return read_scene(doc);
+  }
+  // The SceneError of reading and compiling `text`.
+  SceneError error_of(const std::string& text) {
+    try {
+      compile(read(text));
+    } catch (const SceneError& e) {
+      return e;
+    }
+    ADD_FAILURE() << "no SceneError";
+    return SceneError("", 0, 0, "", "");
+  }
+
+  test::ScratchDir dir_;
+};
+
+TEST_F(SceneCompiler, KeysLandInTheSpecWithTheirDefaults) {
+  const SceneSpec spec = read(test::tiny_scene());
+  EXPECT_EQ(spec.name, "tiny");
+  EXPECT_EQ(spec.seed, 5u);
+  EXPECT_EQ(spec.time.step_s, 1e-4);
+  EXPECT_EQ(spec.time.duration_s, 0.004);
+  EXPECT_FALSE(spec.time.stop_when.has_value());
+  EXPECT_EQ(spec.gravity, Vec3(0, 0, -9.81));  // default
+  EXPECT_EQ(spec.domain_hi, Vec3(0.06, 0.06, 0.08));
+  EXPECT_FALSE(spec.skin_m.has_value());
+  EXPECT_EQ(spec.law.rolling, dem::RollingPart::ConstantDirectionalTorque);  // dem::ContactLaw's default
+  ASSERT_EQ(spec.materials.size(), 2u);
+  EXPECT_EQ(spec.materials[1].material.name, "steel");
+  EXPECT_EQ(spec.materials[1].material.shear_modulus_Pa, 7.0e10);
+  ASSERT_EQ(spec.interactions.size(), 2u);
+  EXPECT_EQ(spec.interactions[1].properties.friction_rolling, 0.15);
+  EXPECT_EQ(spec.interactions[1].properties.surface_energy_J_m2, 0.0);
+  ASSERT_EQ(spec.walls.size(), 2u);
+  const auto& box = std::get<dem::geometry::Box>(spec.walls[0].shape);
+  EXPECT_EQ(box.half_extents, Vec3(0.025, 0.025, 0.035));
+  EXPECT_FALSE(box.face_enabled[dem::geometry::box_plus_z]);
+  EXPECT_TRUE(box.face_enabled[dem::geometry::box_minus_z]);
+  EXPECT_EQ(spec.walls[0].torque_reference, spec.walls[0].position);  // default: the wall's position
+  EXPECT_EQ(spec.walls[0].motion.kind, dem::WallMotion::Kind::Fixed);
+  EXPECT_EQ(std::get<MeshFileSpec>(spec.walls[1].shape).scale_to_m, 0.001);
+  const auto& fill = std::get<FillSourceSpec>(spec.particles[0]);
+  EXPECT_EQ(fill.request.seed, 5u);  // the scene's seed (plus the source's index, 0)
+  EXPECT_EQ(fill.request.count, 40);
+  EXPECT_FALSE(fill.request.by_volume);
+  EXPECT_EQ(spec.output.snapshot_interval_s, 1e-3);
+  EXPECT_EQ(spec.output.fields, snapshot_field_names());  // all eight by default
+}
+
+TEST_F(SceneCompiler, CompilesMaterialsPairsWallsAndParticles) {
+  const CompiledScene c = compile(read(test::tiny_scene()));
+  const dem::Model& m = c.model;
+  EXPECT_EQ(m.materials.size(), 2u);
+  EXPECT_EQ(m.interactions.get(0, 1).restitution, 0.40);
+  EXPECT_EQ(m.interactions.get(1, 0).friction_static, 0.51);
+  EXPECT_FALSE(m.interactions.has(1, 1));  // steel never meets steel
+  EXPECT_EQ(m.time_step_s, 1e-4);
+  ASSERT_EQ(m.walls.size(), 2u);
+  EXPECT_EQ(m.walls[1].material, 1);
+  // The lid mesh, read in mm and scaled to m.
+  const auto& lid = std::get<dem::geometry::TriangleMesh>(m.walls[1].shape);
+  EXPECT_EQ(lid.triangle_count(), 2);
+  EXPECT_NEAR(lid.bounds().upper.x(), 0.05, 1e-15);
+  // 40 spheres with ids 1..40 inside the fill region, not overlapping.
+  const dem::Particles& p = c.state.particles;
+  ASSERT_EQ(p.size(), 40u);
+  std::set<dem::ParticleId> ids(p.id.begin(), p.id.end());
+  EXPECT_EQ(*ids.begin(), 1);
+  EXPECT_EQ(*ids.rbegin(), 40);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_EQ(p.radius[i], 0.005);
+    EXPECT_GE(p.position[i].z() - p.radius[i], 0.01 - 1e-15);
+    EXPECT_LE(p.position[i].x() + p.radius[i], 0.05 + 1e-15);
+    for (std::size_t j = 0; j < i; ++j) EXPECT_GE((p.position[i] - p.position[j]).norm(), 0.01 - 1e-12);
+  }
+  EXPECT_NEAR(c.limits.rayleigh_time_s, std::numbers::pi * 0.005 * std::sqrt(2680 / 1.2e6) / (0.1631 * 0.38 + 0.8766),
+              1e-15);
+}
+
+TEST_F(SceneCompiler, WallPoseOrientationAndMotion) {
+  const SceneSpec spec = read(test::tiny_scene(
+      {{27, "    position: [0, 0, 0.07]\n"
+            "    orientation: {axis_angle_deg: [1, 0, 0, 90]}\n"
+            "    motion: {velocity_m_s: [0.5, 0, 0], angular_velocity_rad_s: [0, 2, 0], start_s: 0.001, stop_s: 0.003}\n"
+            "    torque_reference: [0, 0.1, 0]"}}));
+  const WallSpec& lid = spec.walls[1];
+  EXPECT_TRUE(lid.orientation.isApprox(dem::Quat(Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitX()))));
+  EXPECT_EQ(lid.motion.kind, dem::WallMotion::Kind::Kinematic);
+  EXPECT_EQ(lid.motion.velocity, Vec3(0.5, 0, 0));
+  EXPECT_EQ(lid.motion.rotation_centre, lid.position);  // default: the wall's position
+  EXPECT_EQ(lid.motion.start_time_s, 0.001);
+  EXPECT_EQ(lid.motion.stop_time_s, 0.003);
+  EXPECT_EQ(lid.torque_reference, Vec3(0, 0.1, 0));
+  const SceneSpec q = read(test::tiny_scene({{27, "    orientation: {quaternion: [0, 0, 0, 2]}"}}));
+  EXPECT_TRUE(q.walls[1].orientation.isApprox(dem::Quat(0, 0, 0, 1)));
+}
+
+TEST_F(SceneCompiler, EveryShapeType) {
+  const std::string walls =
+      "  - {name: a, material: steel, shape: {type: plane, point: [0, 0, 0.001], normal: [0, 0, 2]}}\n"
+      "  - {name: b, material: steel, shape: {type: plate, size_m: [0.4, 0.2], normal: [1, 0, 0], axis_u: [0, 1, 0]}}\n"
+      "  - {name: c, material: steel, shape: {type: cylinder, radius_m: 0.065, length_m: 0.6}}\n"
+      "  - {name: d, material: steel, shape: {type: cylinder, radius_m: 0.2, length_m: 0.3, model: shell, disc_at_minus_z: true}}\n"
+      "  - {name: e, material: steel, shape: {type: frustum, r0_m: 0.225, z0_m: 0, r1_m: 0, z1_m: 0.1575}}\n"
+      "  - {name: f, material: steel, shape: {type: frustum, r0_m: 0.03, z0_m: 0, r1_m: 0.08, z1_m: 0.12, model: shell}}";
+  const SceneSpec spec = read(test::tiny_scene({{20, walls}, {21, ""}, {22, ""}, {23, ""}}));
+  ASSERT_EQ(spec.walls.size(), 7u);  // these six and the lid
+  namespace g = dem::geometry;
+  EXPECT_EQ(std::get<g::InfinitePlane>(spec.walls[0].shape).normal, Vec3::UnitZ());
+  const auto& plate = std::get<g::RectanglePlate>(spec.walls[1].shape);
+  EXPECT_EQ(plate.half_extent_u, 0.2);
+  EXPECT_EQ(plate.half_extent_v, 0.1);
+  EXPECT_EQ(std::get<g::Cylinder>(spec.walls[2].shape).model, g::BodyModel::solid);
+  const auto& drum = std::get<g::Cylinder>(spec.walls[3].shape);
+  EXPECT_EQ(drum.model, g::BodyModel::thin_shell);
+  EXPECT_TRUE(drum.disc_at_minus_z);
+  EXPECT_FALSE(drum.disc_at_plus_z);  // a shell is open unless asked
+  EXPECT_EQ(std::get<g::Frustum>(spec.walls[4].shape).r1_m, 0.0);
+  EXPECT_FALSE(std::get<g::Frustum>(spec.walls[5].shape).disc_at_z0);
+}
+
+TEST_F(SceneCompiler, ShapeErrorsPointAtTheirKey) {
+  const auto e = error_of(test::tiny_scene({{22, "    shape: {type: cylinder, radius_m: 0.1, length_m: 0.1, disc_at_plus_z: true}"}}));
+  EXPECT_EQ(e.key(), "walls[0].shape.disc_at_plus_z");
+  EXPECT_EQ(e.line(), 22);
+  const auto typo = error_of(test::tiny_scene({{22, "    shape: {typ: box, size_m: [0.05, 0.05, 0.07]}"}}));
+  EXPECT_EQ(typo.key(), "walls[0].shape.typ");
+  EXPECT_NE(typo.reason().find("did you mean 'type'?"), std::string::npos) << typo.what();
+  const auto plane = error_of(test::tiny_scene({{22, "    shape: {type: plane, normal: [0, 0, 0]}"}}));
+  EXPECT_EQ(plane.key(), "walls[0].shape.normal");
+  const auto face = error_of(test::tiny_scene({{22, "    shape: {type: box, size_m: [0.05, 0.05, 0.07], open_faces: [top]}"}}));
+  EXPECT_EQ(face.key(), "walls[0].shape.open_faces");
+}
+
+TEST_F(SceneCompiler, CompileErrorsKeepTheirKey) {
+  // An unreadable mesh is found when compiling, and still names its line and key.
+  test::write_text(dir_ / "broken.stl", "solid nothing\nendsolid nothing\n");
+  const auto mesh = error_of(test::tiny_scene({{26, "    shape: {type: mesh, file: broken.stl}"}}));
+  EXPECT_EQ(mesh.key(), "walls[1].shape");
+  EXPECT_EQ(mesh.line(), 26);
+  EXPECT_NE(mesh.reason().find("broken.stl"), std::string::npos) << mesh.what();
+  // A fill region beyond the domain.
+  const auto outside = error_of(test::tiny_scene({{6, "domain: {lo: [-0.01, -0.01, -0.01], hi: [0.06, 0.06, 0.03]}"}}));
+  EXPECT_EQ(outside.key(), "particles[0].fill.region");
+  EXPECT_NE(outside.reason().find("outside the domain"), std::string::npos) << outside.what();
+}
+
+TEST_F(SceneCompiler, SurfaceEnergyWithoutACohesionPartIsRefused) {
+  const auto e = error_of(test::tiny_scene({{14, "    friction_rolling: 0.10\n    surface_energy_J_m2: 5.5"}}));
+  EXPECT_EQ(e.key(), "interactions[0].surface_energy_J_m2");
+}
+
+TEST_F(SceneCompiler, FillBySolidFractionInACylinderWithTwoSizes) {
+  const SceneSpec spec = read(test::tiny_scene(
+      {{30, "      region: {type: cylinder, lo: [0.025, 0.025, 0.01], hi: [0.025, 0.025, 0.065], radius_m: 0.024}"},
+       {32, "        - {diameter_m: 0.008, fraction: 0.5}\n        - {diameter_m: 0.004, fraction: 0.5}"},
+       {33, "      solid_fraction: 0.12\n      fractions: volume"}}));
+  const auto& fill = std::get<FillSourceSpec>(spec.particles[0]);
+  EXPECT_TRUE(fill.request.by_volume);
+  EXPECT_EQ(fill.request.sizes[1].radius_m, 0.002);
+  const CompiledScene c = compile(spec);
+  const dem::Particles& p = c.state.particles;
+  double volume_small = 0, volume_large = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_LE(std::hypot(p.position[i].x() - 0.025, p.position[i].y() - 0.025) + p.radius[i], 0.024 + 1e-12);
+    (p.radius[i] < 0.003 ? volume_small : volume_large) += std::pow(p.radius[i], 3);
+  }
+  const double region = std::numbers::pi * 0.024 * 0.024 * 0.055;
+  EXPECT_NEAR((volume_small + volume_large) * 4.0 / 3.0 * std::numbers::pi / region, 0.12, 0.015);
+  EXPECT_NEAR(volume_small / (volume_small + volume_large), 0.5, 0.15);  // by volume, random draw
+  // The smallest sphere sets the time step.
+  EXPECT_EQ(c.limits.limiting_radius_m, 0.002);
+}
+
+TEST_F(SceneCompiler, LammpsDataSourceKeepsIdsAndVelocities) {
+  dem::Particles bed;
+  bed.add(7, Vec3(0.01, 0.01, 0.02), 0.005, 2680, 0);
+  bed.add(9, Vec3(0.03, 0.01, 0.02), 0.005, 2680, 0);
+  bed.velocity[1] = Vec3(0.1, 0, -0.2);
+  dem::io::write_lammps_sphere_data(dir_ / "bed.data", bed, Vec3::Zero(), Vec3(0.05, 0.05, 0.06), "test bed");
+  const SceneSpec spec = read(test::tiny_scene(
+      {{29, "  - lammps_data: {file: bed.data, material: soil}\n  - fill:"}}));
+  const CompiledScene c = compile(spec);
+  const dem::Particles& p = c.state.particles;
+  ASSERT_EQ(p.size(), 42u);
+  EXPECT_EQ(p.id[0], 7);
+  EXPECT_EQ(p.id[1], 9);
+  EXPECT_EQ(p.velocity[1], Vec3(0.1, 0, -0.2));
+  EXPECT_EQ(p.id[2], 10);  // the fill's ids follow
+  for (std::size_t i = 2; i < p.size(); ++i)  // and its spheres avoid the ones already there
+    for (std::size_t j = 0; j < 2; ++j) EXPECT_GE((p.position[i] - p.position[j]).norm(), 0.01 - 1e-12);
+  // The fill is the second source: its default seed is the scene's plus one.
+  EXPECT_EQ(std::get<FillSourceSpec>(spec.particles[1]).request.seed, 6u);
+
+  // A file whose density is not its material's is refused at the material key.
+  const auto e = error_of(test::tiny_scene({{29, "  - lammps_data: {file: bed.data, material: steel}\n  - fill:"},
+                                            {18, "    friction_rolling: 0.15\n  - {pair: [steel, steel], restitution: 0.5, "
+                                                 "friction_static: 0.1, friction_rolling: 0.0}"}}));
+  EXPECT_EQ(e.key(), "particles[0].lammps_data.material");
+  EXPECT_NE(e.reason().find("density 2680"), std::string::npos) << e.what();
+}
+
+TEST_F(SceneCompiler, StepAutoIsTheSafetyFractionOfTheRayleighTime) {
+  const CompiledScene c = compile(read(test::tiny_scene({{4, "  step_s: auto\n  safety_fraction: 0.1"}})));
+  EXPECT_NEAR(c.model.time_step_s, 0.1 * c.limits.rayleigh_time_s, 1e-18);
+  EXPECT_FALSE(c.unstable_step_allowed);
+}
+
+TEST_F(SceneCompiler, ShippedScenesCompile) {
+  const fs::path scenes = fs::path(ROLLSIM_SOURCE_DIR) / "scenes";
+  {
+    const CompiledScene c = compile(load_scene(scenes / "default.yaml", {}));
+    EXPECT_EQ(c.state.particles.size(), 5000u);
+    EXPECT_NEAR(c.limits.rayleigh_time_s, 7.9e-4, 0.01e-4);  // physics.md: about 7.9e-4 s
+    EXPECT_NEAR(c.model.time_step_s, 0.2 * c.limits.rayleigh_time_s, 1e-18);
+  }
+  {
+    const CompiledScene c = compile(load_scene(scenes / "examples" / "roller_over_bed.yaml", {}));
+    EXPECT_EQ(c.state.particles.size(), 1200u);
+    const auto& roller = c.model.walls.back();
+    EXPECT_EQ(roller.motion.kind, dem::WallMotion::Kind::Kinematic);
+    EXPECT_NEAR(roller.motion.angular_velocity.y() * 0.065, roller.motion.velocity.x(), 1e-3);  // rolls without slip
+  }
+  {
+    const CompiledScene c = compile(load_scene(scenes / "examples" / "hopper_mesh.yaml", {}));
+    const auto& hopper = std::get<dem::geometry::TriangleMesh>(c.model.walls[1].shape);
+    EXPECT_EQ(hopper.triangle_count(), 200);
+    EXPECT_EQ(hopper.open_edge_count(), 2 * 4 * 5);  // the inlet and the outlet rims
+    EXPECT_NEAR(hopper.bounds().upper.z(), 0.2, 1e-6);
+    EXPECT_LT(fs::file_size(scenes / "examples" / "meshes" / "hopper.stl"), 50u * 1024u);
+  }
+}
+
+TEST(StepBinnedMean, MeanOverTheTailWithinABin) {
+  StepBinnedMean mean(2, 16);  // tiny bins so that merging is exercised
+  const std::int64_t n = 1000;
+  for (std::int64_t k = 0; k < n; ++k) {
+    const double row[] = {static_cast<double>(k), 1.0};
+    mean.add(row);
+  }
+  EXPECT_EQ(mean.rows(), n);
+  std::int64_t first = -1;
+  const auto m = mean.mean_from(900, &first);
+  EXPECT_GE(first, 900);
+  EXPECT_LE(first, 900 + 2 * n / 16);  // bins are at most 2 n / max_bins rows long
+  EXPECT_DOUBLE_EQ(m[0], 0.5 * static_cast<double>(first + n - 1));  // mean of first .. n-1
+  EXPECT_DOUBLE_EQ(m[1], 1.0);
+  // Without merging the window is exact.
+  StepBinnedMean exact(1);
+  for (int k = 0; k < 40; ++k) {
+    const double row[] = {k < 36 ? 0.0 : 5.0};
+    exact.add(row);
+  }
+  EXPECT_EQ(exact.mean_from(36, &first)[0], 5.0);
+  EXPECT_EQ(first, 36);
+  // Asked past the end: the last bin.
+  EXPECT_EQ(exact.mean_from(100, &first)[0], 5.0);
+  EXPECT_EQ(first, 39);
+}
+
+}  // namespace
+}  // namespace rollsim::app
