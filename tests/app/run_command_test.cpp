@@ -201,6 +201,19 @@ TEST_F(RunCommand, RerunInTheSameFolderReplacesTheSummary) {
   EXPECT_EQ(dem::io::snapshot_count(dir_ / "out" / "run.h5"), 2u);  // run.h5 is rewritten, not appended to
 }
 
+TEST_F(RunCommand, RunThatFailsOnTheWayKeepsItsSnapshotsAndWritesNoSummary) {
+  // Gravity upwards and no lid: the spheres leave the open box and then the domain (z > 0.08 m) after
+  // about 0.09 s.
+  write_text(dir_ / "scene.yaml",
+             tiny_scene({{5, "  duration_s: 0.5\ngravity_m_s2: [0, 0, 9.81]"}, {24, ""}, {25, ""}, {26, ""}, {27, ""}}));
+  const CliResult r = run_rollsim({"run", "scene.yaml", "-o", "out", "--set", "output.snapshot_interval_s=0.01"},
+                                  dir_.path());
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("left the domain"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "summary.json"));
+  EXPECT_GE(dem::io::snapshot_count(dir_ / "out" / "run.h5"), 5u);  // 0, 10, 20, ... ms until the failure
+}
+
 TEST_F(RunCommand, DefaultOutputFolderIsOutSceneName) {
   write_text(dir_ / "scene.yaml", tiny_scene());
   const CliResult r = run_rollsim({"run", "scene.yaml", "--threads", "1"}, dir_.path());
