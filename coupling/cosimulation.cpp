@@ -157,15 +157,13 @@ void CoSimulation::check_stability(Coupled& c) {
       counted = true;
     }
   }
-  // What the contacts push against: the machine's effective mass at their force-weighted centre, the
-  // least over the direction of their resultant and the two across it (rotation about the joints included).
+  // What the contacts push against: the machine's effective mass at their force-weighted centre along
+  // their resultant (rotation about the joints included). A motor holds its joint's speed, a friction
+  // limit caps the tangential pull: the resultant's direction is the mode the contacts can drive.
   double M_eff = machine_.bullet_mass_kg(c.body);  // without contacts: the body's own
-  if (weight > 0) {
-    M_eff = std::numeric_limits<double>::infinity();
+  if (weight > 0 && total.norm() > 0) {
     centroid /= weight;
-    const Vec3 n = total.norm() > 0 ? Vec3(total.normalized()) : Vec3(Vec3::UnitZ());
-    const Vec3 t1 = n.unitOrthogonal(), t2 = n.cross(t1);
-    for (const Vec3& d : {n, t1, t2}) M_eff = std::min(M_eff, machine_.effective_mass_kg(c.body, centroid, d));
+    M_eff = machine_.effective_mass_kg(c.body, centroid, total.normalized());
   }
   StabilityFigures& f = c.stability;
   f.contact_stiffness_N_m = K;

@@ -20,7 +20,8 @@ MachineFileError::MachineFileError(std::string file, int line, int column, std::
       file_(std::move(file)),
       line_(line),
       column_(column),
-      key_(std::move(key)) {}
+      key_(std::move(key)),
+      reason_(reason) {}
 
 namespace {
 
@@ -198,9 +199,9 @@ mbd::RollerDrive read_drive(const Section& d) {
 
 }  // namespace
 
-MachineDefinition parse_machine(const std::string& text, const std::string& source_name,
-                                const std::filesystem::path& directory) {
-  auto file = std::make_shared<const std::string>(source_name);
+namespace {
+
+YAML::Node load_machine_yaml(const std::string& text, const std::string& source_name) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -208,6 +209,12 @@ MachineDefinition parse_machine(const std::string& text, const std::string& sour
     throw MachineFileError(source_name, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax: " + e.msg);
   }
   if (!root.IsMap()) throw MachineFileError(source_name, 0, 0, "", "a machine file is a map of keys");
+  return root;
+}
+
+MachineDefinition parse_machine_node(const YAML::Node& root, const std::string& source_name,
+                                     const std::filesystem::path& directory) {
+  auto file = std::make_shared<const std::string>(source_name);
   const Section top(file, root, "");
   MachineDefinition m;
   m.source = source_name;
@@ -282,12 +289,105 @@ MachineDefinition parse_machine(const std::string& text, const std::string& sour
   return m;
 }
 
-MachineDefinition read_machine_file(const std::filesystem::path& file) {
+}  // namespace
+
+MachineDefinition parse_machine(const std::string& text, const std::string& source_name,
+                                const std::filesystem::path& directory) {
+  return parse_machine_node(load_machine_yaml(text, source_name), source_name, directory);
+}
+
+namespace {
+std::string read_text(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw MachineFileError(file.string(), 0, 0, "", "cannot open the machine file");
   std::stringstream text;
   text << in.rdbuf();
-  return parse_machine(text.str(), file.string(), file.parent_path());
+  return text.str();
+}
+
+// "rollers[1].shape.length_m" or "rollers.1.shape.length_m" -> rollers, 1, shape, length_m
+std::vector<std::string> override_path(const std::string& path) {
+  std::vector<std::string> out;
+  std::string token;
+  for (char ch : path) {
+    if (ch == '.' || ch == '[' || ch == ']') {
+      if (!token.empty()) out.push_back(token);
+      token.clear();
+    } else {
+      token += ch;
+    }
+  }
+  if (!token.empty()) out.push_back(token);
+  return out;
+}
+
+bool is_index(const std::string& t) { return !t.empty() && t.find_first_not_of("0123456789") == std::string::npos; }
+
+void apply_override(YAML::Node root, const std::string& assignment, const std::string& source) {
+  const auto eq = assignment.find('=');
+  auto refuse = [&](const std::string& why) {
+    throw MachineFileError(source, 0, 0, eq == std::string::npos ? assignment : assignment.substr(0, eq),
+                           why + " (set by override '" + assignment + "')");
+  };
+  if (eq == std::string::npos || eq == 0) refuse("an override is key.path=value");
+  const std::vector<std::string> path = override_path(assignment.substr(0, eq));
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::ParserException& e) {
+    refuse("the value is not YAML: " + e.msg);
+  }
+  YAML::Node at = root;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    YAML::Node next;
+    if (at.IsSequence() && is_index(path[i])) {
+      const std::size_t k = std::stoul(path[i]);
+      if (k >= at.size()) refuse("no item " + path[i] + " in that list");
+      next = at[k];
+    } else if (at.IsMap() && at[path[i]].IsDefined()) {
+      next = at[path[i]];
+    } else {
+      refuse("no key '" + path[i] + "' there");
+    }
+    at.reset(next);
+  }
+  const std::string& last = path.back();
+  if (at.IsSequence() && is_index(last) && std::stoul(last) < at.size()) {
+    at[std::stoul(last)] = value;
+  } else if (at.IsMap()) {
+    at[last] = value;
+  } else {
+    refuse("'" + last + "' is not a key of a map or an item of a list");
+  }
+}
+}  // namespace
+
+MachineDefinition read_machine_file(const std::filesystem::path& file) {
+  return parse_machine(read_text(file), file.string(), file.parent_path());
+}
+
+MachineDefinition parse_machine_with_overrides(const std::string& text, const std::string& source_name,
+                                               const std::filesystem::path& directory,
+                                               const std::vector<std::string>& overrides) {
+  YAML::Node root = load_machine_yaml(text, source_name);
+  for (const auto& o : overrides) apply_override(root, o, source_name);
+  try {
+    return parse_machine_node(root, source_name, directory);
+  } catch (const MachineFileError& e) {
+    // an error about an overridden value says where the value came from
+    for (const auto& o : overrides) {
+      const std::string key = o.substr(0, o.find('='));
+      std::string canonical;  // a.1.b -> a[1].b
+      for (const auto& t : override_path(key)) canonical += is_index(t) ? "[" + t + "]" : (canonical.empty() ? t : "." + t);
+      if (e.key() == canonical || e.key().rfind(canonical + ".", 0) == 0)
+        throw MachineFileError(source_name, 0, 0, e.key(), e.reason() + " (set by override '" + o + "')");
+    }
+    throw;
+  }
+}
+
+MachineDefinition read_machine_file(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  return parse_machine_with_overrides(read_text(file), file.string(), file.parent_path(), overrides);
 }
 
 BuiltMachine build_machine(const MachineDefinition& def, const Vec3& pivot, const dem::Model& model) {

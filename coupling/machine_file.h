@@ -27,11 +27,13 @@ class MachineFileError : public std::runtime_error {
   int line() const { return line_; }
   int column() const { return column_; }
   const std::string& key() const { return key_; }
+  const std::string& reason() const { return reason_; }
 
  private:
   std::string file_;
   int line_, column_;
   std::string key_;
+  std::string reason_;
 };
 
 struct MeshSource {

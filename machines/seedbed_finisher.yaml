@@ -21,7 +21,7 @@ tractor:
   start_s: 0.0           # after the coupling starts
 
 hitch:
-  slider_mass_kg: 20.0   # the share of the linkage that rises and falls with the implement
+  slider_mass_kg: 10.0   # the share of the linkage that rises and falls with the implement
   travel_m: [-0.20, 0.20]
   pitch_deg: [-15, 15]
   down_force: {preload_N: 0.0, stiffness_N_per_m: 0.0}   # none: sinkage from the implement's weight alone
@@ -29,8 +29,10 @@ hitch:
 frame:
   mass_kg: 60.0
   size_m: [1.0, 0.7, 0.15]          # a solid box of this size gives the inertia
-  centre_m: [-0.55, 0.0, -0.15]
-  ballast: {mass_kg: 0.0, position_m: [-0.6, 0.0, -0.1]}
+  # behind the middle of the two rollers, so the pressure roller carries the larger share: with the
+  # pitch free and no vertical force at the pivot, about 550 N on it and 450 N on the cone at rest
+  centre_m: [-0.75, 0.0, -0.15]
+  ballast: {mass_kg: 0.0, position_m: [-0.8, 0.0, -0.1]}   # over the pressure roller
 
 rollers:
   - name: forming_cone_roller

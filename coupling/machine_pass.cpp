@@ -1,0 +1,187 @@
+#include "coupling/machine_pass.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+
+namespace rollsim::coupling {
+
+namespace {
+
+// The line under a roller along its axis at t = 0 (world), from its mesh.
+ProfileLine footprint(const BuiltMachine& built, std::size_t r) {
+  const mbd::Pose& pose = built.spec.rollers[r].shape_pose;
+  double y_lo = INFINITY, y_hi = -INFINITY, x = 0.0;
+  const auto& vertices = built.rollers[r].mesh.vertices();
+  for (const auto& v : vertices) {
+    const Vec3 w = pose.apply(v);
+    y_lo = std::min(y_lo, w.y());
+    y_hi = std::max(y_hi, w.y());
+    x += w.x();
+  }
+  x /= static_cast<double>(vertices.size());
+  return {built.spec.rollers[r].body.name, Vec3(x, y_lo, 0), Vec3(x, y_hi, 0)};
+}
+
+double lowest_z(const BodyGeometry& g, const mbd::Pose& pose) {
+  double z = INFINITY;
+  for (const auto& v : g.mesh.vertices()) z = std::min(z, pose.apply(v).z());
+  return z;
+}
+
+BodySummary summarize(const std::string& name, const std::vector<BodySample>& rows, double from_s) {
+  BodySummary s;
+  s.name = name;
+  int n = 0;
+  for (const auto& r : rows) {
+    if (r.time_s < from_s) continue;
+    ++n;
+    s.mean_sinkage_m += r.sinkage_m;
+    s.max_sinkage_m = std::max(s.max_sinkage_m, r.sinkage_m);
+    s.mean_draft_N += r.draft_N;
+    s.mean_vertical_N += r.vertical_N;
+    s.mean_drive_torque_N_m += r.drive_torque_N_m;
+    s.mean_drive_power_W += r.drive_power_W;
+    s.mean_slip += r.slip;
+    s.mean_soil_power_W += r.soil_power_W;
+  }
+  if (n > 0) {
+    const double k = 1.0 / n;
+    s.mean_sinkage_m *= k, s.mean_draft_N *= k, s.mean_vertical_N *= k, s.mean_drive_torque_N_m *= k;
+    s.mean_drive_power_W *= k, s.mean_slip *= k, s.mean_soil_power_W *= k;
+  }
+  return s;
+}
+
+}  // namespace
+
+MachinePassResult run_machine_pass(dem::Model model, dem::State settled, const MachinePassSettings& settings,
+                                   const std::function<void(double)>& progress) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  if (!(settings.duration_s > 0)) throw std::invalid_argument("machine pass: duration must be > 0");
+  if (!(settings.series_interval_s > 0)) throw std::invalid_argument("machine pass: series interval must be > 0");
+  MachinePassResult out;
+
+  // Place the machine: the bed's surface under the rollers, the lowest roller point clearance_m above it.
+  const Vec3 provisional(settings.pivot_m.x(), settings.pivot_m.y(), 0.0);
+  const BuiltMachine trial = build_machine(settings.machine, provisional, model);
+  double surface = 0.0, lowest = INFINITY;
+  for (std::size_t r = 0; r < trial.rollers.size(); ++r) {
+    const ProfileLine line = footprint(trial, r);
+    const double h = mean_height_m(pin_profile(settled.particles, line.start_m, line.end_m, settings.profile_pitch_m,
+                                               settings.pin_radius_m));
+    if (!std::isfinite(h))
+      throw std::invalid_argument(fmt::format("machine pass: no soil under roller '{}' (pins from ({:.3f}, {:.3f}) to "
+                                              "({:.3f}, {:.3f}) met no particle)",
+                                              line.name, line.start_m.x(), line.start_m.y(), line.end_m.x(), line.end_m.y()));
+    surface += h / static_cast<double>(trial.rollers.size());
+    lowest = std::min(lowest, lowest_point_z_m(trial, r));
+  }
+  out.surface_z_m = surface;
+  const double pivot_z = settings.pivot_z_m ? *settings.pivot_z_m : surface + settings.clearance_m - lowest;
+  const BuiltMachine built = build_machine(settings.machine, Vec3(settings.pivot_m.x(), settings.pivot_m.y(), pivot_z), model);
+
+  for (const auto& line : settings.profiles) {
+    out.before.push_back(pin_profile(settled.particles, line.start_m, line.end_m, settings.profile_pitch_m, settings.pin_radius_m));
+    out.flatness_before_m.push_back(flatness_m(out.before.back()));
+  }
+
+  CoSimulation cosim(std::move(model), std::move(settled), built.spec, settings.world, built.coupled, settings.coupling);
+  const std::size_t n = cosim.coupled_count();
+  out.series.resize(n);
+  for (std::size_t c = 0; c < n; ++c) out.body_names.push_back(cosim.machine().body_name(cosim.body_of(c)));
+
+  auto sample = [&]() {
+    const mbd::Machine& m = cosim.machine();
+    for (std::size_t c = 0; c < n; ++c) {
+      const std::size_t body = cosim.body_of(c);
+      const std::size_t roller = body - mbd::Machine::kFirstRoller;
+      const mbd::BodyState s = m.body_state(body);
+      const BodyExchange& e = cosim.exchange(c);
+      BodySample row;
+      row.time_s = cosim.time_s();
+      row.position_m = s.pose.position;
+      row.sinkage_m = surface - lowest_z(built.rollers[roller], m.shape_pose(body));
+      row.draft_N = -e.force_N.x();
+      row.lateral_N = e.force_N.y();
+      row.vertical_N = e.force_N.z();
+      row.drive_torque_N_m = m.roller_drive_torque_N_m(roller);
+      row.spin_rad_s = m.roller_speed_rad_s(roller);
+      row.drive_power_W = row.drive_torque_N_m * row.spin_rad_s;
+      row.forward_speed_m_s = s.velocity.x();
+      const double rim = s.angular_velocity.y() * built.rollers[roller].max_radius_m, v = row.forward_speed_m_s;
+      const double scale = std::max(std::abs(rim), std::abs(v));
+      row.slip = scale > 1e-9 ? (rim - v) / scale : 0.0;
+      row.soil_power_W = e.soil_power_W;
+      out.series[c].push_back(row);
+    }
+  };
+
+  double next_row = 0.0;
+  const double h = cosim.coupling_step_s();
+  while (cosim.time_s() < settings.duration_s - 0.5 * h) {
+    cosim.step();
+    ++out.coupling_steps;
+    if (cosim.time_s() >= next_row - 1e-12) {
+      sample();
+      while (next_row <= cosim.time_s() + 1e-12) next_row += settings.series_interval_s;
+    }
+    if (progress) progress(std::min(1.0, cosim.time_s() / settings.duration_s));
+  }
+  out.simulated_s = cosim.time_s();
+
+  for (const auto& line : settings.profiles) {
+    out.after.push_back(pin_profile(cosim.dem().state().particles, line.start_m, line.end_m, settings.profile_pitch_m,
+                                    settings.pin_radius_m));
+    out.flatness_after_m.push_back(flatness_m(out.after.back()));
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    BodySummary s = summarize(out.body_names[c], out.series[c], settings.steady_from_s);
+    s.max_frequency_ratio = cosim.stability(c).max_frequency_ratio;
+    s.max_added_mass_ratio = cosim.stability(c).max_added_mass_ratio;
+    out.summaries.push_back(s);
+  }
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return out;
+}
+
+void MachinePassResult::write_csv(const std::filesystem::path& dir) const {
+  std::filesystem::create_directories(dir);
+  auto open = [&](const std::string& name) {
+    std::ofstream f(dir / name);
+    if (!f) throw std::runtime_error("cannot write " + (dir / name).string());
+    f.precision(9);
+    return f;
+  };
+  for (std::size_t c = 0; c < series.size(); ++c) {
+    std::ofstream f = open("body_" + body_names[c] + ".csv");
+    f << "time_s,x_m,y_m,z_m,sinkage_m,draft_N,lateral_N,vertical_N,drive_torque_N_m,drive_power_W,spin_rad_s,"
+         "forward_speed_m_s,slip,soil_power_W\n";
+    for (const auto& r : series[c])
+      f << r.time_s << ',' << r.position_m.x() << ',' << r.position_m.y() << ',' << r.position_m.z() << ',' << r.sinkage_m
+        << ',' << r.draft_N << ',' << r.lateral_N << ',' << r.vertical_N << ',' << r.drive_torque_N_m << ','
+        << r.drive_power_W << ',' << r.spin_rad_s << ',' << r.forward_speed_m_s << ',' << r.slip << ','
+        << r.soil_power_W << '\n';
+  }
+  {
+    std::ofstream f = open("profiles.csv");
+    f << "line,distance_m,height_before_m,height_after_m\n";
+    for (std::size_t l = 0; l < before.size(); ++l)
+      for (std::size_t k = 0; k < before[l].distance_m.size(); ++k)
+        f << l << ',' << before[l].distance_m[k] << ',' << before[l].height_m[k] << ','
+          << (l < after.size() ? after[l].height_m[k] : std::numeric_limits<double>::quiet_NaN()) << '\n';
+  }
+  std::ofstream f = open("machine_summary.csv");
+  f << "body,mean_sinkage_m,max_sinkage_m,mean_draft_N,mean_vertical_N,mean_drive_torque_N_m,mean_drive_power_W,"
+       "mean_slip,mean_soil_power_W,max_frequency_ratio,max_added_mass_ratio\n";
+  for (const auto& s : summaries)
+    f << s.name << ',' << s.mean_sinkage_m << ',' << s.max_sinkage_m << ',' << s.mean_draft_N << ',' << s.mean_vertical_N
+      << ',' << s.mean_drive_torque_N_m << ',' << s.mean_drive_power_W << ',' << s.mean_slip << ','
+      << s.mean_soil_power_W << ',' << s.max_frequency_ratio << ',' << s.max_added_mass_ratio << '\n';
+}
+
+}  // namespace rollsim::coupling

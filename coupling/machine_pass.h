@@ -1,0 +1,89 @@
+#pragma once
+// A pass of the machine over a settled bed, start to finish: the surface profile before, the machine
+// placed on the surface, the co-simulation for the pass with per-body series, the profile after and a
+// summary. What a scene's `machine:` section asks for (docs/coupling.md, "The machine section of a
+// scene"); the run driver calls run_machine_pass once the bed has settled.
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coupling/cosimulation.h"
+#include "coupling/machine_file.h"
+#include "coupling/surface_profile.h"
+
+namespace rollsim::coupling {
+
+// One row of a coupled body's series, after a coupling step.
+struct BodySample {
+  double time_s = 0.0;            // since the pass began
+  Vec3 position_m = Vec3::Zero(); // centre of mass
+  double sinkage_m = 0.0;         // the bed's surface before the pass minus the body's lowest point
+  double draft_N = 0.0;           // soil force against the travel (-F_x)
+  double lateral_N = 0.0;         // F_y
+  double vertical_N = 0.0;        // F_z, upward on the body
+  double drive_torque_N_m = 0.0;  // motor torque on the roller about its axis (0 free-rolling)
+  double drive_power_W = 0.0;     // torque x joint speed
+  double spin_rad_s = 0.0;        // joint speed, positive rolling forward
+  double forward_speed_m_s = 0.0; // of the centre of mass
+  double slip = 0.0;              // (w r - v) / max(|w r|, |v|): > 0 driven faster than it rolls, < 0 skidding
+  double soil_power_W = 0.0;      // rate of work the body did on the soil
+};
+
+struct BodySummary {
+  std::string name;
+  double mean_sinkage_m = 0, max_sinkage_m = 0, mean_draft_N = 0, mean_vertical_N = 0, mean_drive_torque_N_m = 0,
+         mean_drive_power_W = 0, mean_slip = 0, mean_soil_power_W = 0;
+  double max_frequency_ratio = 0, max_added_mass_ratio = 0;  // stability figures, worst over the pass
+};
+
+struct ProfileLine {
+  std::string name;
+  Vec3 start_m = Vec3::Zero(), end_m = Vec3::Zero();  // horizontal; z is ignored
+};
+
+struct MachinePassSettings {
+  MachineDefinition machine;
+  // Hitch pivot at t = 0: x and y as given; z so that the lowest roller point is clearance_m above the
+  // bed surface (the mean pin height under the rollers) unless pivot_z_m is given.
+  Vec3 pivot_m = Vec3::Zero();
+  std::optional<double> pivot_z_m;
+  double clearance_m = 0.002;
+  double duration_s = 1.0;
+  CouplingSettings coupling;
+  double series_interval_s = 0.005;  // a row at the first coupling step at or past each multiple
+  double steady_from_s = 0.0;        // the summary averages from here on (the tractor at speed)
+  std::vector<ProfileLine> profiles; // read before and after the pass
+  double profile_pitch_m = 0.01, pin_radius_m = 0.005;
+  mbd::WorldSettings world;          // gravity; the time step is the coupling's
+};
+
+struct MachinePassResult {
+  std::vector<std::string> body_names;
+  std::vector<std::vector<BodySample>> series;  // per coupled body
+  std::vector<BodySummary> summaries;
+  double surface_z_m = 0.0;                     // the reference surface of the sinkage
+  std::vector<SurfaceProfile> before, after;    // per settings.profiles entry
+  std::vector<double> flatness_before_m, flatness_after_m;
+  double simulated_s = 0.0, wall_s = 0.0;
+  std::int64_t coupling_steps = 0;
+
+  // <dir>/body_<name>.csv (one row per sample, a header naming each column with its unit),
+  // <dir>/profiles.csv (line, distance, height before, height after) and <dir>/machine_summary.csv.
+  void write_csv(const std::filesystem::path& dir) const;
+};
+
+// progress(fraction done in [0, 1]) after every coupling step.
+MachinePassResult run_machine_pass(dem::Model model, dem::State settled, const MachinePassSettings& settings,
+                                   const std::function<void(double)>& progress = {});
+
+// Applies "key.path=value" assignments (list items as name[i]) to a machine file's text before it is read,
+// as the scene's `machine.set` does: an override must address an existing key or a new key of an existing
+// map. Throws MachineFileError naming the override.
+MachineDefinition parse_machine_with_overrides(const std::string& text, const std::string& source_name,
+                                               const std::filesystem::path& directory,
+                                               const std::vector<std::string>& overrides);
+MachineDefinition read_machine_file(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+
+}  // namespace rollsim::coupling

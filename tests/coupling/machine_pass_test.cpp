@@ -1,0 +1,77 @@
+// A reduced copy of the seedbed-finishing scene: the machine file's device, its rollers scaled down to
+// fit a 0.85 x 0.12 m bed, a short pass; every output is there and says something physical.
+#include "coupling/machine_pass.h"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "coupled_fixtures.h"
+
+namespace rollsim::coupling {
+namespace {
+
+TEST(MachinePass, ReducedSeedbedFinishingPassWritesEverySeries) {
+  omp_set_num_threads(1);  // 7000 spheres: on a loaded 2-core machine one thread is the faster
+  const fixtures::Bed bed = fixtures::settled_bed(0.85, 0.12, 7000, 0.3);
+  MachinePassSettings s;
+  const auto file = std::filesystem::path(ROLLSIM_SOURCE_DIR) / "machines/seedbed_finisher.yaml";
+  // half-size cone (its large end at the pressure roller's left end), an 80 mm slice of the pressure roller
+  // (the cone is 78.75 mm long: its middle 39.4 mm inside the pressure roller's left end at y = +0.04)
+  s.machine = read_machine_file(file, {"rollers[0].shape.radius_m=0.1125", "rollers[0].position_m=[-0.35, 0.000625, -0.3375]",
+                                       "rollers[0].shape.wall_thickness_m=0.004", "rollers[1].shape.length_m=0.08", "frame.mass_kg=3",
+                                       "frame.ballast.mass_kg=3", "hitch.slider_mass_kg=1"});
+  s.pivot_m = dem::Vec3(0.92, 0.06, 0.0);
+  s.duration_s = 0.3;
+  s.steady_from_s = 0.2;
+  s.coupling.substeps = 10;
+  s.world = fixtures::world_with_gravity();
+  s.profiles = {{"centre", dem::Vec3(0.05, 0.06, 0), dem::Vec3(0.8, 0.06, 0)},
+                {"across", dem::Vec3(0.30, 0.01, 0), dem::Vec3(0.30, 0.11, 0)}};
+  const MachinePassResult r = run_machine_pass(bed.model, bed.state, s);
+  std::printf("%lld coupling steps, %.2f s wall\n", static_cast<long long>(r.coupling_steps), r.wall_s);
+  ASSERT_EQ(r.body_names.size(), 2u);
+  EXPECT_EQ(r.body_names[1], "pressure_roller");
+  for (const auto& b : r.summaries)
+    std::printf("%s: sinkage %.4f m (max %.4f), draft %.2f N, vertical %.2f N, torque %.3f N m, power %.2f W, slip %.3f, "
+                "h w %.3f, added %.3f\n",
+                b.name.c_str(), b.mean_sinkage_m, b.max_sinkage_m, b.mean_draft_N, b.mean_vertical_N,
+                b.mean_drive_torque_N_m, b.mean_drive_power_W, b.mean_slip, b.max_frequency_ratio, b.max_added_mass_ratio);
+  const auto dir = std::filesystem::path(ROLLSIM_BINARY_DIR) / "tests/coupling/machine_pass_out";
+  r.write_csv(dir);
+  EXPECT_NEAR(r.simulated_s, 0.3, 1.6e-3);  // whole coupling steps of 10 DEM steps
+  const std::size_t rows_expected = static_cast<std::size_t>(std::floor(r.simulated_s / 0.005)) + 1;  // every 5 ms
+  ASSERT_EQ(r.series[1].size(), rows_expected);
+  const BodySummary& pressure = r.summaries[1];
+  const BodySummary& cone = r.summaries[0];
+  EXPECT_GT(pressure.mean_sinkage_m, 0.0);
+  EXPECT_GT(pressure.mean_vertical_N, 0.0);
+  EXPECT_GT(pressure.mean_drive_power_W, 0.0);      // the motor drives it
+  EXPECT_GT(pressure.mean_slip, 0.5);                // 290 r/min on 65 mm: 1.97 m/s at the rim against 0.47 m/s
+  EXPECT_NEAR(r.series[1].back().spin_rad_s, 290.0 * 2 * 3.14159265358979 / 60.0, 0.01);
+  EXPECT_EQ(r.series[0].back().drive_torque_N_m, 0.0);  // the cone rolls free
+  EXPECT_GT(cone.mean_draft_N, 0.0);                  // towed: the soil holds it back
+  // the two rollers carry the machine between them (the pass is short: within 25 %)
+  const BuiltMachine built = build_machine(s.machine, s.pivot_m, bed.model);
+  const double weight = 9.81 * fixtures::carried_mass_kg(built.spec);
+  EXPECT_NEAR(cone.mean_vertical_N + pressure.mean_vertical_N, weight, 0.25 * weight);
+  // and sink into the bed, not through its floor (z = 0)
+  EXPECT_LT(std::max(cone.max_sinkage_m, pressure.max_sinkage_m), r.surface_z_m);
+  ASSERT_EQ(r.before.size(), 2u);
+  EXPECT_TRUE(std::isfinite(r.flatness_before_m[0]));
+  EXPECT_TRUE(std::isfinite(r.flatness_after_m[1]));
+  std::ifstream series(dir / "body_pressure_roller.csv");
+  std::string header;
+  std::getline(series, header);
+  EXPECT_EQ(header.rfind("time_s,x_m,y_m,z_m,sinkage_m,draft_N", 0), 0u);
+  int rows = 0;
+  for (std::string line; std::getline(series, line);) ++rows;
+  EXPECT_EQ(rows, static_cast<int>(rows_expected));
+  EXPECT_TRUE(std::filesystem::exists(dir / "profiles.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "machine_summary.csv"));
+}
+
+}  // namespace
+}  // namespace rollsim::coupling
