@@ -67,8 +67,8 @@ TEST(CouplingStability, BelowTheBoundTheRollerRestsAboveItItDoesNot) {
     return hi - lo;
   };
   // The check's K treats every contact as a spring to ground, an upper bound: the contacted spheres rest on
-  // further contacts in series. On this bed the run is still quiet at k = 60 (estimated ratio about 4.7,
-  // refused by the check), rings at k = 120 (about 10) and throws spheres out at k = 240.
+  // further contacts in series. On this bed the run is still quiet at k = 60 (estimated ratio about 2.6,
+  // refused by the check), rings at k = 120 (about 5.9) and throws spheres out at k = 240.
   const double quiet = vertical_speed_spread(roller_on_small_bed(5, false));
   const double wild = vertical_speed_spread(roller_on_small_bed(120, false));
   EXPECT_LT(quiet, 0.02);
