@@ -305,12 +305,13 @@ std::string read_text(const std::filesystem::path& file) {
   return text.str();
 }
 
-// "rollers[1].shape.length_m" or "rollers.1.shape.length_m" -> rollers, 1, shape, length_m
+// "rollers[1].shape.length_m", "rollers.1.shape.length_m" or "rollers/1/shape/length_m" (a single key
+// of a scene's machine.set map, which a dotted --set path can address) -> rollers, 1, shape, length_m
 std::vector<std::string> override_path(const std::string& path) {
   std::vector<std::string> out;
   std::string token;
   for (char ch : path) {
-    if (ch == '.' || ch == '[' || ch == ']') {
+    if (ch == '.' || ch == '[' || ch == ']' || ch == '/') {
       if (!token.empty()) out.push_back(token);
       token.clear();
     } else {

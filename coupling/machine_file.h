@@ -76,6 +76,14 @@ MachineDefinition read_machine_file(const std::filesystem::path& file);
 MachineDefinition parse_machine(const std::string& text, const std::string& source_name,
                                 const std::filesystem::path& directory);
 
+// Applies "key.path=value" assignments (list items as name[i]) to a machine file's text before it is read,
+// as the scene's `machine.set` does (paths also as rollers/1/shape/length_m): an override must address an existing key or a new key of an existing
+// map. Throws MachineFileError naming the override.
+MachineDefinition parse_machine_with_overrides(const std::string& text, const std::string& source_name,
+                                               const std::filesystem::path& directory,
+                                               const std::vector<std::string>& overrides);
+MachineDefinition read_machine_file(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+
 struct BuiltMachine {
   mbd::MachineSpec spec;                  // world poses at t = 0
   std::vector<BodyGeometry> rollers;      // per roller, in spec order

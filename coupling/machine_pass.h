@@ -78,12 +78,4 @@ struct MachinePassResult {
 MachinePassResult run_machine_pass(dem::Model model, dem::State settled, const MachinePassSettings& settings,
                                    const std::function<void(double)>& progress = {});
 
-// Applies "key.path=value" assignments (list items as name[i]) to a machine file's text before it is read,
-// as the scene's `machine.set` does: an override must address an existing key or a new key of an existing
-// map. Throws MachineFileError naming the override.
-MachineDefinition parse_machine_with_overrides(const std::string& text, const std::string& source_name,
-                                               const std::filesystem::path& directory,
-                                               const std::vector<std::string>& overrides);
-MachineDefinition read_machine_file(const std::filesystem::path& file, const std::vector<std::string>& overrides);
-
 }  // namespace rollsim::coupling

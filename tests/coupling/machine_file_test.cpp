@@ -99,5 +99,26 @@ TEST(MachineFile, ErrorsPointAtTheFileLineAndKey) {
   EXPECT_NE(error_of("name: [unclosed").find("m.yaml:1:"), std::string::npos);
 }
 
+TEST(MachineFile, OverridesReplaceValuesAndSayWhereAWrongOneCameFrom) {
+  const MachineDefinition m = parse_machine_with_overrides(
+      kMinimal, "m.yaml", ".", {"rollers[0].shape.radius_m=0.08", "frame/ballast={mass_kg: 5}", "tractor.speed_m_s=0.3"});
+  EXPECT_DOUBLE_EQ(m.rollers[0].parametric->radius_m, 0.08);
+  EXPECT_DOUBLE_EQ(m.frame.ballast_kg, 5.0);
+  EXPECT_DOUBLE_EQ(m.tractor.speed_m_s, 0.3);
+  auto error_with = [](const std::string& o) {
+    try {
+      parse_machine_with_overrides(kMinimal, "m.yaml", ".", {o});
+    } catch (const MachineFileError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error_with("rollers/0/density_kg_m3=-1"),
+            "m.yaml: key 'rollers[0].density_kg_m3': must be > 0, got -1 (set by override 'rollers/0/density_kg_m3=-1')");
+  EXPECT_NE(error_with("rollers[3].name=x").find("no item 3 in that list"), std::string::npos);
+  EXPECT_NE(error_with("hitch.spring.k=1").find("no key 'spring' there"), std::string::npos);
+  EXPECT_NE(error_with("frame.mass_kg").find("key.path=value"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace rollsim::coupling
