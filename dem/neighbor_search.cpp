@@ -178,14 +178,7 @@ void NeighborSearch::build_pairs(const Particles& p, PairList& pairs, const Pair
     });
   }
 
-  // Transpose (pairs where p is the partner), increasing pair index within each column.
-  pairs.col_start.assign(static_cast<size_t>(n) + 1, 0);
-  for (ParticleIndex j : pairs.partner) ++pairs.col_start[static_cast<size_t>(j) + 1];
-  std::partial_sum(pairs.col_start.begin(), pairs.col_start.end(), pairs.col_start.begin());
-  pairs.col_pair.resize(pairs.partner.size());
-  std::vector<std::int32_t> fill(pairs.col_start.begin(), pairs.col_start.end() - 1);
-  for (size_t k = 0; k < pairs.partner.size(); ++k)
-    pairs.col_pair[static_cast<size_t>(fill[static_cast<size_t>(pairs.partner[k])]++)] = static_cast<std::int32_t>(k);
+  pairs.build_columns(static_cast<size_t>(n));
 }
 
 void NeighborSearch::build_wall_candidates(const Particles& p, WallContactList& wc, const WallContactList& old,

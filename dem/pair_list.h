@@ -3,6 +3,7 @@
 // and the forces computed for it this step. Forces are written per pair and gathered per particle in a
 // fixed order afterwards, so the OpenMP force loop has no write conflicts and the result does not
 // depend on the number of threads.
+#include <numeric>
 #include <vector>
 
 #include "dem/contact_history.h"
@@ -36,6 +37,17 @@ struct PairList {
     force_on_i.resize(n);
     torque_on_i.resize(n);
     torque_on_j.resize(n);
+  }
+  // The transpose from the rows (pairs in which a particle is the partner), increasing pair index within each
+  // column, for n particles.
+  void build_columns(size_t n) {
+    col_start.assign(n + 1, 0);
+    for (ParticleIndex j : partner) ++col_start[static_cast<size_t>(j) + 1];
+    std::partial_sum(col_start.begin(), col_start.end(), col_start.begin());
+    col_pair.resize(partner.size());
+    std::vector<std::int32_t> fill(col_start.begin(), col_start.end() - 1);
+    for (size_t k = 0; k < partner.size(); ++k)
+      col_pair[static_cast<size_t>(fill[static_cast<size_t>(partner[k])]++)] = static_cast<std::int32_t>(k);
   }
   // Count of pairs in contact during the last force evaluation.
   size_t touching_count() const {

@@ -36,7 +36,11 @@ Simulation::Simulation(Model model, State state)
     }
   }
   update_walls(state_.time_s);
-  refresh_forces();
+  if (state_.forces_from_last_step) {
+    state_.forces_from_last_step = false;  // a saved state: its forces are those the run stepped with
+  } else {
+    refresh_forces();
+  }
 }
 
 void Simulation::update_walls(double t) {

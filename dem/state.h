@@ -21,6 +21,11 @@ struct State {
   WallContactList wall_contacts;
   BondList bonds;    // parallel bonds (dem/bonds.h); particle indices follow every rebuild
   ClumpList clumps;  // rigid multi-sphere clumps (dem/clumps.h); the same
+  // Particles::force/torque and the clumps' force/torque are those of the last step (a state read back from a
+  // state file): a Simulation made from it starts from them instead of computing forces again, so that it goes
+  // on exactly as the saved run would have (forces depend on the half-step velocities velocity Verlet had then).
+  // Simulation clears it.
+  bool forces_from_last_step = false;
 };
 
 }  // namespace rollsim::dem

@@ -8,7 +8,7 @@
 
 #include "dem/contact_kernels.h"
 #include "dem/jkr.h"
-#include "test_models.h"
+#include "paper_soil.h"
 
 using namespace rollsim::dem;
 using std::numbers::pi;
@@ -17,23 +17,9 @@ namespace {
 
 constexpr double kRadius = 0.005, kGamma = 5.5;
 
-BondProperties paper_bond() {
-  BondProperties b;
-  b.normal_stiffness_N_m3 = 2.1e6;
-  b.shear_stiffness_N_m3 = 2.2e6;
-  b.normal_strength_Pa = 0.55e6;
-  b.shear_strength_Pa = 0.55e6;
-  b.radius_m = 0.012;
-  return b;
-}
-
 // soil-soil: JKR and bonds; soil-steel: surface energy steel_gamma, no bonds
 Model selection_model(double steel_gamma) {
-  ContactLaw law = fixtures::law(DampingPart::HertzRestitution, TangentialPart::MindlinNoSlip, RollingPart::None);
-  law.cohesion = CohesionPart::Jkr;
-  law.bond = BondPart::ParallelBond;
-  Model m = fixtures::two_material_model({0.45, 0.32, 0.0, kGamma, paper_bond()}, law);
-  m.interactions.set(0, 1, {0.4, 0.51, 0.0, steel_gamma});
+  Model m = fixtures::paper_soil_model(RollingPart::None, steel_gamma);
   m.time_step_s = 1e-5;
   return m;
 }
@@ -106,11 +92,7 @@ TEST(InteractionSelection, SoilSteelIsJkrOnlyWithASurfaceEnergy) {
 }
 
 TEST(InteractionSelection, MembersOfOneRigidClumpNeverInteract) {
-  ContactLaw law = fixtures::law(DampingPart::HertzRestitution, TangentialPart::MindlinNoSlip, RollingPart::None);
-  law.cohesion = CohesionPart::Jkr;
-  law.bond = BondPart::ParallelBond;
-  Model m = fixtures::two_material_model({0.45, 0.32, 0.0, kGamma, paper_bond()}, law);
-  m.time_step_s = 1e-5;
+  Model m = selection_model(0.0);
   State s;
   // two clumps of two overlapping spheres each, the clumps touching each other
   std::vector<ParticleIndex> a, b;

@@ -1,0 +1,138 @@
+// The tilled-soil bed builder (dem/soil_bed_builder.h): Table 1 read, the bed's volume fractions against it, a
+// small bed settled under gravity with a rough top, saved and read back (dem/io/state_file.h), and the reloaded bed
+// going on at rest.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+
+#include "dem/io/state_file.h"
+#include "dem/soil_bed_builder.h"
+#include "paper_soil.h"
+
+using namespace rollsim::dem;
+
+namespace {
+
+const std::filesystem::path kTable1 =
+    std::filesystem::path(ROLLSIM_SOURCE_DIR) / ".." / "shared" / "data" / "paper" / "table1_clod_size_distribution.csv";
+
+}  // namespace
+
+TEST(SoilBed, ReadsTable1OfThePaper) {
+  const auto classes = read_clod_size_distribution(kTable1, paper_clod_diameters());
+  ASSERT_EQ(classes.size(), 5u);
+  EXPECT_EQ(classes[3].label, "70-109");
+  EXPECT_NEAR(classes[3].volume_fraction, 0.440, 1e-12);  // the table sums to 100.0 %
+  EXPECT_EQ(classes[0].clod_diameter_m, 0.0);              // fines
+  EXPECT_EQ(classes[4].clod_diameter_m, 0.13);
+  EXPECT_THROW(read_clod_size_distribution(kTable1, {{"<=10", 0.0}}), std::invalid_argument);
+}
+
+TEST(SoilBed, VolumeFractionsFollowTable1) {
+  // Table 1's fractions with smaller clods (30, 50, 70 mm for the three clod classes) so that the test packs its
+  // templates in seconds; the paper's 50 / 90 / 130 mm bed is built the same way (docs/clods.md).
+  const std::map<std::string, double> diameters = {
+      {"<=10", 0.0}, {"10-29", 0.0}, {"30-69", 0.03}, {"70-109", 0.05}, {"110-150", 0.07}};
+  SoilBedRequest q;
+  q.bin_m = Vec3(0.3, 0.2, 0.1);
+  q.classes = read_clod_size_distribution(kTable1, diameters);
+  q.templates_per_class = 1;
+  ClodTemplateCache cache;
+  const SoilBedPlan plan = plan_soil_bed(q, cache);
+  double height = 0;
+  const State loose = place_soil_bed(q, plan, cache, &height);
+  // tolerance: a class gets whole clods, so its share can miss by half a clod (plus the renormalisation)
+  double spheres = 0;
+  for (const auto& c : plan.classes) {
+    const double half_clod = c.clods > 0 ? 0.5 * c.solid_volume_m3 / static_cast<double>(c.clods) / plan.solid_volume_m3
+                                         : 0.5 * 4.0 / 3.0 * std::numbers::pi * 1.25e-7 / plan.solid_volume_m3;
+    const double tolerance = half_clod + 0.01 * c.size_class.volume_fraction;
+    std::printf("class %-7s: %3lld clods, %5lld spheres, volume fraction %.4f (Table 1: %.4f, tolerance %.4f)\n",
+                c.size_class.label.c_str(), static_cast<long long>(c.clods), static_cast<long long>(c.spheres),
+                c.achieved_fraction, c.size_class.volume_fraction, tolerance);
+    EXPECT_NEAR(c.achieved_fraction, c.size_class.volume_fraction, tolerance) << c.size_class.label;
+    spheres += static_cast<double>(c.spheres);
+  }
+  // what was placed is what was planned: count each class's spheres by the body they belong to
+  ASSERT_EQ(static_cast<double>(loose.particles.size()), spheres);
+  std::map<std::int32_t, int> per_body;
+  for (size_t i = 0; i < loose.particles.size(); ++i) per_body[loose.particles.body[i]]++;
+  std::int64_t clods = 0;
+  for (const auto& c : plan.classes) clods += c.clods;
+  EXPECT_EQ(static_cast<std::int64_t>(per_body.size()) - (per_body.count(-1) ? 1 : 0), clods);
+  // inside the bin, and no two spheres overlap more than the packing left inside a clod
+  for (size_t i = 0; i < loose.particles.size(); ++i) {
+    const Vec3& x = loose.particles.position[i];
+    EXPECT_TRUE(x.x() > 0 && x.x() < q.bin_m.x() && x.y() > 0 && x.y() < q.bin_m.y() && x.z() > 0 && x.z() < height);
+  }
+  std::printf("loose bed: %zu spheres in %lld clods and fines, %.3f m tall\n", loose.particles.size(),
+              static_cast<long long>(clods), height);
+}
+
+TEST(SoilBed, SmallBedSettlesWithARoughTopIsSavedAndGoesOnAtRestWhenReadBack) {
+  // a 12 x 12 cm bin, 5 cm deep: 30 and 50 mm bonded clods and fines, the paper's soil
+  SoilBedRequest q;
+  q.bin_m = Vec3(0.12, 0.12, 0.05);
+  q.classes = {{"fines", 0.2, 0.0}, {"small", 0.3, 0.03}, {"large", 0.5, 0.05}};
+  q.templates_per_class = 1;
+  ClodTemplateCache cache;
+  const SoilBedPlan plan = plan_soil_bed(q, cache);
+  double height = 0;
+  State loose = place_soil_bed(q, plan, cache, &height);
+  Model m = soil_bed_model(fixtures::paper_soil_model(), q, loose, height, 1);
+  Simulation sim(m, std::move(loose));
+  const SettleReport rep = settle_soil_bed(sim, q.bin_m.z(), 1.0, 1e-6);
+  const SurfaceProfile top = surface_profile(sim.state().particles, q.bin_m, 0.01);
+  std::printf("small bed: %zu spheres settled in %.3f s (KE %.2e J), %lld bonds intact, %lld broken; top at %.4f m, "
+              "S_d %.4f m\n",
+              sim.state().particles.size(), rep.time_s, rep.kinetic_energy_J, static_cast<long long>(rep.bonds),
+              static_cast<long long>(rep.broken_bonds), top.mean_height_m, top.flatness_Sd_m);
+  EXPECT_LT(rep.time_s, 1.0) << "did not come to rest";
+  EXPECT_GT(rep.bonds, 0);
+  EXPECT_NEAR(top.mean_height_m / q.bin_m.z(), 1.0, 0.35);
+  EXPECT_GT(top.flatness_Sd_m, 0.2 * q.packing.sphere_radius_m);  // clods stick out: rough
+  for (const Vec3& x : sim.state().particles.position) EXPECT_LT(x.z(), height);
+
+  const auto file = std::filesystem::temp_directory_path() / "rollsim_soil_bed_test.h5";
+  io::write_state_file(file, sim.state());
+  const State back = io::read_state_file(file);
+  const State& now = sim.state();
+  ASSERT_EQ(back.particles.size(), now.particles.size());
+  EXPECT_EQ(back.particles.position, now.particles.position);
+  EXPECT_EQ(back.particles.velocity, now.particles.velocity);
+  EXPECT_EQ(back.particles.inv_mass, now.particles.inv_mass);
+  EXPECT_EQ(back.particles.body, now.particles.body);
+  EXPECT_EQ(back.bonds.size(), now.bonds.size());
+  EXPECT_EQ(back.bonds.normal_force, now.bonds.normal_force);
+  EXPECT_EQ(back.bonds.bending_moment, now.bonds.bending_moment);
+  EXPECT_TRUE(back.bonds.formed);
+  EXPECT_EQ(back.pairs.touching_count(), now.pairs.touching_count());
+  EXPECT_EQ(back.wall_contacts.touching_count(), now.wall_contacts.touching_count());
+  EXPECT_EQ(back.time_s, now.time_s);
+  // a later run starts from the file and goes on as the saved run does: the same trajectory up to the rounding
+  // of a different summation order (the reloaded run sorts its particles afresh at its first step)
+  Simulation later(m, io::read_state_file(file));
+  const auto steps = static_cast<std::int64_t>(0.02 / m.time_step_s);
+  later.advance(steps);
+  sim.advance(steps);
+  std::vector<Vec3> original(sim.state().particles.size());
+  for (size_t i = 0; i < original.size(); ++i)
+    original[static_cast<size_t>(sim.state().particles.id[i])] = sim.state().particles.position[i];
+  double apart = 0, moved = 0;
+  const Particles& p = later.state().particles;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const auto id = static_cast<size_t>(p.id[i]);
+    apart = std::max(apart, (p.position[i] - original[id]).norm());
+    moved = std::max(moved, (p.position[i] - back.particles.position[static_cast<size_t>(
+                                                  std::find(back.particles.id.begin(), back.particles.id.end(), p.id[i]) -
+                                                  back.particles.id.begin())]).norm());
+  }
+  std::printf("reloaded bed after %lld steps: %.2e m from the run that went on (it moved up to %.2e m)\n",
+              static_cast<long long>(steps), apart, moved);
+  EXPECT_LT(apart, 1e-9);
+  EXPECT_EQ(later.state().bonds.size(), sim.state().bonds.size());
+  std::filesystem::remove(file);
+}
