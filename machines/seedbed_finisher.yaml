@@ -23,7 +23,7 @@ tractor:
 hitch:
   slider_mass_kg: 10.0   # the share of the linkage that rises and falls with the implement
   travel_m: [-0.20, 0.20]
-  pitch_deg: [-15, 15]
+  pitch_deg: [-3, 3]     # the top link holds the frame's attitude within a few degrees of float
   down_force: {preload_N: 0.0, stiffness_N_per_m: 0.0}   # none: sinkage from the implement's weight alone
 
 frame:
