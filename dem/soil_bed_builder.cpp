@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dem/cell_grid.h"
 #include "dem/energy.h"
 #include "dem/region_fill.h"
 #include "dem/time_step.h"
@@ -180,15 +181,76 @@ SoilBedPlan plan_soil_bed(const SoilBedRequest& q, ClodTemplateCache& cache) {
   return plan;
 }
 
+namespace {
+
+// One class to place: its clods' templates (none for fines) and the radius of the spheres placed for it (a
+// clod's bounding sphere, or the fines' own).
+struct Placing {
+  const SoilBedClass* cls;
+  std::vector<const ClodTemplate*> templates;
+  double radius;
+};
+
+// Random sequential addition of every class's spheres (largest first) into [0, L] x [0, W] x [0, height], no two
+// closer than their radii plus a gap, none closer to the bin than its radius plus the gap. The cells are as wide
+// as the largest pair can reach, so a small sphere is checked against every large one near it. Returns (class,
+// centre) of each, or nothing when one does not fit within 2000 tries.
+std::vector<std::pair<size_t, Vec3>> random_sequential_addition(const std::vector<Placing>& order,
+                                                                const SoilBedRequest& q, double height,
+                                                                std::mt19937_64& rng) {
+  const double gap = 0.05 * q.packing.sphere_radius_m;
+  double r_max = 0.0;
+  for (const Placing& p : order) r_max = std::max(r_max, p.radius);
+  const Vec3 hi(q.bin_m.x(), q.bin_m.y(), height);
+  CellGrid grid(Vec3::Zero(), hi, 2 * r_max + gap);
+  std::vector<std::vector<std::int32_t>> cells(static_cast<size_t>(grid.cell_count()));
+  std::vector<std::pair<size_t, Vec3>> out;
+  std::vector<double> radius_of;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (size_t k = 0; k < order.size(); ++k) {
+    const double r = order[k].radius;
+    const std::int64_t count = order[k].cls->clods > 0 ? order[k].cls->clods : order[k].cls->spheres;
+    const double margin = r + gap;
+    if ((hi.array() < 2 * margin).any()) return {};
+    for (std::int64_t n = 0; n < count; ++n) {
+      bool placed = false;
+      for (int attempt = 0; attempt < 2000 && !placed; ++attempt) {
+        Vec3 x;
+        for (int a = 0; a < 3; ++a) x[a] = margin + unit(rng) * (hi[a] - 2 * margin);
+        const auto c = grid.coords(x);
+        const auto& dims = grid.dims();
+        bool free = true;
+        for (int dz = -1; dz <= 1 && free; ++dz)
+          for (int dy = -1; dy <= 1 && free; ++dy)
+            for (int dx = -1; dx <= 1 && free; ++dx) {
+              const int cx = c[0] + dx, cy = c[1] + dy, cz = c[2] + dz;
+              if (cx < 0 || cy < 0 || cz < 0 || cx >= dims[0] || cy >= dims[1] || cz >= dims[2]) continue;
+              for (std::int32_t m : cells[static_cast<size_t>(grid.index({cx, cy, cz}))]) {
+                const double need = r + radius_of[static_cast<size_t>(m)] + gap;
+                if ((x - out[static_cast<size_t>(m)].second).squaredNorm() < need * need) {
+                  free = false;
+                  break;
+                }
+              }
+            }
+        if (!free) continue;
+        cells[static_cast<size_t>(grid.index_of(x))].push_back(static_cast<std::int32_t>(out.size()));
+        out.emplace_back(k, x);
+        radius_of.push_back(r);
+        placed = true;
+      }
+      if (!placed) return {};
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 State place_soil_bed(const SoilBedRequest& q, const SoilBedPlan& plan, ClodTemplateCache& cache, double* loose_height) {
   const double r = q.packing.sphere_radius_m;
   // the loose arrangement's height: the clods' bounding spheres and the fines at loose_solid_fraction
   double loose_volume = 0.0;
-  struct Placing {
-    const SoilBedClass* cls;
-    std::vector<const ClodTemplate*> templates;
-    double radius;
-  };
   std::vector<Placing> order;
   for (const SoilBedClass& c : plan.classes) {
     if (c.clods > 0) {
@@ -207,47 +269,33 @@ State place_soil_bed(const SoilBedRequest& q, const SoilBedPlan& plan, ClodTempl
 
   std::mt19937_64 rng(q.seed);
   for (int attempt = 0;; ++attempt) {
-    try {
-      std::vector<PlacedSphere> placed;  // bounding spheres so far
-      std::vector<std::pair<size_t, PlacedSphere>> spots;
-      for (size_t k = 0; k < order.size(); ++k) {
-        const Placing& p = order[k];
-        FillRequest f;
-        f.region.lo = Vec3::Zero();
-        f.region.hi = Vec3(q.bin_m.x(), q.bin_m.y(), height);
-        f.sizes = {{p.radius, 1.0}};
-        f.count = p.cls->clods > 0 ? p.cls->clods : p.cls->spheres;
-        f.min_gap_m = 0.05 * r;
-        f.seed = rng();
-        for (const PlacedSphere& s : fill_region(f, placed)) {
-          placed.push_back(s);
-          spots.emplace_back(k, s);
-        }
-      }
-      State state;
-      std::int32_t body = 0;
-      ParticleId id = 0;
-      std::vector<std::int64_t> used(order.size(), 0);
-      for (const auto& [k, s] : spots) {
-        const Placing& p = order[k];
-        if (p.templates.empty()) {
-          state.particles.add(id++, s.centre, r, q.density_kg_m3, q.material, -1);
-          continue;
-        }
-        const ClodTemplate& t = *p.templates[static_cast<size_t>(used[k]++) % p.templates.size()];
-        add_clod(state, t, s.centre, random_rotation(rng), q.material, q.density_kg_m3, body++, id, q.clod_kind);
-        id += static_cast<ParticleId>(t.size());
-      }
-      if (loose_height) *loose_height = height;
-      return state;
-    } catch (const RegionFillError&) {
-      if (attempt >= 6) throw;
-      height *= 1.3;  // too dense for random addition: a taller loose arrangement
+    const auto spots = random_sequential_addition(order, q, height, rng);
+    if (spots.empty()) {  // too dense for random addition: a taller loose arrangement
+      if (attempt >= 6) throw RegionFillError("soil bed: the loose bed does not fit; lower loose_solid_fraction");
+      height *= 1.3;
+      continue;
     }
+    State state;
+    std::int32_t body = 0;
+    ParticleId id = 0;
+    std::vector<std::int64_t> used(order.size(), 0);
+    for (const auto& [k, centre] : spots) {
+      const Placing& p = order[k];
+      if (p.templates.empty()) {
+        state.particles.add(id++, centre, r, q.density_kg_m3, q.material, -1);
+        continue;
+      }
+      const ClodTemplate& t = *p.templates[static_cast<size_t>(used[k]++) % p.templates.size()];
+      add_clod(state, t, centre, random_rotation(rng), q.material, q.density_kg_m3, body++, id, q.clod_kind);
+      id += static_cast<ParticleId>(t.size());
+    }
+    if (loose_height) *loose_height = height;
+    return state;
   }
 }
 
 Model soil_bed_model(Model base, const SoilBedRequest& q, const State& loose, double height, std::int32_t wall_material) {
+  if (loose.particles.size() == 0) throw std::invalid_argument("soil bed: no particles to settle");
   const double L = q.bin_m.x(), W = q.bin_m.y();
   auto plane = [&](const char* name, const Vec3& point, const Vec3& normal) {
     Wall w;

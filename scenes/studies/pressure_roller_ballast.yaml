@@ -1,11 +1,12 @@
 # Design study: pressure-roller diameter and ballast. The seedbed finishing device over a smaller bed than
-# scenes/seedbed_finishing.yaml (16 000 spheres in 0.9 x 0.2 m, a 0.16 m slice of the pressure roller, a
-# 0.6 s pass), so that a 3 x 3 grid runs in minutes. The two factors are machine-file overrides:
+# scenes/seedbed_finishing.yaml (24 000 spheres in 0.9 x 0.2 m, about 115 mm deep; a 0.16 m slice of the
+# pressure roller carrying its share of the frame, 16 of 60 kg; a 0.6 s pass), so that a 3 x 3 grid runs in
+# minutes. The two factors are machine-file overrides:
 #   machine.set.rollers/1/shape/radius_m   the pressure roller's radius (its axle stays where the frame holds it)
-#   machine.set.frame/ballast/mass_kg      ballast over the pressure roller
+#   machine.set.frame/ballast/mass_kg      ballast over the pressure roller (0, 10, 20 kg)
 # Commands, the table and the plots: scenes/studies/README.md.
 name: pressure_roller_ballast
-description: seedbed finisher, pressure-roller radius x ballast grid, 16 000-sphere JKR soil bed
+description: seedbed finisher, pressure-roller radius x ballast grid, 24 000-sphere JKR soil bed
 seed: 7
 
 time:
@@ -33,9 +34,9 @@ walls:
 
 particles:
   - fill:
-      region: {type: box, lo: [0.0, 0.0, 0.0], hi: [0.9, 0.2, 0.212]}
+      region: {type: box, lo: [0.0, 0.0, 0.0], hi: [0.9, 0.2, 0.318]}
       sizes: [{diameter_m: 0.010}]
-      count: 16000
+      count: 24000
       material: soil
       min_gap_m: 0.0001
 
@@ -43,6 +44,8 @@ machine:
   file: ../../machines/seedbed_finisher.yaml
   set:
     rollers/1/shape/length_m: 0.16
+    frame/mass_kg: 16.0                                # the slice's share of the 60 kg frame
+    hitch/slider_mass_kg: 2.7
     rollers/1/shape/radius_m: 0.065                    # factor: pressure_roller_radius_m
     frame/ballast/mass_kg: 0.0                         # factor: ballast_kg
     rollers/0/position_m: [-0.35, 0.00125, -0.225]     # the cone's large end at the slice's left end (y = +0.08)

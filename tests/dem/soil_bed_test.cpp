@@ -2,11 +2,14 @@
 // small bed settled under gravity with a rough top, saved and read back (dem/io/state_file.h), and the reloaded bed
 // going on at rest.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <numbers>
+#include <random>
 
 #include "dem/io/state_file.h"
 #include "dem/soil_bed_builder.h"
@@ -63,11 +66,17 @@ TEST(SoilBed, VolumeFractionsFollowTable1) {
   std::int64_t clods = 0;
   for (const auto& c : plan.classes) clods += c.clods;
   EXPECT_EQ(static_cast<std::int64_t>(per_body.size()) - (per_body.count(-1) ? 1 : 0), clods);
-  // inside the bin, and no two spheres overlap more than the packing left inside a clod
-  for (size_t i = 0; i < loose.particles.size(); ++i) {
-    const Vec3& x = loose.particles.position[i];
+  // inside the bin, and no sphere touches a sphere of another clod or a fine
+  const Particles& p = loose.particles;
+  double worst = -1;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Vec3& x = p.position[i];
     EXPECT_TRUE(x.x() > 0 && x.x() < q.bin_m.x() && x.y() > 0 && x.y() < q.bin_m.y() && x.z() > 0 && x.z() < height);
+    for (size_t j = i + 1; j < p.size(); ++j)
+      if (p.body[i] < 0 || p.body[i] != p.body[j])
+        worst = std::max(worst, p.radius[i] + p.radius[j] - (x - p.position[j]).norm());
   }
+  EXPECT_LT(worst, 0.0) << "spheres of different clods overlap by " << worst << " m";
   std::printf("loose bed: %zu spheres in %lld clods and fines, %.3f m tall\n", loose.particles.size(),
               static_cast<long long>(clods), height);
 }
@@ -135,4 +144,65 @@ TEST(SoilBed, SmallBedSettlesWithARoughTopIsSavedAndGoesOnAtRestWhenReadBack) {
   EXPECT_LT(apart, 1e-9);
   EXPECT_EQ(later.state().bonds.size(), sim.state().bonds.size());
   std::filesystem::remove(file);
+}
+
+TEST(SoilBed, BondedAndRigidBedIsIndependentOfThreadCount) {
+  // above kParallelMinItems particles and bonds, so the bond, JKR and clump loops really run on several threads
+  ClodTemplateCache cache;
+  auto run = [&cache](int threads) {
+    omp_set_num_threads(threads);
+    SoilBedRequest q;
+    q.bin_m = Vec3(0.24, 0.16, 0.06);
+    q.classes = {{"fines", 0.3, 0.0}, {"clods", 0.7, 0.05}};
+    q.templates_per_class = 1;
+    q.loose_solid_fraction = 0.3;
+    const SoilBedPlan plan = plan_soil_bed(q, cache);
+    double height = 0;
+    State s = place_soil_bed(q, plan, cache, &height);
+    // every third clod rigid
+    std::map<std::int32_t, std::vector<ParticleIndex>> members;
+    for (size_t i = 0; i < s.particles.size(); ++i)
+      if (s.particles.body[i] >= 0 && s.particles.body[i] % 3 == 0) members[s.particles.body[i]].push_back(static_cast<ParticleIndex>(i));
+    for (const auto& [body, m] : members) s.clumps.make(s.particles, m);
+    // each clod (and fine) thrown at its own random velocity, so that they collide at once
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-0.5, 0.5);
+    std::map<std::int32_t, Vec3> throw_of;
+    for (size_t i = 0; i < s.particles.size(); ++i) {
+      const std::int32_t key = s.particles.body[i] >= 0 ? s.particles.body[i] : -1 - static_cast<std::int32_t>(i);
+      if (!throw_of.count(key)) throw_of[key] = Vec3(u(rng), u(rng), u(rng));
+      if (s.particles.clump[i] < 0) s.particles.velocity[i] = throw_of[key];
+    }
+    for (size_t c = 0; c < s.clumps.size(); ++c) s.clumps.velocity[c] = throw_of[s.clumps.body[c]];
+    const Model m = soil_bed_model(fixtures::paper_soil_model(), q, s, height, 1);
+    Simulation sim(m, std::move(s));
+    sim.advance(150);  // thrown clods and fines hit each other and the bin
+    EXPECT_GE(sim.state().bonds.size(), 2048u);
+    EXPECT_GT(sim.state().wall_contacts.touching_count(), 0u);
+    const auto& st = sim.state();
+    size_t between_bodies = 0;  // JKR contacts
+    for (size_t i = 0; i + 1 < st.pairs.row_start.size(); ++i)
+      for (std::int32_t k = st.pairs.row_start[i]; k < st.pairs.row_start[i + 1]; ++k) {
+        const auto j = static_cast<size_t>(st.pairs.partner[static_cast<size_t>(k)]);
+        between_bodies += st.pairs.touching[static_cast<size_t>(k)] &&
+                          (st.particles.body[i] < 0 || st.particles.body[i] != st.particles.body[j]);
+      }
+    EXPECT_GT(between_bodies, 10u);
+    EXPECT_GE(sim.state().particles.size(), 2048u);
+    std::uint64_t h = 1469598103934665603ull;
+    std::vector<size_t> by_id(sim.state().particles.size());
+    for (size_t i = 0; i < by_id.size(); ++i) by_id[static_cast<size_t>(sim.state().particles.id[i])] = i;
+    for (size_t i : by_id)
+      for (const Vec3* v : {&sim.state().particles.position[i], &sim.state().particles.velocity[i]})
+        for (int a = 0; a < 3; ++a) {
+          std::uint64_t bits;
+          std::memcpy(&bits, v->data() + a, sizeof bits);
+          h = (h ^ bits) * 1099511628211ull;
+        }
+    return h;
+  };
+  const auto one = run(1), two = run(2), three = run(3);
+  omp_set_num_threads(2);
+  EXPECT_EQ(one, two);
+  EXPECT_EQ(one, three);
 }
