@@ -3,21 +3,24 @@
 #include <fmt/format.h>
 #include <omp.h>
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <optional>
 
+#include "app/checkpoint.h"
 #include "app/progress_bar.h"
+#include "app/stop_request.h"
+#include "app/synced_file.h"
 #include "app/scene_compiler.h"
+#include "dem/blowup_monitor.h"
 #include "dem/energy.h"
+#include "dem/io/run_file_resume.h"
+#include "dem/io/state_file.h"
 #include "dem/io/hdf5_run_writer.h"
 #include "dem/io/xdmf_writer.h"
 #include "dem/simulation.h"
@@ -62,6 +65,18 @@ std::vector<double> StepBinnedMean::mean_from(std::int64_t first, std::int64_t* 
   return mean;
 }
 
+json StepBinnedMean::saved() const {
+  return {{"width", width_}, {"max_bins", max_bins_}, {"bin_steps", bin_steps_}, {"rows", rows_}, {"sums", sums_}};
+}
+
+void StepBinnedMean::restore(const json& saved) {
+  if (saved.at("width").get<std::size_t>() != width_ || saved.at("max_bins").get<std::size_t>() != max_bins_)
+    throw std::invalid_argument("StepBinnedMean::restore: saved with another width or bin count");
+  bin_steps_ = saved.at("bin_steps").get<std::int64_t>();
+  rows_ = saved.at("rows").get<std::int64_t>();
+  sums_ = saved.at("sums").get<std::vector<double>>();
+}
+
 // --- the run ------------------------------------------------------------------------------------
 
 SceneSpec load_scene(const fs::path& scene_file, std::span<const std::string> overrides) {
@@ -91,29 +106,14 @@ class Schedule {
     while (static_cast<double>(k_) * *interval_ <= t + 0.5 * dt) ++k_;
     return true;
   }
+  // The next multiple due, for a checkpoint, and back.
+  std::int64_t next() const { return k_; }
+  void restore(std::int64_t next) { k_ = next; }
 
  private:
   std::optional<double> interval_;
   std::int64_t k_ = 1;
 };
-
-void write_json_atomically(const fs::path& file, const json& value) {
-  const fs::path partial = file.string() + ".partial";
-  const std::string text = value.dump(2) + "\n";
-  std::FILE* f = std::fopen(partial.c_str(), "wb");
-  if (f == nullptr) throw dem::io::OutputError(partial, std::strerror(errno));
-  bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  ok = std::fflush(f) == 0 && ok;
-  ok = ::fsync(::fileno(f)) == 0 && ok;
-  ok = std::fclose(f) == 0 && ok;
-  if (!ok) {
-    std::remove(partial.c_str());
-    throw dem::io::OutputError(partial, "cannot write the summary");
-  }
-  std::error_code ec;
-  fs::rename(partial, file, ec);
-  if (ec) throw dem::io::OutputError(file, "cannot rename " + partial.filename().string() + ": " + ec.message());
-}
 
 struct SnapshotFields {
   bool velocity, angular_velocity, force, material, body;
@@ -141,32 +141,62 @@ json energy_json(const dem::EnergyBreakdown& e) {
           {"total_J", e.total_J()}};
 }
 
-// The stepping loop with its output: snapshots, series, stop criterion, per-wall tail means.
+// What the run loop needs beyond the scene: where it writes, how it checks, what it resumes.
+struct RunContext {
+  fs::path dir;             // the run's output folder (checkpoints go to dir/checkpoint)
+  json identity;            // scene file, overrides, scene text, threads: stored with every checkpoint
+  double rayleigh_time_s = 0.0;
+  const json* resumed = nullptr;  // run_loop.json of the checkpoint resumed from, or null
+};
+
+// The stepping loop with its output: snapshots, series, stop criterion, per-wall tail means, blow-up
+// checks and checkpoints.
 class RunLoop {
  public:
-  RunLoop(const SceneSpec& spec, dem::Simulation& sim, dem::io::Hdf5RunWriter& writer)
+  RunLoop(const SceneSpec& spec, dem::Simulation& sim, dem::io::Hdf5RunWriter& writer, const RunContext& context)
       : spec_(spec),
         sim_(sim),
         writer_(writer),
+        context_(context),
         fields_(spec.output.fields),
-        wall_sums_(6 * sim.model().walls.size()) {}
+        wall_sums_(6 * sim.model().walls.size()),
+        monitor_(spec.checks, context.rayleigh_time_s),
+        snapshots_(spec.output.snapshot_interval_s),
+        series_(spec.output.series_interval_s),
+        checks_(spec.time.stop_when ? std::optional<double>(spec.time.stop_when->check_every_s) : std::nullopt),
+        checkpoints_(spec.output.checkpoint_interval_s) {}
 
   void run() {
     const double dt = sim_.model().time_step_s;
     const TimeSpec& time = spec_.time;
     const double end_time = time.duration_s ? *time.duration_s : time.stop_when->max_time_s;
     max_steps_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(end_time / dt - 1e-9)));
-    Schedule snapshots(spec_.output.snapshot_interval_s), series(spec_.output.series_interval_s);
-    Schedule checks(time.stop_when ? std::optional<double>(time.stop_when->check_every_s) : std::nullopt);
-    write_snapshot();
-    write_series();
-    ProgressBar bar(std::cerr, 0, max_steps_, static_cast<double>(max_steps_) * dt, progress_options_for_stderr());
-    const auto t0 = std::chrono::steady_clock::now();
     stop_reason_ = time.duration_s ? "duration" : "max_time";
+    if (context_.resumed) {
+      restore(*context_.resumed);
+    } else {
+      write_snapshot();
+      write_series();
+    }
+    ProgressBar bar(std::cerr, sim_.state().step, max_steps_, static_cast<double>(max_steps_) * dt,
+                    progress_options_for_stderr());
+    t0_ = std::chrono::steady_clock::now();
+    last_checkpoint_wall_ = t0_;
     std::vector<double> row(6 * sim_.model().walls.size());
     while (sim_.state().step < max_steps_) {
-      sim_.step();
+      try {
+        sim_.step();
+      } catch (const dem::SimulationError& e) {  // left the domain (or NaN), found at a neighbour rebuild
+        const auto b = monitor_.check(sim_.model(), sim_.state());  // the same story in the monitor's words
+        blow_up(b ? b->message : std::string(e.what()) + "; " + monitor_.likely_cause(sim_.model()));
+      }
       const auto& state = sim_.state();
+      if (state.step % monitor_.limits().check_every_steps == 0) {
+        if (const auto b = monitor_.check(sim_.model(), state)) blow_up(b->message);
+        last_good_ = state.particles;
+        last_good_time_s_ = state.time_s;
+        last_good_step_ = state.step;
+      }
       for (std::size_t w = 0; w < state.walls.size(); ++w) {
         for (int c = 0; c < 3; ++c) {
           row[6 * w + static_cast<std::size_t>(c)] = state.walls[w].force[c];
@@ -175,19 +205,29 @@ class RunLoop {
       }
       wall_sums_.add(row);
       const double t = state.time_s;
-      if (series.due(t, dt)) write_series();
-      if (snapshots.due(t, dt)) write_snapshot();
-      if (checks.due(t, dt) && t >= time.stop_when->min_time_s - 0.5 * dt &&
+      if (series_.due(t, dt)) write_series();
+      if (snapshots_.due(t, dt)) write_snapshot();
+      if (checks_.due(t, dt) && t >= time.stop_when->min_time_s - 0.5 * dt &&
           dem::compute_energy(sim_.model(), state).kinetic_J() < time.stop_when->kinetic_energy_below_J) {
         stop_reason_ = "kinetic_energy_below";
         break;
+      }
+      const int stop_signal = StopRequest::signal();
+      if (checkpoints_.due(t, dt) || wall_clock_checkpoint_due() || stop_signal != 0) write_checkpoint();
+      if (stop_signal != 0) {
+        bar.finish(state.step, t);
+        throw RunInterrupted(fmt::format("stopped by signal {} at t = {:.6g} s (step {}) with a checkpoint in {}; "
+                                         "go on with: rollsim run --resume {}",
+                                         stop_signal, t, state.step, (context_.dir / "checkpoint").string(),
+                                         context_.dir.string()),
+                             stop_signal);
       }
       bar.update(state.step, t);
     }
     if (last_series_step_ != sim_.state().step) write_series();
     if (last_snapshot_step_ != sim_.state().step) write_snapshot();
     bar.finish(sim_.state().step, sim_.state().time_s);
-    stepping_wall_s_ = seconds_since(t0);
+    stepping_wall_s_ = stepping_wall_s_before_ + seconds_since(t0_);
   }
 
   // The run's figures for summary.json (keys documented in docs/output-format.md).
@@ -238,12 +278,85 @@ class RunLoop {
   }
 
  private:
-  void write_snapshot() {
-    const auto& state = sim_.state();
-    const auto& p = state.particles;
+  bool wall_clock_checkpoint_due() const {
+    const auto& minutes = spec_.output.checkpoint_wall_minutes;
+    return minutes && seconds_since(last_checkpoint_wall_) >= 60.0 * *minutes;
+  }
+
+  // The run loop's own state, with the identity of the run, as run_loop.json (app/checkpoint.h).
+  json saved() const {
+    json j = context_.identity;
+    j["format"] = "rollsim-checkpoint 1";
+    j["step"] = sim_.state().step;
+    j["time_s"] = sim_.state().time_s;
+    j["time_origin_s"] = sim_.time_origin_s();
+    j["time_origin_step"] = sim_.time_origin_step();
+    j["schedules"] = {{"snapshots", snapshots_.next()}, {"series", series_.next()}, {"stop_checks", checks_.next()},
+                      {"checkpoints", checkpoints_.next()}};
+    j["last_snapshot_step"] = last_snapshot_step_;
+    j["last_series_step"] = last_series_step_;
+    j["wall_sums"] = wall_sums_.saved();
+    json rows = json::object();
+    rows["energy"] = series_rows_;
+    for (const auto& wall : sim_.model().walls) rows["wall_" + wall.name] = series_rows_;
+    j["run_file"] = {{"snapshots", writer_.snapshot_count()}, {"series_rows", rows}};
+    j["stepping_wall_time_s"] = stepping_wall_s_before_ + seconds_since(t0_);
+    j["blowup"] = {{"last_kinetic_J", monitor_.last_kinetic_energy_J()}, {"last_check_step", monitor_.last_check_step()}};
+    // the walls' wrench of the last step (the state file keeps their poses): summary.json reports it
+    json wrenches = json::array();
+    for (const auto& w : sim_.state().walls) wrenches.push_back({xyz(w.force), xyz(w.torque)});
+    j["wall_wrenches"] = wrenches;
+    return j;
+  }
+
+  void restore(const json& j) {
+    snapshots_.restore(j.at("schedules").at("snapshots").get<std::int64_t>());
+    series_.restore(j.at("schedules").at("series").get<std::int64_t>());
+    checks_.restore(j.at("schedules").at("stop_checks").get<std::int64_t>());
+    checkpoints_.restore(j.at("schedules").at("checkpoints").get<std::int64_t>());
+    last_snapshot_step_ = j.at("last_snapshot_step").get<std::int64_t>();
+    last_series_step_ = j.at("last_series_step").get<std::int64_t>();
+    series_rows_ = j.at("run_file").at("series_rows").at("energy").get<std::int64_t>();
+    wall_sums_.restore(j.at("wall_sums"));
+    stepping_wall_s_before_ = j.at("stepping_wall_time_s").get<double>();
+    monitor_.restore(j.at("blowup").at("last_kinetic_J").get<double>(), j.at("blowup").at("last_check_step").get<std::int64_t>());
+    const json& wrenches = j.at("wall_wrenches");
+    auto& walls = sim_.state().walls;
+    if (wrenches.size() != walls.size()) throw std::invalid_argument("checkpoint: wall count differs from the scene's");
+    const auto vec = [](const json& a) { return dem::Vec3(a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()); };
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      walls[w].force = vec(wrenches[w].at(0));
+      walls[w].torque = vec(wrenches[w].at(1));
+    }
+  }
+
+  void write_checkpoint() {
+    writer_.flush();  // run.h5 holds every row and snapshot the checkpoint counts
+    rollsim::app::write_checkpoint(context_.dir, sim_, saved());
+    last_checkpoint_wall_ = std::chrono::steady_clock::now();
+  }
+
+  // Stops the run: the last good particles (of the last check that passed) go to run.h5 as its last snapshot
+  // when they are newer than the last one written, then SimulationError with the message.
+  [[noreturn]] void blow_up(const std::string& message) {
+    std::string saved_note;
+    if (last_good_step_ > last_snapshot_step_) {
+      write_snapshot(last_good_, last_good_time_s_, last_good_step_);
+      saved_note = fmt::format(" The last good state (t = {:.6g} s, step {}) is the last snapshot in run.h5.",
+                               last_good_time_s_, last_good_step_);
+    } else if (last_snapshot_step_ >= 0) {
+      saved_note = fmt::format(" The last snapshot in run.h5 is of step {}.", last_snapshot_step_);
+    }
+    writer_.flush();
+    throw dem::SimulationError(message + "." + saved_note);
+  }
+
+  void write_snapshot() { write_snapshot(sim_.state().particles, sim_.state().time_s, sim_.state().step); }
+
+  void write_snapshot(const dem::Particles& p, double time_s, std::int64_t step) {
     dem::io::ParticleSnapshotView v;
-    v.time_s = state.time_s;
-    v.step = state.step;
+    v.time_s = time_s;
+    v.step = step;
     v.count = p.size();
     v.position_m = dem::io::flat_xyz(p.position);
     v.radius_m = p.radius;
@@ -254,7 +367,7 @@ class RunLoop {
     if (fields_.material) v.material = p.material;
     if (fields_.body) v.body = p.body;
     writer_.append_particle_snapshot(v);
-    last_snapshot_step_ = state.step;
+    last_snapshot_step_ = step;
   }
 
   void write_series() {
@@ -274,17 +387,27 @@ class RunLoop {
     writer_.append_series_row("energy", first ? std::span<const std::string>(kEnergyColumns) : std::span<const std::string>(),
                               values);
     last_series_step_ = state.step;
+    ++series_rows_;
   }
 
   const SceneSpec& spec_;
   dem::Simulation& sim_;
   dem::io::Hdf5RunWriter& writer_;
+  const RunContext& context_;
   SnapshotFields fields_;
   StepBinnedMean wall_sums_;
+  dem::BlowUpMonitor monitor_;
+  Schedule snapshots_, series_, checks_, checkpoints_;
   std::int64_t max_steps_ = 0;
   std::int64_t last_snapshot_step_ = -1, last_series_step_ = -1;
+  std::int64_t series_rows_ = 0;  // rows of each series written (one per write_series)
   std::string stop_reason_;
   double stepping_wall_s_ = 0.0;
+  double stepping_wall_s_before_ = 0.0;  // stepping time of the run before the checkpoint resumed from
+  std::chrono::steady_clock::time_point t0_, last_checkpoint_wall_;
+  dem::Particles last_good_;  // the particles at the last blow-up check that passed
+  double last_good_time_s_ = 0.0;
+  std::int64_t last_good_step_ = -1;
 };
 
 std::string joined(std::span<const std::string> items, std::string_view separator) {
@@ -295,17 +418,68 @@ std::string joined(std::span<const std::string> items, std::string_view separato
 
 }  // namespace
 
-RunResult run_scene(const RunOptions& options) {
+namespace {
+
+// The checkpoint of a run to resume, with the options it started with (scene file, overrides, threads).
+struct Resume {
+  fs::path checkpoint;
+  json run_loop;
+};
+
+Resume find_resume(const RunOptions& options) {
+  Resume r;
+  r.checkpoint = find_checkpoint(options.resume_dir);
+  r.run_loop = read_checkpoint_run_loop(r.checkpoint);
+  return r;
+}
+
+}  // namespace
+
+RunResult run_scene(const RunOptions& given) {
   const auto t0 = std::chrono::steady_clock::now();
+  RunOptions options = given;
+  std::optional<Resume> resume;
+  if (!options.resume_dir.empty()) {
+    resume = find_resume(options);
+    const json& j = resume->run_loop;
+    options.scene_file = j.at("scene_file").get<std::string>();
+    options.overrides = j.at("overrides").get<std::vector<std::string>>();
+    options.output_dir = options.resume_dir;
+    const int saved_threads = j.at("threads").get<int>();
+    if (options.threads > 0 && options.threads != saved_threads)
+      spdlog::warn("resuming with {} threads, the run started with {}: the result will differ from an "
+                   "uninterrupted run in the last bits", options.threads, saved_threads);
+    if (options.threads <= 0) options.threads = saved_threads;
+  }
   if (options.threads > 0) omp_set_num_threads(options.threads);
   const int threads = omp_get_max_threads();
 
   // Everything that can be refused is refused before the output folder exists.
   const SceneSpec spec = load_scene(options.scene_file, options.overrides);
+  if (resume && spec.scene_text != resume->run_loop.at("scene_text").get<std::string>())
+    throw SceneError(options.scene_file.string(), 0, 0, "",
+                     "the scene changed since the run in " + options.resume_dir.string() +
+                         " started; a resumed run must be the same run (start a new one, or put the scene back)");
   CompiledScene compiled = compile(spec);
+  {  // a run that could never end (10^12 steps are ~30 years of a small bed) is refused, not started
+    const double end_time = spec.time.duration_s ? *spec.time.duration_s : spec.time.stop_when->max_time_s;
+    const double steps = end_time / compiled.model.time_step_s;
+    if (!(steps <= 1e12))
+      throw SceneError(spec.source_name, 0, 0, spec.time.duration_s ? "time.duration_s" : "time.stop_when.max_time_s",
+                       fmt::format("{:.4g} s at a time step of {:.4g} s is {:.4g} steps, more than 10^12", end_time,
+                                   compiled.model.time_step_s, steps));
+  }
   const dem::TimeStepLimits limits = compiled.limits;
   const std::string law = dem::describe(compiled.model.law);
+  if (resume) compiled.state = read_checkpoint_state(resume->checkpoint);
   dem::Simulation sim(std::move(compiled.model), std::move(compiled.state));
+  if (resume) {
+    sim.read_neighbor_lists(checkpoint_neighbor_lists(resume->checkpoint));
+    sim.set_time_origin(resume->run_loop.at("time_origin_s").get<double>(),
+                        resume->run_loop.at("time_origin_step").get<std::int64_t>());
+    spdlog::info("resuming {} from its checkpoint at t = {:.6g} s (step {})", options.resume_dir.string(),
+                 sim.state().time_s, sim.state().step);
+  }
   const double setup_wall_s = seconds_since(t0);
   const double dt = sim.model().time_step_s;
   spdlog::info("scene '{}': {} particles, {} walls, dt = {:.4g} s ({:.3f} of the Rayleigh time {:.4g} s), {} threads",
@@ -319,6 +493,10 @@ RunResult run_scene(const RunOptions& options) {
   fs::create_directories(dir, ec);
   if (ec) throw dem::io::OutputError(dir, "cannot create the output folder: " + ec.message());
   fs::remove(dir / "summary.json", ec);  // a rerun in the same folder must not leave the old one behind
+  if (!resume) {  // nor the checkpoints of an earlier run: a later --resume would go on with that one
+    for (const char* name : {"checkpoint", "checkpoint.new", "checkpoint.old"}) fs::remove_all(dir / name, ec);
+    fs::remove(dir / "run.h5.before_resume", ec);
+  }
 
   dem::io::RunMetadata metadata;
   metadata.scene_text = spec.scene_text;
@@ -331,9 +509,25 @@ RunResult run_scene(const RunOptions& options) {
                     {"time_step_s", fmt::format("{}", dt)},
                     {"rayleigh_time_s", fmt::format("{}", limits.rayleigh_time_s)},
                     {"contact_law", law}};
-  dem::io::Hdf5RunWriter writer(dir / "run.h5", metadata);
+  dem::io::Hdf5RunWriter writer = [&] {
+    if (!resume) return dem::io::Hdf5RunWriter(dir / "run.h5", metadata);
+    const json& file = resume->run_loop.at("run_file");
+    return dem::io::resume_run_file(dir / "run.h5", file.at("snapshots").get<std::size_t>(),
+                                    file.at("series_rows").get<std::map<std::string, std::size_t>>());
+  }();
 
-  RunLoop loop(spec, sim, writer);
+  RunContext context;
+  context.dir = dir;
+  std::error_code abs_ec;
+  const fs::path scene_abs = fs::absolute(options.scene_file, abs_ec);
+  context.identity = {{"scene_file", (abs_ec ? options.scene_file : scene_abs).string()},
+                      {"overrides", options.overrides},
+                      {"scene_text", spec.scene_text},
+                      {"threads", threads}};
+  context.rayleigh_time_s = limits.rayleigh_time_s;
+  if (resume) context.resumed = &resume->run_loop;
+  const StopRequest stop_request;
+  RunLoop loop(spec, sim, writer, context);
   loop.run();
   writer.close();
 
@@ -354,7 +548,7 @@ RunResult run_scene(const RunOptions& options) {
   loop.fill_summary(s);
   s["files"] = {{"hdf5", "run.h5"}, {"xdmf", dem::io::xdmf_path_for("run.h5").string()}};
   s["wall_time_s"] = seconds_since(t0);
-  write_json_atomically(dir / "summary.json", s);
+  write_file_atomically(dir / "summary.json", s.dump(2) + "\n");
   return result;
 }
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,19 @@ struct RunOptions {
   std::filesystem::path output_dir;    // empty: out/<scene name>
   std::vector<std::string> overrides;  // "key.path=value", applied in order
   int threads = 0;                     // OpenMP threads; 0: the OpenMP default
+  // Non-empty: go on with the run in this folder from its last checkpoint (docs/robustness.md); the scene
+  // file, the overrides and (unless threads is set) the thread count are those the run started with.
+  std::filesystem::path resume_dir;
+};
+
+// A run stopped by SIGINT or SIGTERM after writing its checkpoint; what() says how to resume it.
+class RunInterrupted : public std::runtime_error {
+ public:
+  RunInterrupted(const std::string& message, int signal) : std::runtime_error(message), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
 };
 
 struct RunResult {
@@ -32,7 +46,10 @@ SceneSpec load_scene(const std::filesystem::path& scene_file, std::span<const st
 
 // Throws SceneError (nothing written) for a scene that does not compile; dem::SimulationError or
 // dem::io::OutputError for a run that fails on the way (run.h5 then holds what was written before,
-// and there is no summary.json).
+// and there is no summary.json); a blow-up (dem/blowup_monitor.h) is a SimulationError whose message
+// says which particle, where, when and why, thrown after the last good snapshot is in run.h5.
+// RunInterrupted after a checkpoint written on SIGINT/SIGTERM. With resume_dir: dem::io::InputError
+// when there is no checkpoint to resume from, SceneError when the scene changed since.
 RunResult run_scene(const RunOptions& options);
 
 // Mean of rows added once per step over the steps from `first` on, in bounded memory: rows are
@@ -46,6 +63,10 @@ class StepBinnedMean {
   // Mean over the rows from the first bin that starts at or after `first` (0-based) to the last, and
   // the index of the first row counted. Without rows: zeros and 0.
   std::vector<double> mean_from(std::int64_t first, std::int64_t* first_counted = nullptr) const;
+
+  // Everything it holds, for a checkpoint, and back (the doubles round-trip exactly through JSON).
+  nlohmann::json saved() const;
+  void restore(const nlohmann::json& saved);
 
  private:
   std::size_t width_;

@@ -372,7 +372,12 @@ OutputSpec read_output(const YamlSection& root) {
   spec.fields = snapshot_field_names();
   const auto output = root.optional_section("output");
   if (!output) return spec;
-  expect_keys(*output, {"snapshot_interval_s", "series_interval_s", "fields"});
+  expect_keys(*output, {"snapshot_interval_s", "series_interval_s", "fields", "checkpoint_interval_s",
+                        "checkpoint_wall_minutes"});
+  if (output->has("checkpoint_interval_s"))
+    spec.checkpoint_interval_s = output->required<double>("checkpoint_interval_s", Range::positive());
+  if (output->has("checkpoint_wall_minutes"))
+    spec.checkpoint_wall_minutes = output->required<double>("checkpoint_wall_minutes", Range::positive());
   if (output->has("snapshot_interval_s"))
     spec.snapshot_interval_s = output->required<double>("snapshot_interval_s", Range::positive());
   spec.series_interval_s = output->optional<double>("series_interval_s", spec.series_interval_s, Range::positive());
@@ -393,6 +398,21 @@ OutputSpec read_output(const YamlSection& root) {
       if (wanted.count(name) > 0) spec.fields.push_back(name);
   }
   return spec;
+}
+
+// checks: the blow-up limits (docs/robustness.md), each with its default.
+dem::BlowUpLimits read_checks(const YamlSection& root) {
+  dem::BlowUpLimits limits;
+  const auto checks = root.optional_section("checks");
+  if (!checks) return limits;
+  expect_keys(*checks, {"max_overlap_fraction", "kinetic_energy_jump_factor", "check_every_steps"});
+  limits.max_overlap_fraction =
+      checks->optional<double>("max_overlap_fraction", limits.max_overlap_fraction, Range::positive());
+  limits.kinetic_energy_jump_factor =
+      checks->optional<double>("kinetic_energy_jump_factor", limits.kinetic_energy_jump_factor, Range::greater_than(1.0));
+  limits.check_every_steps =
+      checks->optional<std::int64_t>("check_every_steps", limits.check_every_steps, Range::positive());
+  return limits;
 }
 
 // The material names of a scene, checked where they are used.
@@ -492,7 +512,7 @@ void check_pairs_complete(const SceneSpec& spec, const YamlSection& root) {
 SceneSpec read_scene(const YamlDocument& document) {
   const YamlSection root = document.root();
   expect_keys(root, {"name", "description", "seed", "time", "gravity_m_s2", "domain", "neighbor", "contact_law",
-                     "materials", "interactions", "walls", "particles", "output"});
+                     "materials", "interactions", "walls", "particles", "output", "checks"});
   SceneSpec spec;
   spec.source_name = document.source_name();
   spec.name = std::filesystem::path(document.source_name()).stem().string();
@@ -532,6 +552,7 @@ SceneSpec read_scene(const YamlDocument& document) {
   for (const auto& source : spec.particles)
     std::visit([&](const auto& s) { names.check(s.material, s.material_at); }, source);
   spec.output = read_output(root);
+  spec.checks = read_checks(root);
 
   document.reject_unknown_keys();
   check_pairs_complete(spec, root);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/yaml_document.h"
+#include "dem/blowup_monitor.h"
 #include "dem/contact_law.h"
 #include "dem/geometry/shape.h"
 #include "dem/interaction_table.h"
@@ -109,6 +110,10 @@ struct OutputSpec {
   std::optional<double> snapshot_interval_s;  // s; nullopt: only the first and the last snapshot
   double series_interval_s = 1e-3;            // s, wall and energy series rows
   std::vector<std::string> fields;            // snapshot fields; always holds position, radius and id
+  // Checkpoints for `rollsim run --resume` (docs/robustness.md): every so much simulated time and/or
+  // every so many wall-clock minutes; neither: none (except on SIGINT/SIGTERM).
+  std::optional<double> checkpoint_interval_s;     // s, simulated
+  std::optional<double> checkpoint_wall_minutes;   // min, wall clock
 };
 
 struct SceneSpec {
@@ -128,6 +133,7 @@ struct SceneSpec {
   std::vector<WallSpec> walls;
   std::vector<ParticleSourceSpec> particles;
   OutputSpec output;
+  dem::BlowUpLimits checks;  // the `checks:` section: blow-up detection (docs/robustness.md)
 };
 
 // The snapshot fields a run can write, in file order (dem/io/hdf5_run_layout.h).

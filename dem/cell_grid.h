@@ -29,8 +29,12 @@ class CellGrid {
   // Cell coordinates of a point; points outside the domain are clamped to the boundary cells.
   std::array<int, 3> coords(const Vec3& x) const {
     std::array<int, 3> c{};
-    for (int a = 0; a < 3; ++a)
-      c[a] = std::clamp(static_cast<int>(std::floor((x[a] - lo_[a]) * inv_size_[a])), 0, dims_[a] - 1);
+    // clamped as a double: casting a coordinate far outside (or a NaN) to int is undefined behaviour;
+    // a NaN goes to cell 0
+    for (int a = 0; a < 3; ++a) {
+      const double cell = std::floor((x[a] - lo_[a]) * inv_size_[a]);
+      c[a] = !(cell >= 0.0) ? 0 : cell >= dims_[a] - 1 ? dims_[a] - 1 : static_cast<int>(cell);
+    }
     return c;
   }
   int index(const std::array<int, 3>& c) const { return (c[2] * dims_[1] + c[1]) * dims_[0] + c[0]; }

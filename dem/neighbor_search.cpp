@@ -63,8 +63,9 @@ const std::vector<ParticleIndex>& NeighborSearch::rebuild(Particles& p, PairList
   cell_start_.assign(static_cast<size_t>(cells) + 1, 0);
   for (size_t i = 0; i < n; ++i) {
     const Vec3& x = p.position[i];
-    if ((x.array() < lo_.array()).any() || (x.array() > hi_.array()).any())
-      outside_.push_back(static_cast<ParticleIndex>(i));
+    // a NaN compares false with everything: !(x >= lo && x <= hi) catches it
+    const bool inside = (x.array() >= lo_.array()).all() && (x.array() <= hi_.array()).all();
+    if (!inside) outside_.push_back(static_cast<ParticleIndex>(i));
     cell_of_[i] = grid_.index_of(x);
     ++cell_start_[static_cast<size_t>(cell_of_[i]) + 1];
   }

@@ -47,6 +47,13 @@ class NeighborSearch {
                                             std::int64_t step);
 
   const NeighborStats& stats() const { return stats_; }
+  // Takes the positions at the last build and the counters of a checkpoint (dem/io/neighbor_list_file.h),
+  // whose pair and wall-contact lists the caller puts back in the State: the search then decides its next
+  // rebuild exactly as the saved run's would have.
+  void restore(std::vector<Vec3> position_at_build, const NeighborStats& stats) {
+    position_at_build_ = std::move(position_at_build);
+    stats_ = stats;
+  }
   // Particles outside the domain at the last rebuild (they are kept in the boundary cells).
   const std::vector<ParticleIndex>& outside() const { return outside_; }
 

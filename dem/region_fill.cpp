@@ -44,13 +44,22 @@ std::vector<PlacedSphere> fill_region(const FillRequest& q, const std::vector<Pl
   std::int64_t target = q.count;
   if (target <= 0) target = static_cast<std::int64_t>(q.solid_fraction * region_volume(q.region) / mean_volume);
   if (target <= 0) throw RegionFillError("region fill: nothing to place (count and solid fraction are zero)");
+  // no packing of spheres is denser than 0.74 (random addition stops near 0.38): refuse before allocating
+  if (static_cast<double>(target) * mean_volume > 0.74 * region_volume(q.region))
+    throw RegionFillError(fmt::format("region fill: {} spheres need {:.4g} m^3 of solid, more than the region of "
+                                      "{:.4g} m^3 can hold (enlarge it or lower the count)",
+                                      target, static_cast<double>(target) * mean_volume, region_volume(q.region)));
 
   std::mt19937_64 rng(q.seed);
   std::discrete_distribution<int> pick_class(weights.begin(), weights.end());
   std::uniform_real_distribution<double> unit(0.0, 1.0);
 
   const double reach = 2.0 * r_max + q.min_gap_m;
-  CellGrid grid(q.region.lo - Vec3::Constant(reach), q.region.hi + Vec3::Constant(reach), reach);
+  // cells one reach wide, or wider where that would make more than 2^27 of them (tiny spheres in a large
+  // region: the count must stay an int and the cell lists in memory; wider cells only cost time)
+  const Vec3 grid_extent = (q.region.hi - q.region.lo).array() + 2.0 * reach;
+  const double cell_m = std::max(reach, std::cbrt(grid_extent.prod() / static_cast<double>(1 << 27)));
+  CellGrid grid(q.region.lo - Vec3::Constant(reach), q.region.hi + Vec3::Constant(reach), cell_m);
   std::vector<std::vector<int>> cells(static_cast<size_t>(grid.cell_count()));
   std::vector<PlacedSphere> all = obstacles;
   for (size_t k = 0; k < all.size(); ++k) cells[static_cast<size_t>(grid.index_of(all[k].centre))].push_back(static_cast<int>(k));

@@ -7,6 +7,7 @@
 
 #include "dem/contact_forces.h"
 #include "dem/integrator.h"
+#include "dem/io/neighbor_list_file.h"
 
 namespace rollsim::dem {
 
@@ -98,6 +99,14 @@ void Simulation::step() {
     gather_clump_forces(state_.clumps, state_.particles);
     clump_kick(state_.clumps, state_.particles, dt);
   }
+}
+
+void Simulation::write_neighbor_lists(const std::filesystem::path& file) const {
+  io::write_neighbor_lists(file, state_, neighbors_);
+}
+
+void Simulation::read_neighbor_lists(const std::filesystem::path& file) {
+  io::read_neighbor_lists(file, state_, neighbors_);
 }
 
 void Simulation::advance(std::int64_t steps) {

@@ -1,5 +1,6 @@
 #pragma once
 // One DEM run: a Model, its State, the neighbour search, and the step as named stages.
+#include <filesystem>
 #include <functional>
 #include <stdexcept>
 #include <vector>
@@ -40,6 +41,21 @@ class Simulation {
   // Forces for the current positions without advancing time (after set-up or after the caller moved
   // particles or walls by hand).
   void refresh_forces();
+
+  // A checkpoint's neighbour lists (dem/io/neighbor_list_file.h): saved with the state file, put back into a
+  // Simulation made from that state, so that it rebuilds its lists when the saved run would have, in the
+  // same order: the resumed run is then bit for bit the uninterrupted one.
+  void write_neighbor_lists(const std::filesystem::path& file) const;
+  void read_neighbor_lists(const std::filesystem::path& file);
+
+  // Time is time_origin_s + (step - time_origin_step) * dt. A run resumed from a checkpoint takes the origin
+  // of the run it continues, so that its times are the same doubles.
+  double time_origin_s() const { return start_time_s_; }
+  std::int64_t time_origin_step() const { return start_step_; }
+  void set_time_origin(double time_s, std::int64_t step) {
+    start_time_s_ = time_s;
+    start_step_ = step;
+  }
 
  private:
   void update_walls(double t);

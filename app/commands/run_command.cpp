@@ -1,4 +1,5 @@
 // rollsim run SCENE.yaml [-o DIR] [--set key.path=value ...] [--threads T]
+// rollsim run --resume DIR [--threads T]
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -13,19 +14,27 @@ namespace {
 void add_run_command(CLI::App& root) {
   auto* run = root.add_subcommand("run", "Run a scene: DEM with walls, output to DIR/run.h5 (+ run.xdmf) and DIR/summary.json");
   auto options = std::make_shared<rollsim::app::RunOptions>();
-  run->add_option("scene", options->scene_file, "Scene file (YAML, docs/scene-format.md)")->required();
-  run->add_option("-o,--output", options->output_dir, "Output folder (default: out/<scene name>)");
-  run->add_option("--set", options->overrides, "Override a scene key: key.path=value (repeatable)")
-      ->allow_extra_args(false);
+  auto* scene = run->add_option("scene", options->scene_file, "Scene file (YAML, docs/scene-format.md)");
+  auto* output = run->add_option("-o,--output", options->output_dir, "Output folder (default: out/<scene name>)");
+  auto* set = run->add_option("--set", options->overrides, "Override a scene key: key.path=value (repeatable)")
+                  ->allow_extra_args(false);
   run->add_option("--threads", options->threads, "OpenMP threads (0: the OpenMP default)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  run->callback([options] {
+  auto* resume = run->add_option("--resume", options->resume_dir,
+                                 "Go on with the run in DIR from its last checkpoint (docs/robustness.md)");
+  resume->excludes(scene)->excludes(output)->excludes(set);
+  run->callback([options, scene, resume] {
+    if (scene->count() == 0 && resume->count() == 0)
+      throw rollsim::app::CommandFailure{"run: give a scene file, or --resume DIR"};
     rollsim::app::RunResult result;
     try {
       result = rollsim::app::run_scene(*options);
     } catch (const rollsim::app::SceneError& e) {
       throw rollsim::app::CommandFailure{e.what()};
+    } catch (const rollsim::app::RunInterrupted& e) {
+      // 128 + signal, as a shell reports a run killed by it
+      throw rollsim::app::CommandFailure{e.what(), 128 + e.signal()};
     }
     const auto& s = result.summary;
     std::cout << fmt::format(

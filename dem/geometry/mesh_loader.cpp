@@ -5,7 +5,10 @@
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <system_error>
 
@@ -16,6 +19,29 @@ namespace {
 std::string edge_summary(const TriangleMesh& m) {
   return std::to_string(m.open_edge_count()) + " open, " + std::to_string(m.non_manifold_edge_count()) +
          " non-manifold and " + std::to_string(m.misoriented_edge_count()) + " misoriented edges";
+}
+
+// An ASCII STL cut short (a copy or a download that stopped) reads as the facets before the cut, with no
+// error from assimp: a wall silently missing its end. True for a file that starts with "solid", is not a
+// binary STL (whose size is 84 + 50 x its triangle count) and has no "endsolid" in its last 1 KiB.
+bool is_cut_ascii_stl(const std::filesystem::path& file, std::uintmax_t size) {
+  std::ifstream in(file, std::ios::binary);
+  std::string head(84, '\0');
+  in.read(head.data(), 84);
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  const std::size_t first = head.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos || head.compare(first, 5, "solid") != 0) return false;
+  if (head.size() == 84) {
+    std::uint32_t triangles = 0;
+    for (int b = 3; b >= 0; --b) triangles = (triangles << 8) | static_cast<unsigned char>(head[80 + static_cast<std::size_t>(b)]);
+    if (size == 84 + 50 * static_cast<std::uintmax_t>(triangles)) return false;  // a binary STL named "solid ..."
+  }
+  const std::uintmax_t tail = std::min<std::uintmax_t>(size, 1024);
+  std::string end(static_cast<std::size_t>(tail), '\0');
+  in.clear();
+  in.seekg(static_cast<std::streamoff>(size - tail));
+  in.read(end.data(), static_cast<std::streamsize>(tail));
+  return end.find("endsolid") == std::string::npos;
 }
 
 }  // namespace
@@ -30,6 +56,10 @@ LoadedMesh load_triangle_mesh(const std::filesystem::path& file, const MeshLoadO
   if (ec) throw MeshFileUnreadable(file, "cannot be read (" + ec.message() + ")");
   if (size == 0) throw MeshFileUnreadable(file, "file is empty");
   if (!std::ifstream(file, std::ios::binary)) throw MeshFileUnreadable(file, "cannot be opened for reading");
+  std::string extension = file.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension == ".stl" && is_cut_ascii_stl(file, size))
+    throw MeshFileUnreadable(file, "ASCII STL cut short: no 'endsolid' at its end");
 
   // ValidateDataStructure rejects out-of-range indices and the like before we touch the data;
   // PreTransformVertices bakes node transforms (OBJ groups, PLY) into one frame.

@@ -104,7 +104,10 @@ TEST_F(SceneErrors, UnknownMaterialOfAWall) {
 }
 
 TEST_F(SceneErrors, RegionTooSmallForItsCount) {
-  expect_refused({{33, "      count: 4000"}}, 33, "particles[0].fill.count", "region fill: placed only");
+  // 150 spheres would fill 57 % of the region: more than random addition reaches (~38 %)
+  expect_refused({{33, "      count: 150"}}, 33, "particles[0].fill.count", "region fill: placed only");
+  // 4000 would need 15 times its volume: refused before anything is allocated
+  expect_refused({{33, "      count: 4000"}}, 33, "particles[0].fill.count", "more than the region of 0.0001375 m^3 can hold");
 }
 
 TEST_F(SceneErrors, BadValueFromSetNamesTheOverride) {

@@ -206,7 +206,7 @@ TEST_F(GeometryMeshLoader, EveryTruncationFailsCleanlyOrLoads) {
   }
   spdlog::set_level(level);
   EXPECT_GT(refused, 60);
-  EXPECT_GT(loaded, 0);  // a cut ascii file still holds whole facets
+  EXPECT_GT(loaded, 0);  // a cut OBJ still holds whole faces (a cut ascii STL is refused: no endsolid)
 }
 
 }  // namespace

@@ -1,0 +1,87 @@
+#include "app/checkpoint.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "app/synced_file.h"
+#include "dem/io/io_error.h"
+#include "dem/io/state_file.h"
+
+namespace rollsim::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// H5Fclose does not sync: the state file is synced here before it is renamed into place.
+void sync_file(const fs::path& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    if (fd >= 0) ::close(fd);
+    throw dem::io::OutputError(file, std::string("cannot sync: ") + std::strerror(errno));
+  }
+  ::close(fd);
+}
+
+void rename_or_throw(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::rename(from, to, ec);
+  if (ec) throw dem::io::OutputError(from, "cannot rename it to " + to.filename().string() + ": " + ec.message());
+}
+
+bool whole(const fs::path& dir) {
+  return fs::exists(dir / "state.h5") && fs::exists(dir / "neighbor_lists.bin") && fs::exists(dir / "run_loop.json");
+}
+
+}  // namespace
+
+void write_checkpoint(const fs::path& run_dir, const dem::Simulation& sim, const nlohmann::json& run_loop) {
+  const fs::path fresh = run_dir / "checkpoint.new", current = run_dir / "checkpoint", old = run_dir / "checkpoint.old";
+  std::error_code ec;
+  fs::remove_all(fresh, ec);
+  fs::create_directories(fresh, ec);
+  if (ec) throw dem::io::OutputError(fresh, "cannot create it: " + ec.message());
+  dem::io::write_state_file(fresh / "state.h5", sim.state());
+  sync_file(fresh / "state.h5");
+  sim.write_neighbor_lists(fresh / "neighbor_lists.bin");
+  write_file_synced(fresh / "run_loop.json", run_loop.dump(1) + "\n");
+  fs::remove_all(old, ec);
+  if (fs::exists(current)) rename_or_throw(current, old);
+  rename_or_throw(fresh, current);
+  fs::remove_all(old, ec);
+}
+
+fs::path find_checkpoint(const fs::path& run_dir) {
+  for (const char* name : {"checkpoint", "checkpoint.old"})
+    if (whole(run_dir / name)) return run_dir / name;
+  throw dem::io::InputError(run_dir, 0,
+                            "no checkpoint to resume from (checkpoint/ with state.h5, neighbor_lists.bin and "
+                            "run_loop.json): was the run started with output.checkpoint_interval_s or "
+                            "output.checkpoint_wall_minutes, and did it reach its first checkpoint?");
+}
+
+nlohmann::json read_checkpoint_run_loop(const fs::path& checkpoint_dir) {
+  const fs::path file = checkpoint_dir / "run_loop.json";
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  try {
+    nlohmann::json j = nlohmann::json::parse(text.str());
+    if (j.value("format", "") != "rollsim-checkpoint 1")
+      throw dem::io::InputError(file, 0, "not a rollsim checkpoint (format is not 'rollsim-checkpoint 1')");
+    return j;
+  } catch (const nlohmann::json::exception& e) {
+    throw dem::io::InputError(file, 0, std::string("damaged checkpoint: ") + e.what());
+  }
+}
+
+dem::State read_checkpoint_state(const fs::path& checkpoint_dir) {
+  return dem::io::read_state_file(checkpoint_dir / "state.h5");
+}
+
+}  // namespace rollsim::app

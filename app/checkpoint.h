@@ -1,0 +1,34 @@
+#pragma once
+// A run's checkpoint, DIR/checkpoint/: everything `rollsim run --resume DIR` needs to go on bit for bit as
+// the run would have without the interruption (docs/robustness.md):
+//   state.h5            the whole DEM state (dem/io/state_file.h): particles, bonds, clumps, contact
+//                       histories, walls, time and step
+//   neighbor_lists.bin  the solver's pair and wall-contact lists as they are (dem/io/neighbor_list_file.h)
+//   run_loop.json       the run driver's own state: the scene and overrides, output schedules, what run.h5
+//                       held (snapshots, series rows), the running means, the blow-up monitor
+// Written atomically as a whole: into DIR/checkpoint.new/, then DIR/checkpoint is renamed to
+// DIR/checkpoint.old, checkpoint.new to checkpoint, and checkpoint.old removed. A kill at any point leaves
+// either checkpoint/ or checkpoint.old/ whole, and find_checkpoint() takes that one.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "dem/simulation.h"
+
+namespace rollsim::app {
+
+// Writes the checkpoint of `sim` with the run driver's `run_loop` state into run_dir. Throws OutputError.
+void write_checkpoint(const std::filesystem::path& run_dir, const dem::Simulation& sim, const nlohmann::json& run_loop);
+
+// The folder of the last whole checkpoint in run_dir; throws dem::io::InputError when there is none.
+std::filesystem::path find_checkpoint(const std::filesystem::path& run_dir);
+
+// run_loop.json of a checkpoint folder. Throws dem::io::InputError.
+nlohmann::json read_checkpoint_run_loop(const std::filesystem::path& checkpoint_dir);
+
+// state.h5 with neighbor_lists.bin of a checkpoint folder, ready to make a Simulation from.
+dem::State read_checkpoint_state(const std::filesystem::path& checkpoint_dir);
+inline std::filesystem::path checkpoint_neighbor_lists(const std::filesystem::path& checkpoint_dir) {
+  return checkpoint_dir / "neighbor_lists.bin";
+}
+
+}  // namespace rollsim::app

@@ -1,0 +1,110 @@
+// A state file (dem/io/state_file.h) with the neighbour lists (dem/io/neighbor_list_file.h) goes on bit for bit:
+// a small bed of bonded clods, and one of rigid clods (clumps), falls into its bin; once it is in contact its
+// state is saved, the run goes on 250 steps, and a second Simulation made from the files and the same time origin goes
+// on the same 250 steps to exactly the same particles, bonds, clumps and contact histories.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "dem/io/neighbor_list_file.h"
+#include "dem/io/state_file.h"
+#include "dem/soil_bed_builder.h"
+#include "paper_soil.h"
+#include "tests/support/scratch_dir.h"
+
+using namespace rollsim::dem;
+
+namespace {
+
+void expect_same_state(const State& a, const State& b) {
+  ASSERT_EQ(a.particles.size(), b.particles.size());
+  EXPECT_EQ(a.step, b.step);
+  EXPECT_EQ(a.time_s, b.time_s);
+  EXPECT_EQ(a.particles.id, b.particles.id);
+  EXPECT_EQ(a.particles.position, b.particles.position);
+  EXPECT_EQ(a.particles.velocity, b.particles.velocity);
+  EXPECT_EQ(a.particles.angular_velocity, b.particles.angular_velocity);
+  EXPECT_EQ(a.particles.force, b.particles.force);
+  EXPECT_EQ(a.particles.torque, b.particles.torque);
+  EXPECT_EQ(a.bonds.i, b.bonds.i);
+  EXPECT_EQ(a.bonds.normal_force, b.bonds.normal_force);
+  EXPECT_EQ(a.bonds.shear_force, b.bonds.shear_force);
+  EXPECT_EQ(a.bonds.bending_moment, b.bonds.bending_moment);
+  EXPECT_EQ(a.bonds.broken_total, b.bonds.broken_total);
+  EXPECT_EQ(a.clumps.position, b.clumps.position);
+  EXPECT_EQ(a.clumps.angular_momentum, b.clumps.angular_momentum);
+  EXPECT_EQ(a.pairs.partner, b.pairs.partner);
+  EXPECT_EQ(a.pairs.touching, b.pairs.touching);
+  ASSERT_EQ(a.pairs.history.size(), b.pairs.history.size());
+  for (std::size_t k = 0; k < a.pairs.history.size(); ++k) {
+    EXPECT_EQ(a.pairs.history[k].tangential_displacement, b.pairs.history[k].tangential_displacement) << k;
+    EXPECT_EQ(a.pairs.history[k].rolling_torque, b.pairs.history[k].rolling_torque) << k;
+  }
+  EXPECT_EQ(a.wall_contacts.touching, b.wall_contacts.touching);
+}
+
+class CheckpointContinuation : public ::testing::TestWithParam<ClodKind> {};
+
+}  // namespace
+
+TEST_P(CheckpointContinuation, SavedStateGoesOnBitForBit) {
+  SoilBedRequest q;
+  q.bin_m = Vec3(0.08, 0.08, 0.04);
+  q.classes = {{"fines", 0.3, 0.0}, {"small", 0.7, 0.03}};
+  q.templates_per_class = 1;
+  q.clod_kind = GetParam();
+  ClodTemplateCache cache;
+  const SoilBedPlan plan = plan_soil_bed(q, cache);
+  double height = 0;
+  State loose = place_soil_bed(q, plan, cache, &height);
+  Model m = soil_bed_model(fixtures::paper_soil_model(), q, loose, height, 1);
+  m.law.bond_formation_time_s = 0.0;  // bonds from the first step, so that the saved state has them
+  Simulation live(m, std::move(loose));
+  // until the bed is in contact (the rigid clods have no bonds to touch through): spheres on spheres or walls
+  const auto contacts = [&] { return live.state().pairs.touching_count() + live.state().wall_contacts.touching_count(); };
+  live.advance(150);
+  while (contacts() < live.state().particles.size() / 4 && live.state().step < 20000) live.advance(50);
+  ASSERT_GE(contacts(), live.state().particles.size() / 4) << "the bed never landed";
+  if (GetParam() == ClodKind::Bonded) EXPECT_GT(live.state().bonds.size(), 0u);
+  if (GetParam() == ClodKind::Rigid) EXPECT_GT(live.state().clumps.size(), 0u);
+
+  rollsim::test::ScratchDir dir;
+  io::write_state_file(dir / "state.h5", live.state());
+  live.write_neighbor_lists(dir / "lists.bin");
+  Simulation resumed(m, io::read_state_file(dir / "state.h5"));
+  resumed.read_neighbor_lists(dir / "lists.bin");
+  resumed.set_time_origin(live.time_origin_s(), live.time_origin_step());
+
+  live.advance(250);
+  resumed.advance(250);
+  EXPECT_GT(contacts(), live.state().particles.size() / 4);  // still in contact
+  EXPECT_GT(live.neighbors().stats().rebuilds, 2);  // rebuilt (and re-sorted) on the way
+  expect_same_state(live.state(), resumed.state());
+  EXPECT_EQ(live.neighbors().stats().rebuilds, resumed.neighbors().stats().rebuilds);
+}
+
+INSTANTIATE_TEST_SUITE_P(BondedAndRigidClods, CheckpointContinuation,
+                         ::testing::Values(ClodKind::Bonded, ClodKind::Rigid));
+
+TEST(NeighborListFile, OfOtherParticlesOrCutShortIsRefused) {
+  Model m = fixtures::two_material_model(PairProperties{});
+  m.time_step_s = 1e-5;
+  State s;
+  s.particles.add(0, Vec3(0, 0, 0), 0.005, 2680.0, 0);
+  s.particles.add(1, Vec3(0.0099, 0, 0), 0.005, 2680.0, 0);
+  Simulation sim(m, s);
+  rollsim::test::ScratchDir dir;
+  sim.write_neighbor_lists(dir / "lists.bin");
+  State other = sim.state();
+  other.particles.id[1] = 7;
+  Simulation wrong(m, other);
+  EXPECT_THROW(wrong.read_neighbor_lists(dir / "lists.bin"), io::InputError);
+  std::filesystem::resize_file(dir / "lists.bin", std::filesystem::file_size(dir / "lists.bin") - 5);
+  Simulation same(m, sim.state());
+  try {
+    same.read_neighbor_lists(dir / "lists.bin");
+    ADD_FAILURE() << "a cut-short file was read";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cut short"), std::string::npos) << e.what();
+  }
+}

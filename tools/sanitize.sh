@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Sanitizer runs, each in its own build folder (never build/), with the ROLLSIM_SANITIZE CMake option:
+#   tools/sanitize.sh asan [GTEST_FILTER]   AddressSanitizer + UndefinedBehaviorSanitizer (GCC), build-asan/:
+#                                           the DEM, MBD, coupling and app test executables (app_tests runs
+#                                           the sanitized rollsim executable too), every test or the filter
+#   tools/sanitize.sh tsan [GTEST_FILTER]   ThreadSanitizer on the OpenMP force loop, build-tsan/: clang with
+#                                           LLVM's libomp and its TSan tool Archer (libarcher.so), dem_tests
+#                                           on 4 threads, the thread-count tests by default
+# Why clang for TSan: GCC's libgomp is not built with TSan, so TSan cannot see its barriers and reports every
+# OpenMP loop as a race. LLVM's libomp with OMP_TOOL_LIBRARIES=libarcher.so tells TSan about the runtime's
+# synchronisation (Debian: libomp-14-dev ships libarcher.so), so what is left is in our code.
+# A report fails the run (halt_on_error); exit status non-zero then.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=${1:-asan}
+jobs=$(nproc)
+launcher=()
+command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+
+case "$mode" in
+  asan)
+    filter=${2:-*}
+    mkdir -p build-asan
+    cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROLLSIM_NATIVE=OFF \
+      -DROLLSIM_SANITIZE=address,undefined "${launcher[@]}" > build-asan/configure.log 2>&1 ||
+      { cat build-asan/configure.log; exit 1; }
+    cmake --build build-asan -j "$jobs" --target dem_tests mbd_tests coupling_tests app_tests rollsim
+    export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1
+    export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+    status=0
+    for t in dem/dem_tests mbd/mbd_tests coupling/coupling_tests app/app_tests; do
+      echo "sanitize asan: $t"
+      "build-asan/tests/$t" --gtest_filter="$filter" --gtest_brief=1 || status=1
+    done
+    ;;
+  tsan)
+    filter=${2:-Conservation.ResultIsIndependentOfThreadCount:CheckpointContinuation.*}
+    archer=/usr/lib/llvm-14/lib/libarcher.so
+    [[ -f $archer ]] || { echo "sanitize tsan: $archer missing (apt-get install libomp-14-dev)"; exit 1; }
+    mkdir -p build-tsan
+    cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROLLSIM_NATIVE=OFF \
+      -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DROLLSIM_SANITIZE=thread "${launcher[@]}" \
+      > build-tsan/configure.log 2>&1 || { cat build-tsan/configure.log; exit 1; }
+    cmake --build build-tsan -j "$jobs" --target dem_tests
+    echo "sanitize tsan: dem_tests --gtest_filter=$filter on 4 threads"
+    status=0
+    OMP_NUM_THREADS=4 OMP_TOOL_LIBRARIES=$archer TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+      build-tsan/tests/dem/dem_tests --gtest_filter="$filter" || status=1
+    ;;
+  *)
+    echo "usage: tools/sanitize.sh asan|tsan [GTEST_FILTER]"; exit 2 ;;
+esac
+if ((status)); then echo "sanitize $mode: REPORTS (see above)"; else echo "sanitize $mode: clean"; fi
+exit $status
