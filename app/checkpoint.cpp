@@ -49,7 +49,7 @@ void write_checkpoint(const fs::path& run_dir, const dem::Simulation& sim, const
   dem::io::write_state_file(fresh / "state.h5", sim.state());
   sync_file(fresh / "state.h5");
   sim.write_neighbor_lists(fresh / "neighbor_lists.bin");
-  write_file_synced(fresh / "run_loop.json", run_loop.dump(1) + "\n");
+  write_file_synced(fresh / "run_loop.json", run_loop.dump() + "\n");
   fs::remove_all(old, ec);
   if (fs::exists(current)) rename_or_throw(current, old);
   rename_or_throw(fresh, current);

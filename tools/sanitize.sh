@@ -4,8 +4,9 @@
 #                                           the DEM, MBD, coupling and app test executables (app_tests runs
 #                                           the sanitized rollsim executable too), every test or the filter
 #   tools/sanitize.sh tsan [GTEST_FILTER]   ThreadSanitizer on the OpenMP force loop, build-tsan/: clang with
-#                                           LLVM's libomp and its TSan tool Archer (libarcher.so), dem_tests
-#                                           on 4 threads, the thread-count tests by default
+#                                           LLVM's libomp and its TSan tool Archer (libarcher.so),
+#                                           dem_thread_tests (tests/dem/CMakeLists.txt: the tests that drive
+#                                           the OpenMP loops) on 4 threads
 # Why clang for TSan: GCC's libgomp is not built with TSan, so TSan cannot see its barriers and reports every
 # OpenMP loop as a race. LLVM's libomp with OMP_TOOL_LIBRARIES=libarcher.so tells TSan about the runtime's
 # synchronisation (Debian: libomp-14-dev ships libarcher.so), so what is left is in our code.
@@ -34,18 +35,18 @@ case "$mode" in
     done
     ;;
   tsan)
-    filter=${2:-Conservation.ResultIsIndependentOfThreadCount:CheckpointContinuation.*}
+    filter=${2:-Conservation.ResultIsIndependentOfThreadCount:*CheckpointContinuation*}
     archer=/usr/lib/llvm-14/lib/libarcher.so
     [[ -f $archer ]] || { echo "sanitize tsan: $archer missing (apt-get install libomp-14-dev)"; exit 1; }
     mkdir -p build-tsan
     cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROLLSIM_NATIVE=OFF \
       -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DROLLSIM_SANITIZE=thread "${launcher[@]}" \
       > build-tsan/configure.log 2>&1 || { cat build-tsan/configure.log; exit 1; }
-    cmake --build build-tsan -j "$jobs" --target dem_tests
-    echo "sanitize tsan: dem_tests --gtest_filter=$filter on 4 threads"
+    cmake --build build-tsan -j "$jobs" --target dem_thread_tests
+    echo "sanitize tsan: dem_thread_tests --gtest_filter=$filter on 4 threads"
     status=0
     OMP_NUM_THREADS=4 OMP_TOOL_LIBRARIES=$archer TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
-      build-tsan/tests/dem/dem_tests --gtest_filter="$filter" || status=1
+      build-tsan/tests/dem/dem_thread_tests --gtest_filter="$filter" || status=1
     ;;
   *)
     echo "usage: tools/sanitize.sh asan|tsan [GTEST_FILTER]"; exit 2 ;;

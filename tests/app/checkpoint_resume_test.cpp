@@ -112,6 +112,14 @@ TEST_F(CheckpointResume, StoppedWithSigtermWritesACheckpointAndResumesToTheSameR
   const CliResult resumed = run_rollsim({"run", "--resume", "stopped"}, dir_.path());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   expect_same_run(dir_ / "whole", dir_ / "stopped");
+  // checkpoints do not change the run: the same scene without them gives the same snapshots and rows
+  write_text(dir_ / "plain.yaml", tiny_scene({{5, "  duration_s: 0.15"},
+                                              {32, "        - radius_m: 0.002"},
+                                              {33, "      count: 1000"}}));
+  const CliResult plain = run_rollsim({"run", "plain.yaml", "-o", "plain"}, dir_.path());
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  EXPECT_FALSE(fs::exists(dir_ / "plain" / "checkpoint"));
+  expect_same_run(dir_ / "whole", dir_ / "plain");
   // resuming a finished run's folder again goes on from its last checkpoint to the same end
   const CliResult again = run_rollsim({"run", "--resume", "stopped"}, dir_.path());
   ASSERT_EQ(again.exit_code, 0) << again.output;
@@ -130,6 +138,10 @@ TEST(CheckpointResumeErrors, ResumeWithoutACheckpointOrWithAChangedSceneIsRefuse
   write_text(dir / "scene.yaml", tiny_scene({{37, "  series_interval_s: 0.0005\n  checkpoint_interval_s: 0.001"}}));
   ASSERT_EQ(run_rollsim({"run", "scene.yaml", "-o", "ckpt"}, dir.path()).exit_code, 0);
   EXPECT_TRUE(fs::exists(dir / "ckpt" / "checkpoint" / "state.h5"));
+  // a wall-clock interval alone writes checkpoints too (0.6 ms: due many times within the run)
+  write_text(dir / "scene.yaml", tiny_scene({{5, "  duration_s: 0.1"}, {37, "  checkpoint_wall_minutes: 1.0e-5"}}));
+  ASSERT_EQ(run_rollsim({"run", "scene.yaml", "-o", "wall"}, dir.path()).exit_code, 0);
+  EXPECT_TRUE(fs::exists(dir / "wall" / "checkpoint" / "run_loop.json"));
   write_text(dir / "scene.yaml", tiny_scene({{2, "seed: 6"}, {37, "  checkpoint_interval_s: 0.001"}}));
   const CliResult changed = run_rollsim({"run", "--resume", "ckpt"}, dir.path());
   EXPECT_NE(changed.exit_code, 0);
