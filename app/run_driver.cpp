@@ -15,6 +15,8 @@
 #include <limits>
 #include <optional>
 
+#include "app/machine_stage.h"
+#include "app/particle_snapshot_output.h"
 #include "app/progress_bar.h"
 #include "app/scene_compiler.h"
 #include "dem/energy.h"
@@ -114,18 +116,6 @@ void write_json_atomically(const fs::path& file, const json& value) {
   fs::rename(partial, file, ec);
   if (ec) throw dem::io::OutputError(file, "cannot rename " + partial.filename().string() + ": " + ec.message());
 }
-
-struct SnapshotFields {
-  bool velocity, angular_velocity, force, material, body;
-  explicit SnapshotFields(const std::vector<std::string>& names) {
-    const auto has = [&](const char* n) { return std::find(names.begin(), names.end(), n) != names.end(); };
-    velocity = has("velocity");
-    angular_velocity = has("angular_velocity");
-    force = has("force");
-    material = has("material");
-    body = has("body");
-  }
-};
 
 const std::vector<std::string> kWallColumns{"time_s",       "force_x_N",    "force_y_N",    "force_z_N",
                                             "torque_x_N_m", "torque_y_N_m", "torque_z_N_m", "position_x_m",
@@ -239,22 +229,8 @@ class RunLoop {
 
  private:
   void write_snapshot() {
-    const auto& state = sim_.state();
-    const auto& p = state.particles;
-    dem::io::ParticleSnapshotView v;
-    v.time_s = state.time_s;
-    v.step = state.step;
-    v.count = p.size();
-    v.position_m = dem::io::flat_xyz(p.position);
-    v.radius_m = p.radius;
-    v.id = p.id;
-    if (fields_.velocity) v.velocity_m_s = dem::io::flat_xyz(p.velocity);
-    if (fields_.angular_velocity) v.angular_velocity_rad_s = dem::io::flat_xyz(p.angular_velocity);
-    if (fields_.force) v.force_N = dem::io::flat_xyz(p.force);
-    if (fields_.material) v.material = p.material;
-    if (fields_.body) v.body = p.body;
-    writer_.append_particle_snapshot(v);
-    last_snapshot_step_ = state.step;
+    write_particle_snapshot(writer_, sim_.state(), fields_);
+    last_snapshot_step_ = sim_.state().step;
   }
 
   void write_series() {
@@ -293,6 +269,18 @@ std::string joined(std::span<const std::string> items, std::string_view separato
   return out;
 }
 
+// The machine file read and the machine built once against the compiled model (roller materials), so
+// that every error it can raise refuses the run before anything is written.
+coupling::MachinePassSettings checked_machine_pass(const SceneSpec& spec, const dem::Model& model) {
+  coupling::MachinePassSettings pass = machine_pass_settings(*spec.machine, spec.gravity);
+  try {
+    (void)coupling::build_machine(pass.machine, pass.pivot_m, model);
+  } catch (const std::invalid_argument& e) {
+    spec.machine->at->fail("file", e.what());
+  }
+  return pass;
+}
+
 }  // namespace
 
 RunResult run_scene(const RunOptions& options) {
@@ -303,6 +291,8 @@ RunResult run_scene(const RunOptions& options) {
   // Everything that can be refused is refused before the output folder exists.
   const SceneSpec spec = load_scene(options.scene_file, options.overrides);
   CompiledScene compiled = compile(spec);
+  std::optional<coupling::MachinePassSettings> pass;
+  if (spec.machine) pass = checked_machine_pass(spec, compiled.model);
   const dem::TimeStepLimits limits = compiled.limits;
   const std::string law = dem::describe(compiled.model.law);
   dem::Simulation sim(std::move(compiled.model), std::move(compiled.state));
@@ -335,6 +325,8 @@ RunResult run_scene(const RunOptions& options) {
 
   RunLoop loop(spec, sim, writer);
   loop.run();
+  json machine;
+  if (pass) machine = run_machine_stage(spec, *pass, sim, writer, dir);
   writer.close();
 
   json& s = result.summary;
@@ -352,6 +344,7 @@ RunResult run_scene(const RunOptions& options) {
   s["contact_law"] = law;
   s["setup_wall_time_s"] = setup_wall_s;
   loop.fill_summary(s);
+  if (pass) s["machine"] = machine;
   s["files"] = {{"hdf5", "run.h5"}, {"xdmf", dem::io::xdmf_path_for("run.h5").string()}};
   s["wall_time_s"] = seconds_since(t0);
   write_json_atomically(dir / "summary.json", s);

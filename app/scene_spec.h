@@ -14,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "app/machine_section.h"
 #include "app/yaml_document.h"
 #include "dem/contact_law.h"
 #include "dem/geometry/shape.h"
@@ -128,6 +129,7 @@ struct SceneSpec {
   std::vector<WallSpec> walls;
   std::vector<ParticleSourceSpec> particles;
   OutputSpec output;
+  std::optional<MachineSectionSpec> machine;  // a pass of a machine over the settled bed (app/machine_section.h)
 };
 
 // The snapshot fields a run can write, in file order (dem/io/hdf5_run_layout.h).

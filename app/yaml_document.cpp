@@ -436,6 +436,16 @@ std::vector<std::string> YamlSection::keys() const {
   return out;
 }
 
+std::string YamlSection::value_text(std::string_view key) const {
+  const auto value = lookup(*document_, path_, *node_, key);
+  if (!value) fail(key, "required key missing");
+  YAML::Emitter out;
+  out.SetMapFormat(YAML::Flow);
+  out.SetSeqFormat(YAML::Flow);
+  out << value->node;
+  return out.c_str();
+}
+
 namespace {
 
 struct UnknownKey {

@@ -130,6 +130,10 @@ class YamlSection {
   // Keys of this map in file order (asks for none of them).
   std::vector<std::string> keys() const;
 
+  // The value at `key` written back as one line of YAML flow text ("0.3", "[-0.35, 0.07, -0.225]"),
+  // to pass on to another file's reader as an override; counts as asking for the key.
+  std::string value_text(std::string_view key) const;
+
   // Throws SceneError for the first key (in file order) of this map that was never asked for.
   void reject_unknown_keys() const;
 

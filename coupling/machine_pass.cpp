@@ -60,7 +60,7 @@ BodySummary summarize(const std::string& name, const std::vector<BodySample>& ro
 }  // namespace
 
 MachinePassResult run_machine_pass(dem::Model model, dem::State settled, const MachinePassSettings& settings,
-                                   const std::function<void(double)>& progress) {
+                                   const std::function<void(double)>& progress, const PassObserver& after_step) {
   const auto wall0 = std::chrono::steady_clock::now();
   if (!(settings.duration_s > 0)) throw std::invalid_argument("machine pass: duration must be > 0");
   if (!(settings.series_interval_s > 0)) throw std::invalid_argument("machine pass: series interval must be > 0");
@@ -131,6 +131,7 @@ MachinePassResult run_machine_pass(dem::Model model, dem::State settled, const M
       while (next_row <= cosim.time_s() + 1e-12) next_row += settings.series_interval_s;
     }
     if (progress) progress(std::min(1.0, cosim.time_s() / settings.duration_s));
+    if (after_step) after_step(cosim);
   }
   out.simulated_s = cosim.time_s();
 

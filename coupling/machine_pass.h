@@ -74,8 +74,10 @@ struct MachinePassResult {
   void write_csv(const std::filesystem::path& dir) const;
 };
 
-// progress(fraction done in [0, 1]) after every coupling step.
+// progress(fraction done in [0, 1]) after every coupling step; after_step(cosim) then too, for output
+// at the coupling's pace (particle snapshots, the rollers' walls).
+using PassObserver = std::function<void(const CoSimulation&)>;
 MachinePassResult run_machine_pass(dem::Model model, dem::State settled, const MachinePassSettings& settings,
-                                   const std::function<void(double)>& progress = {});
+                                   const std::function<void(double)>& progress = {}, const PassObserver& after_step = {});
 
 }  // namespace rollsim::coupling

@@ -12,12 +12,24 @@ double wall_surface_displacement(const Wall& wall, const WallState& s) {
   const double translation = (s.position - s.position_at_build).norm();
   const double angle = s.orientation.angularDistance(s.orientation_at_build);
   if (angle == 0.0) return translation;
-  // A shape turning about its own symmetry axis does not move its surface.
-  const Quat delta = s.orientation * s.orientation_at_build.conjugate();
-  const Vec3 axis_world = Eigen::AngleAxisd(delta).axis();
-  const Vec3 axis_local = s.orientation.conjugate() * axis_world;
-  if (geometry::is_rotation_symmetric(wall.shape, axis_local)) return translation;
-  return translation + angle * geometry::bounding_radius(wall.shape);
+  // The turn since the build in the shape's frame at the build, d = q0^-1 q, split into a twist about the
+  // shape's symmetry axis (which moves no surface point) followed by a swing: only the swing moves the
+  // surface, by at most its angle times the bounding radius. A driven roller on a pitching frame spins
+  // fast about its axis and swings very little, so it needs a rebuild only for the swing.
+  double moving_angle = angle;
+  if (const auto axis = geometry::symmetry_axis(wall.shape)) {
+    const Quat d = (s.orientation_at_build.conjugate() * s.orientation).normalized();
+    const Vec3 v(d.x(), d.y(), d.z());
+    const Vec3 along = v.dot(*axis) * *axis;
+    const double twist_norm = std::hypot(d.w(), along.norm());
+    if (twist_norm > 1e-12) {
+      const Quat twist(d.w() / twist_norm, along.x() / twist_norm, along.y() / twist_norm, along.z() / twist_norm);
+      const Quat swing = d * twist.conjugate();
+      moving_angle = 2.0 * std::acos(std::min(1.0, std::abs(swing.w())));
+    }
+    if (moving_angle <= 1e-15) return translation;
+  }
+  return translation + moving_angle * geometry::bounding_radius(wall.shape);
 }
 
 bool NeighborSearch::needs_rebuild(const Particles& p, const std::vector<Wall>& walls,

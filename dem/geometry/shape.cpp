@@ -32,4 +32,10 @@ struct Symmetry {
 
 bool is_rotation_symmetric(const Shape& shape, const Vec3& axis_local) { return std::visit(Symmetry{axis_local}, shape); }
 
+std::optional<Vec3> symmetry_axis(const Shape& shape) {
+  if (const auto* plane = std::get_if<InfinitePlane>(&shape)) return plane->normal.normalized();
+  if (std::holds_alternative<Cylinder>(shape) || std::holds_alternative<Frustum>(shape)) return Vec3::UnitZ();
+  return std::nullopt;
+}
+
 }  // namespace rollsim::dem::geometry

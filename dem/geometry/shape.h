@@ -2,6 +2,7 @@
 // A wall's shape: one of the analytic surfaces or a triangle mesh, as a closed set of value types. The
 // solver can dispatch once per wall (std::visit over a loop of particles) or per query through the
 // overloads below; neither needs a virtual call.
+#include <optional>
 #include <variant>
 #include <vector>
 
@@ -29,5 +30,9 @@ double bounding_radius(const Shape& shape);  // m, about the local origin; +infi
 // a cylinder or frustum about its own axis, a plane about its normal. A spinning roller then needs no
 // neighbour-list rebuild for its spin.
 bool is_rotation_symmetric(const Shape& shape, const Vec3& axis_local);
+
+// The axis (unit, local frame, through the local origin) about which the shape is rotation symmetric:
+// local z of a cylinder or frustum, a plane's normal; nullopt for the others.
+std::optional<Vec3> symmetry_axis(const Shape& shape);
 
 }  // namespace rollsim::dem::geometry

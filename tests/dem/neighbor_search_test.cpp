@@ -83,3 +83,26 @@ TEST(NeighborSearch, HistoryFollowsPairsThroughReordering) {
     }
   EXPECT_GT(checked, 500u);
 }
+
+TEST(NeighborSearch, ASpinningRollerThatSwingsALittleMovesItsSurfaceOnlyByTheSwing) {
+  // A roller on a pitching frame: half a turn about its own axis (which moves no surface point) and a
+  // 1 mrad swing. Its surface has moved by at most the swing times its bounding radius, not by the
+  // whole turn's angle times it (which would rebuild the lists every step of a driven roller).
+  Wall w;
+  w.shape = geometry::Cylinder::solid(0.065, 0.3);
+  WallState s;
+  s.orientation_at_build = Quat(Eigen::AngleAxisd(0.3, Vec3::UnitX()));  // the roller's axis tilted in the world
+  const Quat twist(Eigen::AngleAxisd(3.0, Vec3::UnitZ()));                 // about its own axis (local z)
+  const Quat swing(Eigen::AngleAxisd(1e-3, Vec3::UnitY()));
+  s.orientation = s.orientation_at_build * swing * twist;
+  const double R = geometry::bounding_radius(w.shape);
+  EXPECT_NEAR(wall_surface_displacement(w, s), 1e-3 * R, 1e-9 * R);
+  // the twist alone: nothing moves; a plate (no symmetry axis) moves by the whole angle
+  s.orientation = s.orientation_at_build * twist;
+  EXPECT_LT(wall_surface_displacement(w, s), 1e-12);
+  Wall plate;
+  plate.shape = geometry::RectanglePlate(Vec3::Zero(), Vec3::UnitZ(), Vec3::UnitX(), 0.2, 0.1);
+  s.orientation = s.orientation_at_build * swing * twist;
+  EXPECT_NEAR(wall_surface_displacement(plate, s), s.orientation.angularDistance(s.orientation_at_build) *
+                                                      geometry::bounding_radius(plate.shape), 1e-12);
+}

@@ -1,0 +1,91 @@
+#include "app/machine_stage.h"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "app/particle_snapshot_output.h"
+#include "app/progress_bar.h"
+
+namespace rollsim::app {
+
+namespace {
+
+using nlohmann::json;
+
+const std::vector<std::string> kBodyColumns{
+    "time_s",      "x_m",           "y_m",         "z_m",         "sinkage_m",         "draft_N",
+    "lateral_N",   "vertical_N",    "drive_torque_N_m", "drive_power_W", "spin_rad_s", "forward_speed_m_s",
+    "slip",        "soil_power_W"};
+
+}  // namespace
+
+json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSettings& settings, const dem::Simulation& bed,
+                       dem::io::Hdf5RunWriter& writer, const std::filesystem::path& output_dir) {
+  const double bed_time_s = bed.state().time_s;
+  const double coupling_step_s = settings.coupling.substeps * bed.model().time_step_s;
+  const auto steps = static_cast<std::int64_t>(std::llround(settings.duration_s / coupling_step_s));
+  spdlog::info("machine '{}' passes over the bed for {} s: {} coupling steps of {} DEM steps ({:.4g} s)",
+               settings.machine.name, settings.duration_s, steps, settings.coupling.substeps, coupling_step_s);
+
+  const SnapshotFields fields(spec.output.fields);
+  const std::optional<double> snapshot_interval = spec.output.snapshot_interval_s;
+  // the run's snapshot schedule goes on: the next multiple of the interval after the bed's last snapshot
+  double next_snapshot_s = snapshot_interval ? (std::floor(bed_time_s / *snapshot_interval + 1e-9) + 1) * *snapshot_interval
+                                             : INFINITY;
+  ProgressBar bar(std::cerr, 0, steps, settings.duration_s, progress_options_for_stderr());
+  std::int64_t done = 0;
+  auto after_step = [&](const coupling::CoSimulation& cosim) {
+    ++done;
+    const dem::State& state = cosim.dem().state();
+    if (state.time_s >= next_snapshot_s - 0.5 * coupling_step_s) {
+      write_particle_snapshot(writer, state, fields);
+      while (next_snapshot_s <= state.time_s + 0.5 * coupling_step_s) next_snapshot_s += *snapshot_interval;
+    }
+    bar.update(done, cosim.time_s());
+  };
+  const coupling::MachinePassResult r = coupling::run_machine_pass(bed.model(), bed.state(), settings, {}, after_step);
+  bar.finish(done, r.simulated_s);
+
+  for (std::size_t c = 0; c < r.series.size(); ++c) {
+    bool first = true;
+    for (const coupling::BodySample& row : r.series[c]) {
+      const double values[] = {row.time_s,        row.position_m.x(), row.position_m.y(),    row.position_m.z(),
+                               row.sinkage_m,     row.draft_N,        row.lateral_N,         row.vertical_N,
+                               row.drive_torque_N_m, row.drive_power_W, row.spin_rad_s,      row.forward_speed_m_s,
+                               row.slip,          row.soil_power_W};
+      writer.append_series_row("machine_" + r.body_names[c],
+                               first ? std::span<const std::string>(kBodyColumns) : std::span<const std::string>(), values);
+      first = false;
+    }
+  }
+  r.write_csv(output_dir / "machine");
+
+  json out;
+  out["machine"] = settings.machine.name;
+  out["start_time_s"] = bed_time_s;
+  out["duration_s"] = r.simulated_s;
+  out["coupling_steps"] = r.coupling_steps;
+  out["substeps"] = settings.coupling.substeps;
+  out["wall_time_s"] = r.wall_s;
+  out["surface_z_m"] = r.surface_z_m;
+  out["steady_from_s"] = settings.steady_from_s;
+  json bodies = json::object();
+  for (const coupling::BodySummary& b : r.summaries)
+    bodies[b.name] = {{"mean_sinkage_m", b.mean_sinkage_m},       {"max_sinkage_m", b.max_sinkage_m},
+                      {"mean_draft_N", b.mean_draft_N},           {"mean_vertical_N", b.mean_vertical_N},
+                      {"mean_drive_torque_N_m", b.mean_drive_torque_N_m}, {"mean_drive_power_W", b.mean_drive_power_W},
+                      {"mean_slip", b.mean_slip},                 {"mean_soil_power_W", b.mean_soil_power_W},
+                      {"max_frequency_ratio", b.max_frequency_ratio}, {"max_added_mass_ratio", b.max_added_mass_ratio}};
+  out["bodies"] = bodies;
+  json profiles = json::object();
+  for (std::size_t l = 0; l < settings.profiles.size(); ++l)
+    profiles[settings.profiles[l].name] = {{"flatness_before_m", r.flatness_before_m[l]},
+                                           {"flatness_after_m", r.flatness_after_m[l]}};
+  out["profiles"] = profiles;
+  out["files"] = {{"directory", "machine"}, {"summary", "machine/machine_summary.csv"}, {"profiles", "machine/profiles.csv"}};
+  return out;
+}
+
+}  // namespace rollsim::app

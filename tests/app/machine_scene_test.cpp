@@ -1,0 +1,165 @@
+// `rollsim run` with a scene's `machine:` section: a reduced copy of scenes/seedbed_finishing.yaml (a
+// 0.7 x 0.12 m bed of 4000 JKR spheres, the machine file's device with its cone halved and an 80 mm slice
+// of the pressure roller) settles its bed, runs the pass and writes every output; and the machine
+// section's errors refuse the run before anything is written.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
+
+#include "dem/io/hdf5_run_reader.h"
+#include "tests/app/rollsim_cli.h"
+#include "tests/support/scratch_dir.h"
+
+namespace rollsim::test {
+namespace {
+
+// Line numbers matter: the error cases replace lines by number.
+std::string reduced_seedbed_scene(const std::map<int, std::string>& replaced = {}) {
+  const std::string machine_file = std::string(ROLLSIM_SOURCE_DIR) + "/machines/seedbed_finisher.yaml";
+  std::vector<std::string> lines{
+      "name: seedbed_reduced",                                                                               // 1
+      "time: {step_s: auto, duration_s: 0.25}",                                                              // 2
+      "domain: {lo: [-0.01, -0.01, -0.01], hi: [0.71, 0.13, 0.5]}",                                          // 3
+      "contact_law: {normal: hertz, damping: hertz_restitution, tangential: mindlin_no_slip, rolling: cdt, cohesion: jkr}",
+      "materials:",                                                                                          // 5
+      "  soil:  {density_kg_m3: 2680, shear_modulus_Pa: 1.2e6, poisson_ratio: 0.38}",                        // 6
+      "  steel: {density_kg_m3: 7850, shear_modulus_Pa: 7.0e10, poisson_ratio: 0.3}",                        // 7
+      "interactions:",                                                                                       // 8
+      "  - {pair: [soil, soil], restitution: 0.45, friction_static: 0.32, friction_rolling: 0.10, surface_energy_J_m2: 5.5}",
+      "  - {pair: [soil, steel], restitution: 0.40, friction_static: 0.51, friction_rolling: 0.15}",         // 10
+      "walls:",                                                                                              // 11
+      "  - {name: floor, material: steel, shape: {type: plane, normal: [0, 0, 1]}}",                         // 12
+      "  - {name: start_wall, material: steel, shape: {type: plane, normal: [1, 0, 0]}}",                    // 13
+      "  - {name: end_wall, material: steel, shape: {type: plane, normal: [-1, 0, 0]}, position: [0.7, 0, 0]}",
+      "  - {name: side_right, material: steel, shape: {type: plane, normal: [0, 1, 0]}}",                    // 15
+      "  - {name: side_left, material: steel, shape: {type: plane, normal: [0, -1, 0]}, position: [0, 0.12, 0]}",
+      "particles:",                                                                                          // 17
+      "  - fill: {region: {type: box, lo: [0, 0, 0], hi: [0.7, 0.12, 0.11]}, sizes: [{diameter_m: 0.010}], count: 4000, material: soil, min_gap_m: 0.0001}",
+      "machine:",                                                                                            // 19
+      "  file: " + machine_file,                                                                             // 20
+      "  set:",                                                                                              // 21
+      "    rollers/0/shape/radius_m: 0.1125",                                                                // 22
+      "    rollers/0/shape/wall_thickness_m: 0.004",                                                         // 23
+      "    rollers/0/position_m: [-0.35, 0.000625, -0.3375]",                                                // 24
+      "    rollers/1/shape/length_m: 0.08",                                                                  // 25
+      "    frame/mass_kg: 3.0",                                                                              // 26
+      "    frame/ballast/mass_kg: 3.0",                                                                      // 27
+      "    hitch/slider_mass_kg: 1.0",                                                                       // 28
+      "  pivot_m: [0.86, 0.06, auto]",                                                                       // 29
+      "  duration_s: 0.25",                                                                                  // 30
+      "  substeps: 10",                                                                                      // 31
+      "  steady_from_s: 0.15",                                                                               // 32
+      "  series_interval_s: 0.01",                                                                           // 33
+      "  profiles:",                                                                                         // 34
+      "    - {name: centre_line, start_m: [0.03, 0.06, 0], end_m: [0.67, 0.06, 0]}",                         // 35
+      "output: {snapshot_interval_s: 0.1, series_interval_s: 0.01}",                                         // 36
+  };
+  std::string text;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const auto it = replaced.find(static_cast<int>(i + 1));
+    text += (it != replaced.end() ? it->second : lines[i]) + "\n";
+  }
+  return text;
+}
+
+TEST(MachineScene, ReducedSeedbedFinishingRunsFromTheCommandLineAndWritesEveryOutput) {
+  ScratchDir dir;
+  write_text(dir / "scene.yaml", reduced_seedbed_scene());
+  const CliResult r = run_rollsim({"run", "scene.yaml", "-o", "out"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto out = dir / "out";
+  const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
+  const auto& m = summary.at("machine");
+  EXPECT_NEAR(m.at("start_time_s").get<double>(), 0.25, 1e-3);
+  EXPECT_NEAR(m.at("duration_s").get<double>(), 0.25, 1.6e-3);  // whole coupling steps of 10 DEM steps
+  const auto& pressure = m.at("bodies").at("pressure_roller");
+  const double sinkage = pressure.at("mean_sinkage_m").get<double>();
+  const double surface = m.at("surface_z_m").get<double>();
+  std::printf("surface %.4f m; pressure roller: sinkage %.4f m, vertical %.2f N, power %.2f W, slip %.3f; wall %.1f s\n",
+              surface, sinkage, pressure.at("mean_vertical_N").get<double>(),
+              pressure.at("mean_drive_power_W").get<double>(), pressure.at("mean_slip").get<double>(),
+              summary.at("wall_time_s").get<double>());
+  EXPECT_GT(sinkage, 0.0);
+  EXPECT_LT(sinkage, surface);  // into the bed, not through its floor
+  EXPECT_GT(pressure.at("mean_vertical_N").get<double>(), 0.0);
+  EXPECT_GT(pressure.at("mean_drive_power_W").get<double>(), 0.0);  // driven at 290 r/min
+  EXPECT_GT(pressure.at("mean_slip").get<double>(), 0.5);           // 1.97 m/s at the rim against <= 0.47 m/s
+  EXPECT_EQ(m.at("bodies").at("forming_cone_roller").at("mean_drive_torque_N_m").get<double>(), 0.0);  // free-rolling
+  const auto& line = m.at("profiles").at("centre_line");
+  EXPECT_TRUE(std::isfinite(line.at("flatness_before_m").get<double>()));
+  EXPECT_TRUE(std::isfinite(line.at("flatness_after_m").get<double>()));
+  // the CSVs and the run file's series hold the same rows, every 10 ms
+  const auto table = dem::io::read_series(out / "run.h5", "machine_pressure_roller");
+  const std::size_t rows = static_cast<std::size_t>(std::floor(m.at("duration_s").get<double>() / 0.01 + 1e-9)) + 1;
+  EXPECT_EQ(table.row_count(), rows);
+  std::ifstream csv(out / "machine" / "body_pressure_roller.csv");
+  std::string header;
+  std::getline(csv, header);
+  std::size_t csv_rows = 0;
+  for (std::string l; std::getline(csv, l);) ++csv_rows;
+  EXPECT_EQ(csv_rows, rows);
+  const auto spin = std::find(table.columns.begin(), table.columns.end(), "spin_rad_s") - table.columns.begin();
+  ASSERT_LT(static_cast<std::size_t>(spin), table.columns.size());
+  EXPECT_NEAR(table.at(table.row_count() - 1, static_cast<std::size_t>(spin)), 290.0 * 2 * std::numbers::pi / 60.0, 0.01);
+  EXPECT_TRUE(std::filesystem::exists(out / "machine" / "profiles.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out / "machine" / "machine_summary.csv"));
+  // snapshots go on through the pass: t = 0, 0.1, 0.2, 0.25 (bed), 0.3, 0.4, 0.5 (pass)
+  EXPECT_EQ(dem::io::snapshot_count(out / "run.h5"), 7u);
+}
+
+class MachineSceneErrors : public ::testing::Test {
+ protected:
+  void expect_refused(const std::map<int, std::string>& replaced, const std::string& where, const std::string& key,
+                      const std::string& reason) {
+    write_text(dir_ / "scene.yaml", reduced_seedbed_scene(replaced));
+    const CliResult r = run_rollsim({"run", "scene.yaml", "-o", "out"}, dir_.path());
+    EXPECT_NE(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find(where), std::string::npos) << "expected '" << where << "' in:\n" << r.output;
+    EXPECT_NE(r.output.find("key '" + key + "'"), std::string::npos) << "expected key " << key << " in:\n" << r.output;
+    EXPECT_NE(r.output.find(reason), std::string::npos) << "expected '" << reason << "' in:\n" << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "out")) << "the output folder was created for a refused scene";
+  }
+  ScratchDir dir_;
+};
+
+TEST_F(MachineSceneErrors, UnknownKeyOfTheMachineSection) {
+  expect_refused({{31, "  substep: 10"}}, "scene.yaml:31:", "machine.substep", "did you mean 'substeps'?");
+}
+
+TEST_F(MachineSceneErrors, PivotHeightIsANumberOrAuto) {
+  expect_refused({{29, "  pivot_m: [0.86, 0.06, high]"}}, "scene.yaml:29:", "machine.pivot_m", "z (or auto) must be a number");
+}
+
+TEST_F(MachineSceneErrors, MissingMachineFile) {
+  expect_refused({{20, "  file: no_such_machine.yaml"}}, "scene.yaml:20:", "machine.file", "file not found");
+}
+
+TEST_F(MachineSceneErrors, SteadyWindowAfterThePass) {
+  expect_refused({{32, "  steady_from_s: 0.3"}}, "scene.yaml:32:", "machine.steady_from_s", "before the end of the pass");
+}
+
+TEST_F(MachineSceneErrors, AnOverrideOfAnUnknownMachineKeyNamesTheOverride) {
+  expect_refused({{26, "    frame/mas_kg: 3.0"}}, "seedbed_finisher.yaml", "frame.mas_kg", "frame/mas_kg");
+}
+
+TEST_F(MachineSceneErrors, ARollerMaterialTheSceneLacks) {
+  // the rollers are steel: a scene without steel cannot run them
+  expect_refused({{7, "  iron: {density_kg_m3: 7850, shear_modulus_Pa: 7.0e10, poisson_ratio: 0.3}"},
+                  {10, "  - {pair: [soil, iron], restitution: 0.40, friction_static: 0.51, friction_rolling: 0.15}"},
+                  {12, "  - {name: floor, material: iron, shape: {type: plane, normal: [0, 0, 1]}}"},
+                  {13, "  - {name: start_wall, material: iron, shape: {type: plane, normal: [1, 0, 0]}}"},
+                  {14, "  - {name: end_wall, material: iron, shape: {type: plane, normal: [-1, 0, 0]}, position: [0.7, 0, 0]}"},
+                  {15, "  - {name: side_right, material: iron, shape: {type: plane, normal: [0, 1, 0]}}"},
+                  {16, "  - {name: side_left, material: iron, shape: {type: plane, normal: [0, -1, 0]}, position: [0, 0.12, 0]}"}},
+                 "scene.yaml:20:", "machine.file", "steel");
+}
+
+}  // namespace
+}  // namespace rollsim::test
