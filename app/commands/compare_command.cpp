@@ -1,0 +1,113 @@
+// rollsim compare [--paper-data DIR] [--stacking RUN] [--penetration RUN ...] [--seedbed RUN] [--profile LINE]
+// [--csv FILE]: simulated against measured for every row of the paper's Tables 2, 12 and 13 and its
+// stacking angle (lab/paper_comparison.h), with this tool's values read from the runs' summary.json:
+//   stacking run     lab.stacking_angle_deg
+//   penetration run  lab.block_diameter_mm and lab.firmness_kPa_at_depth_mm.{5,10,20,30,50}
+//   seedbed run      machine.profiles.<LINE>.flatness_before_m / flatness_after_m, lab.firmness_50mm_kPa
+// Rows without a run print "-". Keys and the error definition: docs/lab.md.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app/command_registry.h"
+#include "calibration/atomic_file.h"
+#include "calibration/csv_table.h"
+#include "lab/paper_comparison.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct CompareOptions {
+  std::string paper_data = "../shared/data/paper";
+  std::string stacking;
+  std::vector<std::string> penetration;
+  std::string seedbed;
+  std::string profile;
+  std::string csv;
+};
+
+json read_summary(const std::string& run_dir) {
+  const fs::path file = fs::path(run_dir) / "summary.json";
+  std::ifstream in(file);
+  if (!in) throw rollsim::app::CommandFailure{fmt::format("{}: no summary.json (a finished run's folder?)", file.string())};
+  try {
+    return json::parse(in);
+  } catch (const json::exception& e) {
+    throw rollsim::app::CommandFailure{fmt::format("{}: not JSON: {}", file.string(), e.what())};
+  }
+}
+
+// The number at a JSON pointer ("/lab/stacking_angle_deg"), or a failure naming the file and key.
+double number_at(const json& summary, const std::string& run_dir, const std::string& pointer) {
+  const json::json_pointer p(pointer);
+  if (!summary.contains(p) || !summary.at(p).is_number())
+    throw rollsim::app::CommandFailure{fmt::format("{}/summary.json: key '{}' missing or not a number", run_dir,
+                                                   pointer.substr(1))};
+  return summary.at(p).get<double>();
+}
+
+void add_compare_command(CLI::App& root) {
+  auto* cmd = root.add_subcommand("compare", "Simulated against measured: the paper's Tables 2, 12, 13 and stacking angle");
+  auto o = std::make_shared<CompareOptions>();
+  cmd->add_option("--paper-data", o->paper_data, "Folder of the paper's table CSVs")->capture_default_str();
+  cmd->add_option("--stacking", o->stacking, "Run folder of a stacking-box run");
+  cmd->add_option("--penetration", o->penetration, "Run folder of a penetration run (repeatable: one per clod size)");
+  cmd->add_option("--seedbed", o->seedbed, "Run folder of a seedbed-finishing run");
+  cmd->add_option("--profile", o->profile, "Pin-board line of the seedbed run for flatness (default: its first)");
+  cmd->add_option("--csv", o->csv, "Also write the rows as CSV");
+  cmd->callback([o] {
+    std::vector<rollsim::lab::ComparisonRow> rows;
+    try {
+      rows = rollsim::lab::paper_rows(o->paper_data);
+    } catch (const std::exception& e) {
+      throw rollsim::app::CommandFailure{fmt::format("--paper-data {}: {}", o->paper_data, e.what())};
+    }
+    rollsim::lab::SimulatedValues v;
+    if (!o->stacking.empty()) v.stacking_angle_deg = number_at(read_summary(o->stacking), o->stacking, "/lab/stacking_angle_deg");
+    for (const std::string& run : o->penetration) {
+      const json s = read_summary(run);
+      const int block = static_cast<int>(std::lround(number_at(s, run, "/lab/block_diameter_mm")));
+      std::vector<std::pair<int, double>> by_depth;
+      for (int depth : {5, 10, 20, 30, 50}) {
+        const std::string key = fmt::format("/lab/firmness_kPa_at_depth_mm/{}", depth);
+        if (s.contains(json::json_pointer(key)) && s.at(json::json_pointer(key)).is_number())
+          by_depth.emplace_back(depth, s.at(json::json_pointer(key)).get<double>());
+      }
+      v.firmness_kPa.emplace_back(block, by_depth);
+    }
+    if (!o->seedbed.empty()) {
+      const json s = read_summary(o->seedbed);
+      const json::json_pointer profiles("/machine/profiles");
+      if (!s.contains(profiles) || s.at(profiles).empty())
+        throw rollsim::app::CommandFailure{fmt::format("{}/summary.json: no machine.profiles (a run with a machine "
+                                                       "section and pin-board lines?)", o->seedbed)};
+      const std::string line = o->profile.empty() ? s.at(profiles).begin().key() : o->profile;
+      v.flatness_before_mm = 1e3 * number_at(s, o->seedbed, "/machine/profiles/" + line + "/flatness_before_m");
+      v.flatness_after_mm = 1e3 * number_at(s, o->seedbed, "/machine/profiles/" + line + "/flatness_after_m");
+      if (s.contains(json::json_pointer("/lab/firmness_50mm_kPa")))
+        v.firmness_50mm_kPa = number_at(s, o->seedbed, "/lab/firmness_50mm_kPa");
+    }
+    rollsim::lab::fill_simulated(rows, v);
+    std::cout << rollsim::lab::comparison_table(rows);
+    if (!o->csv.empty()) {
+      namespace cal = rollsim::calibration;
+      auto cell = [](const std::optional<double>& x) { return x ? cal::format_number(*x) : std::string(); };
+      std::vector<std::vector<std::string>> out;
+      for (const auto& r : rows)
+        out.push_back({r.table, r.quantity, r.condition, cal::format_number(r.measured), cell(r.paper_simulated),
+                       cell(r.paper_error_pct), cell(r.simulated), cell(r.error_pct())});
+      cal::write_file_atomically(o->csv, cal::csv_text({"table", "quantity", "condition", "measured", "paper_simulated",
+                                                         "paper_error_pct", "simulated", "error_pct"},
+                                                        out));
+    }
+  });
+}
+
+const rollsim::app::CommandRegistration registration{"compare", &add_compare_command};
+
+}  // namespace

@@ -1,0 +1,92 @@
+#include "lab/paper_comparison.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "calibration/csv_table.h"
+
+namespace rollsim::lab {
+
+double relative_error_of_measured(double measured, double simulated) {
+  return std::abs(measured - simulated) / std::abs(measured);
+}
+double relative_error_of_simulated(double measured, double simulated) {
+  return std::abs(measured - simulated) / std::abs(simulated);
+}
+
+std::optional<double> ComparisonRow::error_pct() const {
+  if (!simulated || measured == 0.0) return std::nullopt;  // Table 2's 0: the needle went through the clod
+  return 100.0 * relative_error_of_measured(measured, *simulated);
+}
+
+namespace {
+
+constexpr int kBlocks[] = {50, 90, 130};
+// The paper's text: 39.0 deg measured, 41.0 deg simulated at the optimum, 5.1 % (../shared/physics.md).
+constexpr double kStackingMeasuredDeg = 39.0, kStackingPaperSimulatedDeg = 41.0, kStackingPaperErrorPct = 5.1;
+
+std::string block_condition(int block_mm) { return fmt::format("block {} mm", block_mm); }
+std::string depth_condition(int block_mm, int depth_mm) { return fmt::format("block {} mm, depth {} mm", block_mm, depth_mm); }
+
+}  // namespace
+
+std::vector<ComparisonRow> paper_rows(const std::filesystem::path& dir) {
+  namespace cal = rollsim::calibration;
+  std::vector<ComparisonRow> rows;
+  rows.push_back({"stacking", "stacking_angle_deg", "", kStackingMeasuredDeg, kStackingPaperSimulatedDeg, std::nullopt,
+                  kStackingPaperErrorPct});
+  const cal::CsvTable t2 = cal::read_csv(dir / "table2_firmness_vs_depth.csv");
+  const std::size_t depth = t2.column("depth_mm");
+  for (std::size_t r = 0; r < t2.row_count(); ++r)
+    for (int block : kBlocks) {
+      const double measured = t2.number(r, t2.column(fmt::format("block_{}mm_kPa", block)));
+      rows.push_back({"table2", "firmness_kPa", depth_condition(block, static_cast<int>(t2.number(r, depth))), measured,
+                      std::nullopt, std::nullopt, std::nullopt});
+    }
+  const cal::CsvTable t12 = cal::read_csv(dir / "table12_firmness_validation.csv");
+  for (std::size_t r = 0; r < t12.row_count(); ++r)
+    rows.push_back({"table12", "firmness_30mm_kPa",
+                    block_condition(static_cast<int>(t12.number(r, t12.column("block_size_mm")))),
+                    t12.number(r, t12.column("measured_kPa")), t12.number(r, t12.column("simulated_kPa")), std::nullopt,
+                    t12.number(r, t12.column("relative_error_pct"))});
+  const cal::CsvTable t13 = cal::read_csv(dir / "table13_field_vs_simulation.csv");
+  for (std::size_t r = 0; r < t13.row_count(); ++r)
+    rows.push_back({"table13", t13.rows[r][t13.column("quantity")].text, "field run",
+                    t13.number(r, t13.column("measured")), t13.number(r, t13.column("simulated")), std::nullopt,
+                    t13.number(r, t13.column("error_pct"))});
+  return rows;
+}
+
+void fill_simulated(std::vector<ComparisonRow>& rows, const SimulatedValues& v) {
+  for (ComparisonRow& row : rows) {
+    if (row.table == "stacking") row.simulated = v.stacking_angle_deg;
+    for (const auto& [block, by_depth] : v.firmness_kPa)
+      for (const auto& [depth, kPa] : by_depth) {
+        if (row.table == "table2" && row.condition == depth_condition(block, depth)) row.simulated = kPa;
+        if (row.table == "table12" && depth == 30 && row.condition == block_condition(block)) row.simulated = kPa;
+      }
+    if (row.table == "table13") {
+      if (row.quantity == "flatness_unleveled_seedbed_mm") row.simulated = v.flatness_before_mm;
+      if (row.quantity == "flatness_after_finishing_mm") row.simulated = v.flatness_after_mm;
+      if (row.quantity == "firmness_at_50mm_kPa") row.simulated = v.firmness_50mm_kPa;
+    }
+  }
+}
+
+std::string comparison_table(const std::vector<ComparisonRow>& rows) {
+  auto cell = [](const std::optional<double>& v, const char* format) {
+    return v ? fmt::format(fmt::runtime(format), *v) : std::string("-");
+  };
+  std::string out = fmt::format("{:<9} {:<30} {:<26} {:>10} {:>10} {:>8} {:>10} {:>8}\n", "table", "quantity", "condition",
+                                "measured", "paper sim", "paper %", "rollsim", "error %");
+  for (const ComparisonRow& r : rows)
+    out += fmt::format("{:<9} {:<30} {:<26} {:>10.4g} {:>10} {:>8} {:>10} {:>8}\n", r.table, r.quantity, r.condition,
+                       r.measured, cell(r.paper_simulated, "{:.4g}"), cell(r.paper_error_pct, "{:.1f}"),
+                       cell(r.simulated, "{:.4g}"), cell(r.error_pct(), "{:.1f}"));
+  out += "error % = |measured - simulated| / measured x 100, as the paper prints its errors (docs/lab.md)\n";
+  return out;
+}
+
+}  // namespace rollsim::lab

@@ -1,0 +1,51 @@
+#pragma once
+// Simulated against measured, the way the source paper reports it: the stacking angle (39.0 deg measured),
+// firmness against depth for three clod sizes (Table 2), firmness at 30 mm per clod size (Table 12) and the
+// field run (Table 13: flatness before and after, firmness at 50 mm), each row with the measured value,
+// the paper's own simulated value, this tool's value when a run gave one, and the relative error.
+//
+// The relative error: ../shared/physics.md writes |measured - simulated| / simulated, but every error the
+// paper prints (Tables 12 and 13, the 5.1 % of the stacking angle) is |measured - simulated| / measured
+// (Table 12's 50 mm row: 8.4 / 202.9 = 4.1 %, against 8.4 / 194.5 = 4.3 %). The rows carry both; the
+// tables print the paper's (docs/lab.md).
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rollsim::lab {
+
+double relative_error_of_measured(double measured, double simulated);   // |m - s| / |m|, as the paper prints
+double relative_error_of_simulated(double measured, double simulated);  // |m - s| / |s|, as physics.md writes
+
+struct ComparisonRow {
+  std::string table;      // "stacking", "table2", "table12", "table13"
+  std::string quantity;   // "stacking_angle_deg", "firmness_kPa", "flatness_after_finishing_mm", ...
+  std::string condition;  // "block 90 mm, depth 20 mm"; "" when none
+  double measured = 0.0;
+  std::optional<double> paper_simulated;  // the paper's own EDEM value where it printed one
+  std::optional<double> simulated;        // this tool's, from a run
+  std::optional<double> paper_error_pct;  // as printed
+  // this tool's error, |m - s| / m in percent (nullopt without a simulated value)
+  std::optional<double> error_pct() const;
+};
+
+// Every row of the paper's data: Table 2 (5 depths x 3 sizes; the 50 mm clod's 0 at 50 mm depth means the
+// needle went through it and is kept as printed), Table 12, Table 13 and the stacking angle. paper_dir
+// holds the CSVs (../shared/data/paper/). Throws std::runtime_error naming the file for a missing file or
+// column.
+std::vector<ComparisonRow> paper_rows(const std::filesystem::path& paper_dir);
+
+// Fills `simulated` of the rows this tool measured. Values are by the row's key.
+struct SimulatedValues {
+  std::optional<double> stacking_angle_deg;
+  // firmness_kPa[block_mm][depth_mm]
+  std::vector<std::pair<int, std::vector<std::pair<int, double>>>> firmness_kPa;
+  std::optional<double> flatness_before_mm, flatness_after_mm, firmness_50mm_kPa;  // the field run
+};
+void fill_simulated(std::vector<ComparisonRow>& rows, const SimulatedValues& values);
+
+// A fixed-width text table of the rows, the way `rollsim compare` prints it.
+std::string comparison_table(const std::vector<ComparisonRow>& rows);
+
+}  // namespace rollsim::lab

@@ -1,0 +1,84 @@
+#include "lab/pile_angle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <stdexcept>
+
+namespace rollsim::lab {
+
+double LineFit::angle_deg() const { return std::atan(std::abs(slope)) * 180.0 / std::numbers::pi; }
+
+LineFit fit_line(std::span<const BoundaryPoint> points) {
+  const double n = static_cast<double>(points.size());
+  if (points.size() < 2) throw std::invalid_argument("fit_line: needs at least two points");
+  double mx = 0, mz = 0;
+  for (const auto& p : points) mx += p.x_m / n, mz += p.z_m / n;
+  double sxx = 0, sxz = 0, szz = 0;
+  for (const auto& p : points) {
+    const double dx = p.x_m - mx, dz = p.z_m - mz;
+    sxx += dx * dx, sxz += dx * dz, szz += dz * dz;
+  }
+  if (!(sxx > 0)) throw std::invalid_argument("fit_line: the points share one x");
+  LineFit f;
+  f.slope = sxz / sxx;
+  f.intercept_m = mz - f.slope * mx;
+  f.r_squared = szz > 0 ? sxz * sxz / (sxx * szz) : 1.0;
+  f.points = points.size();
+  return f;
+}
+
+std::optional<double> PileAngle::angle_deg() const {
+  if (left.line && right.line) return 0.5 * (left.line->angle_deg() + right.line->angle_deg());
+  if (left.line) return left.line->angle_deg();
+  if (right.line) return right.line->angle_deg();
+  return std::nullopt;
+}
+
+namespace {
+void check(const PileAngleOptions& o) {
+  if (!(o.column_width_m > 0)) throw std::invalid_argument("pile angle: the column width must be > 0");
+  if (!(o.low_fraction >= 0 && o.low_fraction < o.high_fraction && o.high_fraction <= 1))
+    throw std::invalid_argument("pile angle: the flank fractions must satisfy 0 <= low < high <= 1");
+}
+}  // namespace
+
+std::vector<BoundaryPoint> side_view_boundary(std::span<const Vec3> positions_m, std::span<const double> radii_m,
+                                              const PileAngleOptions& o) {
+  check(o);
+  if (positions_m.size() != radii_m.size()) throw std::invalid_argument("pile angle: one radius per position");
+  std::map<long long, BoundaryPoint> top;  // column index -> its highest sphere's (x, top)
+  for (std::size_t i = 0; i < positions_m.size(); ++i) {
+    const Vec3& x = positions_m[i];
+    if ((o.x_min_m && x.x() < *o.x_min_m) || (o.x_max_m && x.x() > *o.x_max_m)) continue;
+    const auto column = static_cast<long long>(std::floor(x.x() / o.column_width_m));
+    const double z = x.z() + radii_m[i];
+    auto [it, fresh] = top.emplace(column, BoundaryPoint{x.x(), z});
+    if (!fresh && z > it->second.z_m) it->second = {x.x(), z};
+  }
+  std::vector<BoundaryPoint> out;
+  for (const auto& [column, point] : top) out.push_back(point);
+  return out;
+}
+
+PileAngle measure_pile_angle(std::span<const Vec3> positions_m, std::span<const double> radii_m,
+                             const PileAngleOptions& o) {
+  PileAngle a;
+  a.boundary = side_view_boundary(positions_m, radii_m, o);
+  if (a.boundary.empty()) return a;
+  const auto crest = std::max_element(a.boundary.begin(), a.boundary.end(),
+                                      [](const BoundaryPoint& p, const BoundaryPoint& q) { return p.z_m < q.z_m; });
+  a.crest = *crest;
+  const double height = a.crest.z_m - o.base_z_m;
+  const double lo = o.base_z_m + o.low_fraction * height, hi = o.base_z_m + o.high_fraction * height;
+  for (auto it = a.boundary.begin(); it != a.boundary.end(); ++it) {
+    if (it->z_m < lo || it->z_m > hi) continue;
+    (it < crest ? a.left : a.right).points.push_back(*it);
+  }
+  for (PileFlank* f : {&a.left, &a.right})
+    if (f->points.size() >= 3) f->line = fit_line(f->points);
+  return a;
+}
+
+}  // namespace rollsim::lab

@@ -1,0 +1,1 @@
+rollsim_test_folder(lab_tests DEPS rollsim_lab)

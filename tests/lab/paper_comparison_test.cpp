@@ -1,0 +1,61 @@
+// The comparison rows hold every row of the paper's Tables 2, 12 and 13 and the stacking angle; the
+// paper's printed errors follow |measured - simulated| / measured, not physics.md's / simulated.
+#include "lab/paper_comparison.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace rollsim::lab {
+namespace {
+
+const std::filesystem::path kPaper = std::filesystem::path(ROLLSIM_SOURCE_DIR) / "../shared/data/paper";
+
+TEST(PaperComparison, EveryRowOfTheTablesIsThere) {
+  const auto rows = paper_rows(kPaper);
+  std::size_t t2 = 0, t12 = 0, t13 = 0, stacking = 0;
+  for (const auto& r : rows) t2 += r.table == "table2", t12 += r.table == "table12", t13 += r.table == "table13",
+                             stacking += r.table == "stacking";
+  EXPECT_EQ(t2, 15u);  // 5 depths x 3 clod sizes
+  EXPECT_EQ(t12, 3u);
+  EXPECT_EQ(t13, 3u);
+  EXPECT_EQ(stacking, 1u);
+}
+
+TEST(PaperComparison, ThePapersPrintedErrorsAreRelativeToTheMeasuredValue) {
+  int checked = 0;
+  for (const auto& r : paper_rows(kPaper)) {
+    if (!r.paper_simulated || !r.paper_error_pct) continue;
+    const double of_measured = 100 * relative_error_of_measured(r.measured, *r.paper_simulated);
+    const double of_simulated = 100 * relative_error_of_simulated(r.measured, *r.paper_simulated);
+    EXPECT_NEAR(of_measured, *r.paper_error_pct, 0.05 + 1e-9) << r.table << " " << r.quantity << " " << r.condition;
+    std::printf("%-8s %-30s %-12s printed %.1f %%, |m-s|/m %.2f %%, |m-s|/s %.2f %%\n", r.table.c_str(), r.quantity.c_str(),
+                r.condition.c_str(), *r.paper_error_pct, of_measured, of_simulated);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 7);  // stacking, 3 of Table 12, 3 of Table 13
+}
+
+TEST(PaperComparison, SimulatedValuesLandInTheirRows) {
+  auto rows = paper_rows(kPaper);
+  SimulatedValues v;
+  v.stacking_angle_deg = 40.0;
+  v.firmness_kPa = {{90, {{30, 190.0}, {5, 95.0}}}};
+  v.flatness_after_mm = 15.0;
+  fill_simulated(rows, v);
+  int filled = 0;
+  for (const auto& r : rows) {
+    if (!r.simulated) continue;
+    ++filled;
+    if (r.table == "table12") {
+      EXPECT_EQ(r.condition, "block 90 mm");
+      EXPECT_NEAR(*r.error_pct(), 100 * 5.4 / 195.4, 1e-9);
+    }
+  }
+  EXPECT_EQ(filled, 5);  // stacking, two of Table 2, one of Table 12, one of Table 13
+  const std::string table = comparison_table(rows);
+  EXPECT_NE(table.find("block 90 mm, depth 30 mm"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rollsim::lab
