@@ -13,6 +13,8 @@
 #include <optional>
 
 #include "app/checkpoint.h"
+#include "app/machine_stage.h"
+#include "app/particle_snapshot_output.h"
 #include "app/progress_bar.h"
 #include "app/stop_request.h"
 #include "app/synced_file.h"
@@ -115,17 +117,6 @@ class Schedule {
   std::int64_t k_ = 1;
 };
 
-struct SnapshotFields {
-  bool velocity, angular_velocity, force, material, body;
-  explicit SnapshotFields(const std::vector<std::string>& names) {
-    const auto has = [&](const char* n) { return std::find(names.begin(), names.end(), n) != names.end(); };
-    velocity = has("velocity");
-    angular_velocity = has("angular_velocity");
-    force = has("force");
-    material = has("material");
-    body = has("body");
-  }
-};
 
 const std::vector<std::string> kWallColumns{"time_s",       "force_x_N",    "force_y_N",    "force_z_N",
                                             "torque_x_N_m", "torque_y_N_m", "torque_z_N_m", "position_x_m",
@@ -354,19 +345,7 @@ class RunLoop {
   void write_snapshot() { write_snapshot(sim_.state().particles, sim_.state().time_s, sim_.state().step); }
 
   void write_snapshot(const dem::Particles& p, double time_s, std::int64_t step) {
-    dem::io::ParticleSnapshotView v;
-    v.time_s = time_s;
-    v.step = step;
-    v.count = p.size();
-    v.position_m = dem::io::flat_xyz(p.position);
-    v.radius_m = p.radius;
-    v.id = p.id;
-    if (fields_.velocity) v.velocity_m_s = dem::io::flat_xyz(p.velocity);
-    if (fields_.angular_velocity) v.angular_velocity_rad_s = dem::io::flat_xyz(p.angular_velocity);
-    if (fields_.force) v.force_N = dem::io::flat_xyz(p.force);
-    if (fields_.material) v.material = p.material;
-    if (fields_.body) v.body = p.body;
-    writer_.append_particle_snapshot(v);
+    write_particle_snapshot(writer_, p, time_s, step, fields_);
     last_snapshot_step_ = step;
   }
 
@@ -414,6 +393,18 @@ std::string joined(std::span<const std::string> items, std::string_view separato
   std::string out;
   for (const auto& item : items) out += (out.empty() ? "" : std::string(separator)) + item;
   return out;
+}
+
+// The machine file read and the machine built once against the compiled model (roller materials), so
+// that every error it can raise refuses the run before anything is written.
+coupling::MachinePassSettings checked_machine_pass(const SceneSpec& spec, const dem::Model& model) {
+  coupling::MachinePassSettings pass = machine_pass_settings(*spec.machine, spec.gravity);
+  try {
+    (void)coupling::build_machine(pass.machine, pass.pivot_m, model);
+  } catch (const std::invalid_argument& e) {
+    spec.machine->at->fail("file", e.what());
+  }
+  return pass;
 }
 
 }  // namespace
@@ -469,6 +460,8 @@ RunResult run_scene(const RunOptions& given) {
                        fmt::format("{:.4g} s at a time step of {:.4g} s is {:.4g} steps, more than 10^12", end_time,
                                    compiled.model.time_step_s, steps));
   }
+  std::optional<coupling::MachinePassSettings> pass;
+  if (spec.machine) pass = checked_machine_pass(spec, compiled.model);
   const dem::TimeStepLimits limits = compiled.limits;
   const std::string law = dem::describe(compiled.model.law);
   if (resume) compiled.state = read_checkpoint_state(resume->checkpoint);
@@ -526,9 +519,15 @@ RunResult run_scene(const RunOptions& given) {
                       {"threads", threads}};
   context.rayleigh_time_s = limits.rayleigh_time_s;
   if (resume) context.resumed = &resume->run_loop;
-  const StopRequest stop_request;
   RunLoop loop(spec, sim, writer, context);
-  loop.run();
+  {
+    // SIGINT/SIGTERM checkpoint the bed's stepping; the machine's pass (Bullet) has no checkpoint yet, so there
+    // they end the run as before, and --resume goes on from the last checkpoint before the pass
+    const StopRequest stop_request;
+    loop.run();
+  }
+  json machine;
+  if (pass) machine = run_machine_stage(spec, *pass, sim, writer, dir);
   writer.close();
 
   json& s = result.summary;
@@ -546,6 +545,7 @@ RunResult run_scene(const RunOptions& given) {
   s["contact_law"] = law;
   s["setup_wall_time_s"] = setup_wall_s;
   loop.fill_summary(s);
+  if (pass) s["machine"] = machine;
   s["files"] = {{"hdf5", "run.h5"}, {"xdmf", dem::io::xdmf_path_for("run.h5").string()}};
   s["wall_time_s"] = seconds_since(t0);
   write_file_atomically(dir / "summary.json", s.dump(2) + "\n");
