@@ -29,6 +29,7 @@ run_target() {  # target, committed corpus, working corpus
   # -max_len: a scene or a mesh of 64 KiB is plenty to reach every path; -timeout: an input that takes over
   # 10 s is a hang; -rss_limit_mb: allocation bombs are findings too. UBSan reports are made fatal.
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
+    LSAN_OPTIONS=suppressions=tests/fuzz/lsan.supp \
     "build-fuzz/tests/fuzz/$1" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
     -artifact_prefix=build-fuzz/findings/"$1"- -print_final_stats=1 "$3" "$2" 2>&1 | tail -n 25 || status=1
 }

@@ -1,7 +1,12 @@
 # libFuzzer targets (tools/fuzz.sh builds them with clang into build-fuzz/, with ROLLSIM_FUZZ=ON and the
 # whole build instrumented by -fsanitize=fuzzer-no-link,address,undefined). Never part of the normal build.
-add_executable(scene_parser_fuzz scene_parser_fuzz.cpp)
-target_link_libraries(scene_parser_fuzz PRIVATE rollsim_app)
+# The scene parser's target compiles the reader's own sources rather than linking rollsim_app, so that a
+# fuzz build does not have to build the calibration and lab libraries.
+add_executable(scene_parser_fuzz scene_parser_fuzz.cpp ${ROLLSIM_INCLUDE_ROOT}/app/yaml_document.cpp
+  ${ROLLSIM_INCLUDE_ROOT}/app/scene_spec.cpp ${ROLLSIM_INCLUDE_ROOT}/app/machine_section.cpp)
+target_include_directories(scene_parser_fuzz PRIVATE ${ROLLSIM_INCLUDE_ROOT} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(scene_parser_fuzz PRIVATE rollsim_coupling yaml-cpp spdlog::spdlog fmt::fmt
+  nlohmann_json::nlohmann_json)
 add_executable(mesh_loader_fuzz mesh_loader_fuzz.cpp)
 target_link_libraries(mesh_loader_fuzz PRIVATE rollsim_dem)
 foreach(target scene_parser_fuzz mesh_loader_fuzz)
