@@ -174,7 +174,9 @@ void open_section(DocumentState& doc, const std::string& path, const YAML::Node&
   if (doc.sections.count(path) > 0) return;
   std::map<std::string, int> first_line;
   for (auto it = node.begin(); it != node.end(); ++it) {
-    const YAML::Node& key = it->first;
+    // a copy (a cheap handle): yaml-cpp's it-> returns a temporary, so a reference to its key dangles
+    // (AddressSanitizer: stack-use-after-scope, found by tests/fuzz/scene_parser_fuzz)
+    const YAML::Node key = it->first;
     const YAML::Mark place = key_mark(doc, path, key, mark);
     if (!key.IsScalar()) fail_at(doc, place, path, "keys must be plain names, got " + kind_of(key));
     const auto [previous, inserted] = first_line.emplace(key.Scalar(), place.line + 1);
