@@ -2,7 +2,8 @@
 // The second stage of a scene with a `machine:` section: once the bed has settled, the machine's pass
 // over it (coupling::run_machine_pass) with its own progress bar. Particle snapshots go on into the
 // run's run.h5 at output.snapshot_interval_s on the run's clock; the per-body series go into run.h5 as
-// series machine_<body> and, with the pin-board profiles and the summary, as CSV files in DIR/machine/.
+// series machine_<body> and, with the pin-board profiles and the summary, as CSV files in DIR/machine/;
+// then, when the section asks for one, a virtual penetrometer in the finished bed (lab/penetrometer.h).
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -13,11 +14,13 @@
 
 namespace rollsim::app {
 
-// Returns the pass's figures for summary.json's "machine" (docs/output-format.md). Throws what the pass
-// throws (coupling::StabilityError, dem::SimulationError, std::invalid_argument when no soil is under a
-// roller); what was written before stays in run.h5.
+// Returns the pass's figures for summary.json's "machine" (docs/output-format.md); with a
+// machine.penetrometer, the needle then goes into the finished bed and *lab_out gets summary.json's "lab"
+// (firmness at depth, machine/penetration.csv). Throws what the pass throws (coupling::StabilityError,
+// dem::SimulationError, std::invalid_argument when no soil is under a roller or the probe); what was written
+// before stays in run.h5.
 nlohmann::json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSettings& settings,
                                  const dem::Simulation& bed, dem::io::Hdf5RunWriter& writer,
-                                 const std::filesystem::path& output_dir);
+                                 const std::filesystem::path& output_dir, nlohmann::json* lab_out);
 
 }  // namespace rollsim::app

@@ -278,6 +278,8 @@ coupling::MachinePassSettings checked_machine_pass(const SceneSpec& spec, const 
   } catch (const std::invalid_argument& e) {
     spec.machine->at->fail("file", e.what());
   }
+  if (const auto& probe = spec.machine->penetrometer; probe && model.material_index(probe->needle_material) < 0)
+    spec.machine->at->fail("penetrometer", "the needle's material '" + probe->needle_material + "' is not a scene material");
   return pass;
 }
 
@@ -325,8 +327,8 @@ RunResult run_scene(const RunOptions& options) {
 
   RunLoop loop(spec, sim, writer);
   loop.run();
-  json machine;
-  if (pass) machine = run_machine_stage(spec, *pass, sim, writer, dir);
+  json machine, lab;
+  if (pass) machine = run_machine_stage(spec, *pass, sim, writer, dir, &lab);
   writer.close();
 
   json& s = result.summary;
@@ -345,6 +347,7 @@ RunResult run_scene(const RunOptions& options) {
   s["setup_wall_time_s"] = setup_wall_s;
   loop.fill_summary(s);
   if (pass) s["machine"] = machine;
+  if (!lab.is_null()) s["lab"] = lab;
   s["files"] = {{"hdf5", "run.h5"}, {"xdmf", dem::io::xdmf_path_for("run.h5").string()}};
   s["wall_time_s"] = seconds_since(t0);
   write_json_atomically(dir / "summary.json", s);

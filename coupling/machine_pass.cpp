@@ -134,6 +134,7 @@ MachinePassResult run_machine_pass(dem::Model model, dem::State settled, const M
     if (after_step) after_step(cosim);
   }
   out.simulated_s = cosim.time_s();
+  out.final_particles = cosim.dem().state().particles;
 
   for (const auto& line : settings.profiles) {
     out.after.push_back(pin_profile(cosim.dem().state().particles, line.start_m, line.end_m, settings.profile_pitch_m,

@@ -68,6 +68,7 @@ struct MachinePassResult {
   std::vector<double> flatness_before_m, flatness_after_m;
   double simulated_s = 0.0, wall_s = 0.0;
   std::int64_t coupling_steps = 0;
+  dem::Particles final_particles;               // the bed as the pass left it (for a penetrometer after it)
 
   // <dir>/body_<name>.csv (one row per sample, a header naming each column with its unit),
   // <dir>/profiles.csv (line, distance, height before, height after) and <dir>/machine_summary.csv.

@@ -23,7 +23,9 @@ namespace {
 
 TEST(MachineScene, ReducedSeedbedFinishingRunsFromTheCommandLineAndWritesEveryOutput) {
   ScratchDir dir;
-  write_text(dir / "scene.yaml", reduced_seedbed_scene());
+  // and a penetrometer into the pressed bed after the pass, 20 mm deep
+  write_text(dir / "scene.yaml",
+             reduced_seedbed_scene({{36, "  penetrometer: {at_m: [0.1, 0.06], material: steel, speed_m_s: 0.05, depth_m: 0.02}"}}));
   const CliResult r = run_rollsim({"run", "scene.yaml", "-o", "out"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto out = dir / "out";
@@ -62,6 +64,13 @@ TEST(MachineScene, ReducedSeedbedFinishingRunsFromTheCommandLineAndWritesEveryOu
   EXPECT_NEAR(table.at(table.row_count() - 1, static_cast<std::size_t>(spin)), 290.0 * 2 * std::numbers::pi / 60.0, 0.01);
   EXPECT_TRUE(std::filesystem::exists(out / "machine" / "profiles.csv"));
   EXPECT_TRUE(std::filesystem::exists(out / "machine" / "machine_summary.csv"));
+  // the penetrometer's firmness at 5, 10 and 20 mm (not 30 or 50: it went 20 mm), and its record
+  const auto& lab = summary.at("lab");
+  std::printf("firmness at 5 / 10 / 20 mm: %.1f / %.1f / %.1f kPa\n", lab.at("firmness_kPa_at_depth_mm").at("5").get<double>(),
+              lab.at("firmness_kPa_at_depth_mm").at("10").get<double>(), lab.at("firmness_kPa_at_depth_mm").at("20").get<double>());
+  for (const char* depth : {"5", "10", "20"}) EXPECT_GT(lab.at("firmness_kPa_at_depth_mm").at(depth).get<double>(), 0.0);
+  EXPECT_FALSE(lab.at("firmness_kPa_at_depth_mm").contains("30"));
+  EXPECT_TRUE(std::filesystem::exists(out / "machine" / "penetration.csv"));
   // snapshots go on through the pass: t = 0, 0.1, 0.2, 0.25 (bed), 0.3, 0.4, 0.5 (pass)
   EXPECT_EQ(dem::io::snapshot_count(out / "run.h5"), 7u);
 }
@@ -99,6 +108,16 @@ TEST_F(MachineSceneErrors, SteadyWindowAfterThePass) {
 
 TEST_F(MachineSceneErrors, AnOverrideOfAnUnknownMachineKeyNamesTheOverride) {
   expect_refused({{26, "    frame/mas_kg: 3.0"}}, "seedbed_finisher.yaml", "frame.mas_kg", "frame/mas_kg");
+}
+
+TEST_F(MachineSceneErrors, APenetrometerOfAMaterialTheSceneLacks) {
+  expect_refused({{36, "  penetrometer: {at_m: [0.1, 0.06], material: brass}"}}, "scene.yaml:36:", "machine.penetrometer",
+                 "'brass' is not a scene material");
+}
+
+TEST_F(MachineSceneErrors, APenetrometerPointIsXAndY) {
+  expect_refused({{36, "  penetrometer: {at_m: [0.1, 0.06, 0.0], material: steel}"}}, "scene.yaml:36:",
+                 "machine.penetrometer.at_m", "must be [x, y]");
 }
 
 TEST_F(MachineSceneErrors, ARollerMaterialTheSceneLacks) {

@@ -1,0 +1,121 @@
+#include "lab/penetrometer.h"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "dem/simulation.h"
+
+namespace rollsim::lab {
+
+namespace {
+
+using dem::Vec3;
+
+constexpr double kContactThreshold_N = 1e-3;  // first contact: the force on the needle passes 1 mN
+
+dem::Wall plane_wall(const std::string& name, std::int32_t material, const Vec3& point, const Vec3& normal) {
+  dem::Wall w;
+  w.name = name;
+  w.material = material;
+  w.shape = dem::geometry::InfinitePlane(point, normal);
+  return w;
+}
+
+}  // namespace
+
+PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::State& bed, const PenetrometerSettings& s,
+                                    const std::function<void(double)>& progress) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  if (!(s.needle_radius_m > 0 && s.speed_m_s > 0 && s.depth_m > 0 && s.sample_interval_s > 0 &&
+        s.cone_half_angle_deg > 0 && s.cone_half_angle_deg < 90))
+    throw std::invalid_argument("penetrometer: radius, speed, depth, sample interval and cone angle must be > 0");
+  const int needle_material = bed_model.material_index(s.needle_material);
+  if (needle_material < 0) throw std::invalid_argument("penetrometer: no material '" + s.needle_material + "' in the model");
+
+  // the column: particles (free spheres only; a clod is kept whole or not at all would need its bonds) within
+  // the crop square, at rest, without their contact histories
+  const dem::Particles& p = bed.particles;
+  PenetrometerResult out;
+  dem::State column;
+  column.time_s = 0.0;
+  out.surface_z_m = -INFINITY;
+  dem::ParticleId next = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3& x = p.position[i];
+    const double dx = x.x() - s.x_m, dy = x.y() - s.y_m;
+    if (s.crop_half_width_m && (std::abs(dx) > *s.crop_half_width_m || std::abs(dy) > *s.crop_half_width_m)) continue;
+    const double r = p.radius[i];
+    const double density = p.mass[i] / (4.0 / 3.0 * std::numbers::pi * r * r * r);
+    column.particles.add(next++, x, r, density, p.material[i], p.body[i]);
+    if (std::hypot(dx, dy) < s.needle_radius_m + r) out.surface_z_m = std::max(out.surface_z_m, x.z() + r);
+  }
+  if (!std::isfinite(out.surface_z_m))
+    throw std::invalid_argument("penetrometer: no soil under the probe point");
+  out.particles = column.particles.size();
+
+  dem::Model model = bed_model;
+  if (s.crop_half_width_m) {
+    const double h = *s.crop_half_width_m;
+    const std::int32_t m = needle_material;
+    model.walls.push_back(plane_wall("column_x_lo", m, Vec3(s.x_m - h - 0.006, 0, 0), Vec3::UnitX()));
+    model.walls.push_back(plane_wall("column_x_hi", m, Vec3(s.x_m + h + 0.006, 0, 0), -Vec3::UnitX()));
+    model.walls.push_back(plane_wall("column_y_lo", m, Vec3(0, s.y_m - h - 0.006, 0), Vec3::UnitY()));
+    model.walls.push_back(plane_wall("column_y_hi", m, Vec3(0, s.y_m + h + 0.006, 0), -Vec3::UnitY()));
+  }
+  // the needle: a solid cone with its apex at the local origin (tip), then the shaft, both moving down
+  const double cone_height = s.needle_radius_m / std::tan(s.cone_half_angle_deg * std::numbers::pi / 180.0);
+  const double start_z = out.surface_z_m + s.start_above_m;
+  // the push ends depth_m below where the tip first met soil, which may be below the highest sphere
+  // (the tip slips past it); the needle's path is bounded by start_above_m + depth_m + max_extra_travel_m
+  const double travel = s.start_above_m + s.depth_m + s.max_extra_travel_m;
+  const double push_s = travel / s.speed_m_s;
+  dem::WallMotion down;
+  down.kind = dem::WallMotion::Kind::Kinematic;
+  down.velocity = Vec3(0, 0, -s.speed_m_s);
+  down.start_time_s = s.rest_s;
+  down.stop_time_s = s.rest_s + push_s;
+  dem::Wall cone;
+  cone.name = "needle_cone";
+  cone.material = needle_material;
+  cone.shape = dem::geometry::Frustum::solid(0.0, 0.0, s.needle_radius_m, cone_height);
+  cone.position = Vec3(s.x_m, s.y_m, start_z);
+  cone.motion = down;
+  cone.motion.rotation_centre = cone.position;
+  dem::Wall shaft = cone;
+  shaft.name = "needle_shaft";
+  const double shaft_length = travel + 0.05;
+  shaft.shape = dem::geometry::Cylinder::solid(s.needle_radius_m, shaft_length);
+  shaft.position = Vec3(s.x_m, s.y_m, start_z + cone_height + 0.5 * shaft_length);
+  shaft.motion.rotation_centre = shaft.position;
+  const std::size_t cone_wall = model.walls.size();
+  model.walls.push_back(cone);
+  model.walls.push_back(shaft);
+  model.domain_hi.z() = std::max(model.domain_hi.z(), shaft.position.z() + shaft_length);
+  model.finalize();
+
+  dem::Simulation sim(std::move(model), std::move(column));
+  const double dt = sim.model().time_step_s;
+  const auto steps_per_sample = std::max<std::int64_t>(1, std::llround(s.sample_interval_s / dt));
+  const auto rest_steps = static_cast<std::int64_t>(std::ceil(s.rest_s / dt));
+  const auto push_steps = static_cast<std::int64_t>(std::ceil(push_s / dt));
+  sim.advance(rest_steps);
+  std::optional<double> contact_z;
+  for (std::int64_t k = 0; k < push_steps; k += steps_per_sample) {
+    sim.advance(std::min(steps_per_sample, push_steps - k));
+    const auto& ws = sim.state().walls;
+    const double tip = ws[cone_wall].position.z(), force = ws[cone_wall].force.z() + ws[cone_wall + 1].force.z();
+    if (!contact_z && force > kContactThreshold_N) contact_z = out.tip_z_m.empty() ? tip : out.tip_z_m.back();
+    out.tip_z_m.push_back(tip);
+    out.force_N.push_back(force);
+    if (progress) progress(std::min(1.0, static_cast<double>(k + steps_per_sample) / static_cast<double>(push_steps)));
+    if (contact_z && tip <= *contact_z - s.depth_m) break;
+  }
+  out.steps = sim.state().step;
+  out.curve = firmness_curve(out.tip_z_m, out.force_N, s.needle_radius_m, kContactThreshold_N);
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return out;
+}
+
+}  // namespace rollsim::lab

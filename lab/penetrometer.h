@@ -1,0 +1,48 @@
+#pragma once
+// A virtual cone penetrometer pushed into a bed, as the source paper's firmness test does: a conical steel
+// needle of radius 6 mm (a 30 degree cone, ASABE S313's, the paper gives no angle) on a shaft of the same
+// radius, driven straight down at a constant speed from just above the surface; the soil's force on cone
+// and shaft against the tip's depth gives the firmness curve (lab/firmness_curve.h).
+//
+// In a large bed only a column around the probe point is kept (crop_half_width_m each side, rigid side
+// walls at its faces): the needle's 6 mm disturbs a few radii around it, and a column of 3000 spheres runs
+// a 60 mm push in seconds where the whole bed would take minutes. Contact histories are not carried into
+// the column; it rests for rest_s before the needle arrives.
+#include <functional>
+#include <optional>
+
+#include "dem/model.h"
+#include "dem/state.h"
+#include "lab/firmness_curve.h"
+
+namespace rollsim::lab {
+
+struct PenetrometerSettings {
+  double x_m = 0.0, y_m = 0.0;        // the probe point
+  double needle_radius_m = 0.006;
+  double cone_half_angle_deg = 15.0;  // a 30 degree cone
+  double speed_m_s = 0.01;            // the paper's
+  double depth_m = 0.06;              // the push stops this far below where the tip first met soil
+  double max_extra_travel_m = 0.05;   // how much further than start_above_m + depth_m the tip may go to find it
+  double start_above_m = 0.005;       // the tip starts this far above the highest sphere under it
+  std::optional<double> crop_half_width_m = 0.05;  // nullopt: the whole bed
+  double rest_s = 0.01;
+  std::string needle_material;        // a material of the model (steel)
+  double sample_interval_s = 1e-3;
+};
+
+struct PenetrometerResult {
+  FirmnessCurve curve;
+  std::vector<double> tip_z_m, force_N;  // the raw record, one row per sample
+  double surface_z_m = 0.0;              // the highest sphere top within the needle's radius of the axis
+  std::size_t particles = 0;             // in the column
+  std::int64_t steps = 0;
+  double wall_s = 0.0;
+};
+
+// progress(fraction in [0, 1]) every sample. Throws std::invalid_argument for a material that is not in the
+// model, a probe point with no soil under it, or non-positive settings.
+PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::State& bed, const PenetrometerSettings& settings,
+                                    const std::function<void(double)>& progress = {});
+
+}  // namespace rollsim::lab

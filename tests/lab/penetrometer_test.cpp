@@ -1,0 +1,125 @@
+// The virtual penetrometer in a small settled bed of the paper's sticky soil: the needle meets the surface
+// where the bed is, the firmness grows with depth, a stiffer soil is firmer, and the column crop keeps only
+// the spheres around the probe.
+#include "lab/penetrometer.h"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <map>
+
+#include "dem/simulation.h"
+#include "dem/time_step.h"
+#include "tests/dem/test_models.h"
+
+namespace rollsim::lab {
+namespace {
+
+using namespace rollsim::dem;
+
+struct Bed {
+  Model model;
+  State state;
+};
+
+// 1600 spheres of 10 mm settled 0.6 s in a 0.12 x 0.12 m box: about 5.5 cm deep.
+Bed make_settled_bed(double shear_modulus_Pa) {
+  ContactLaw l = fixtures::law(DampingPart::HertzRestitution, TangentialPart::MindlinNoSlip, RollingPart::ConstantDirectionalTorque);
+  l.cohesion = CohesionPart::Jkr;
+  Model m = fixtures::two_material_model({0.45, 0.32, 0.10, 5.5}, l);
+  m.materials[0].shear_modulus_Pa = shear_modulus_Pa;
+  m.interactions.set(0, 1, {0.4, 0.51, 0.15, 0.0});
+  fixtures::add_open_box(m, 0.12, 0.12, 1);
+  m.gravity = Vec3(0, 0, -9.81);
+  m.domain_lo = Vec3(-0.01, -0.01, -0.01);
+  m.domain_hi = Vec3(0.13, 0.13, 0.5);
+  State s = fixtures::random_packing(1600, 0.005, 0.12, 0.12, 0.25, 11);
+  m.time_step_s = 1e-5;  // finalize() wants one; the Rayleigh one follows
+  m.finalize();
+  m.time_step_s = time_step_limits(m, s.particles).recommended_s;
+  Simulation sim(m, std::move(s));
+  sim.advance(static_cast<std::int64_t>(0.6 / m.time_step_s));
+  return {sim.model(), sim.state()};
+}
+
+const Bed& settled_bed(double shear_modulus_Pa) {
+  static std::map<double, Bed> beds;  // one settling per soil for the whole file
+  auto it = beds.find(shear_modulus_Pa);
+  if (it == beds.end()) it = beds.emplace(shear_modulus_Pa, make_settled_bed(shear_modulus_Pa)).first;
+  return it->second;
+}
+
+PenetrometerSettings needle_at_centre() {
+  PenetrometerSettings s;
+  s.x_m = 0.06;
+  s.y_m = 0.06;
+  s.speed_m_s = 0.05;  // quasi-static still: the tip moves 8 um per step, a hundredth of an overlap
+  s.depth_m = 0.03;
+  s.needle_material = "steel";
+  s.crop_half_width_m = std::nullopt;
+  return s;
+}
+
+TEST(Penetrometer, FirmnessGrowsWithDepthInASettledBed) {
+  omp_set_num_threads(1);
+  const Bed& bed = settled_bed(1.2e6);
+  const PenetrometerResult r = run_penetrometer(bed.model, bed.state, needle_at_centre());
+  const FirmnessCurve& c = r.curve;
+  ASSERT_FALSE(c.depth_m.empty());
+  std::printf("surface %.4f m, contact %.4f m; P at 5 / 10 / 20 mm: %.1f / %.1f / %.1f kPa (%zu spheres, %.1f s)\n",
+              r.surface_z_m, c.contact_z_m, c.firmness_at_Pa(0.005) / 1e3, c.firmness_at_Pa(0.01) / 1e3,
+              c.firmness_at_Pa(0.02) / 1e3, r.particles, r.wall_s);
+  // the tip meets the bed near its top sphere (it may slip past the topmost ones: within two spheres) and
+  // goes the asked depth below that
+  EXPECT_NEAR(c.contact_z_m, r.surface_z_m, 0.02);
+  EXPECT_NEAR(c.depth_m.back(), 0.03, 1e-3);
+  EXPECT_EQ(r.particles, bed.state.particles.size());
+  // resistance builds with depth: the mean over the second 10 mm above the mean over the first 10 mm
+  auto mean_between = [&](double a, double b) {
+    double sum = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < c.depth_m.size(); ++k)
+      if (c.depth_m[k] >= a && c.depth_m[k] < b) sum += c.firmness_Pa[k], ++n;
+    return sum / n;
+  };
+  EXPECT_GT(mean_between(0.01, 0.02), mean_between(0.0, 0.01));
+  EXPECT_GT(mean_between(0.0, 0.01), 0.0);
+}
+
+TEST(Penetrometer, AStifferSoilIsFirmer) {
+  omp_set_num_threads(1);
+  const Bed &soft = settled_bed(1.2e6), &stiff = settled_bed(4.8e6);
+  auto mean_firmness = [](const PenetrometerResult& r) {
+    double sum = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < r.curve.depth_m.size(); ++k)
+      if (r.curve.depth_m[k] > 0.005 && r.curve.depth_m[k] < 0.025) sum += r.curve.firmness_Pa[k], ++n;
+    return sum / n;
+  };
+  const double p_soft = mean_firmness(run_penetrometer(soft.model, soft.state, needle_at_centre()));
+  const double p_stiff = mean_firmness(run_penetrometer(stiff.model, stiff.state, needle_at_centre()));
+  std::printf("mean firmness 5-25 mm: G 1.2 MPa %.1f kPa, G 4.8 MPa %.1f kPa\n", p_soft / 1e3, p_stiff / 1e3);
+  EXPECT_GT(p_stiff, p_soft);
+}
+
+TEST(Penetrometer, TheColumnKeepsTheSpheresAroundTheProbe) {
+  omp_set_num_threads(1);
+  const Bed& bed = settled_bed(1.2e6);
+  PenetrometerSettings s = needle_at_centre();
+  s.crop_half_width_m = 0.03;
+  s.depth_m = 0.01;
+  const PenetrometerResult r = run_penetrometer(bed.model, bed.state, s);
+  std::size_t inside = 0;
+  for (const Vec3& x : bed.state.particles.position) inside += std::abs(x.x() - 0.06) <= 0.03 && std::abs(x.y() - 0.06) <= 0.03;
+  EXPECT_EQ(r.particles, inside);
+  EXPECT_LT(r.particles, bed.state.particles.size() / 2);
+  s.x_m = 0.5;  // off the bed
+  EXPECT_THROW(run_penetrometer(bed.model, bed.state, s), std::invalid_argument);
+  s = needle_at_centre();
+  s.needle_material = "tungsten";
+  EXPECT_THROW(run_penetrometer(bed.model, bed.state, s), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rollsim::lab
