@@ -27,34 +27,13 @@ void read_pivot(const YamlSection& machine, MachineSectionSpec& out) {
   if (items[2] != "auto") out.pass.pivot_z_m = number(items[2], "z (or auto)");
 }
 
-// machine.penetrometer: where and how the needle goes into the finished bed (lab/penetrometer.h).
-lab::PenetrometerSettings read_penetrometer(const YamlSection& probe) {
-  expect_keys(probe, {"at_m", "material", "needle_radius_m", "cone_half_angle_deg", "speed_m_s", "depth_m",
-                      "start_above_m", "crop_half_width_m", "rest_s", "sample_interval_s"});
-  lab::PenetrometerSettings p;
-  const auto at = probe.required<std::vector<double>>("at_m");
-  if (at.size() != 2) probe.fail("at_m", "must be [x, y], got " + std::to_string(at.size()) + " numbers");
-  p.x_m = at[0];
-  p.y_m = at[1];
-  p.needle_material = probe.required<std::string>("material");
-  p.needle_radius_m = probe.optional<double>("needle_radius_m", p.needle_radius_m, Range::positive());
-  p.cone_half_angle_deg = probe.optional<double>("cone_half_angle_deg", p.cone_half_angle_deg, Range::open(0, 90));
-  p.speed_m_s = probe.optional<double>("speed_m_s", p.speed_m_s, Range::positive());
-  p.depth_m = probe.optional<double>("depth_m", p.depth_m, Range::positive());
-  p.start_above_m = probe.optional<double>("start_above_m", p.start_above_m, Range::non_negative());
-  p.crop_half_width_m = probe.optional<double>("crop_half_width_m", *p.crop_half_width_m, Range::positive());
-  p.rest_s = probe.optional<double>("rest_s", p.rest_s, Range::non_negative());
-  p.sample_interval_s = probe.optional<double>("sample_interval_s", p.sample_interval_s, Range::positive());
-  return p;
-}
-
 }  // namespace
 
 std::optional<MachineSectionSpec> read_machine_section(const YamlSection& root) {
   const auto machine = root.optional_section("machine");
   if (!machine) return std::nullopt;
   expect_keys(*machine, {"file", "set", "pivot_m", "clearance_m", "duration_s", "substeps", "stability",
-                         "series_interval_s", "steady_from_s", "profiles", "profile_pitch_m", "pin_radius_m", "penetrometer"});
+                         "series_interval_s", "steady_from_s", "profiles", "profile_pitch_m", "pin_radius_m"});
   MachineSectionSpec s;
   s.at = *machine;
   s.file = machine->required_file("file");
@@ -90,7 +69,6 @@ std::optional<MachineSectionSpec> read_machine_section(const YamlSection& root) 
   }
   s.pass.profile_pitch_m = machine->optional<double>("profile_pitch_m", s.pass.profile_pitch_m, Range::positive());
   s.pass.pin_radius_m = machine->optional<double>("pin_radius_m", s.pass.pin_radius_m, Range::positive());
-  if (const auto probe = machine->optional_section("penetrometer")) s.penetrometer = read_penetrometer(*probe);
   return s;
 }
 

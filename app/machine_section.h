@@ -11,7 +11,6 @@
 
 #include "app/yaml_document.h"
 #include "coupling/machine_pass.h"
-#include "lab/penetrometer.h"
 
 namespace rollsim::app {
 
@@ -21,8 +20,6 @@ struct MachineSectionSpec {
   // Everything but the machine itself and gravity, as read: pivot (x, y, and z unless "auto"),
   // clearance, duration, coupling, series, steady window, profiles.
   coupling::MachinePassSettings pass;
-  // machine.penetrometer: a virtual cone penetrometer pushed into the finished bed after the pass
-  std::optional<lab::PenetrometerSettings> penetrometer;
   std::optional<YamlSection> at;       // machine: for errors found later (machine file, placement)
 };
 

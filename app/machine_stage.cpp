@@ -9,6 +9,7 @@
 
 #include "app/particle_snapshot_output.h"
 #include "app/progress_bar.h"
+#include "lab/lab_plots.h"
 
 namespace rollsim::app {
 
@@ -21,14 +22,11 @@ const std::vector<std::string> kBodyColumns{
     "lateral_N",   "vertical_N",    "drive_torque_N_m", "drive_power_W", "spin_rad_s", "forward_speed_m_s",
     "slip",        "soil_power_W"};
 
-json run_penetrometer_stage(const lab::PenetrometerSettings& settings, const dem::Model& bed_model,
-                            const dem::Particles& finished, const std::filesystem::path& output_dir);
-
 }  // namespace
 
 json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSettings& settings, const dem::Simulation& bed,
-                       dem::io::Hdf5RunWriter& writer, const std::filesystem::path& output_dir, json* lab_out) {
-  const auto& penetrometer = spec.machine->penetrometer;
+                       dem::io::Hdf5RunWriter& writer, const std::filesystem::path& output_dir,
+                       dem::Particles* finished) {
   const double bed_time_s = bed.state().time_s;
   const double coupling_step_s = settings.coupling.substeps * bed.model().time_step_s;
   const auto steps = static_cast<std::int64_t>(std::llround(settings.duration_s / coupling_step_s));
@@ -53,7 +51,7 @@ json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSetting
   };
   const coupling::MachinePassResult r = coupling::run_machine_pass(bed.model(), bed.state(), settings, {}, after_step);
   bar.finish(done, r.simulated_s);
-  if (penetrometer) *lab_out = run_penetrometer_stage(*penetrometer, bed.model(), r.final_particles, output_dir);
+  if (finished) *finished = r.final_particles;
 
   for (std::size_t c = 0; c < r.series.size(); ++c) {
     bool first = true;
@@ -68,6 +66,14 @@ json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSetting
     }
   }
   r.write_csv(output_dir / "machine");
+  for (std::size_t l = 0; l < r.before.size(); ++l) {
+    const auto file = output_dir / "machine" / ("profile_" + settings.profiles[l].name + ".svg");
+    std::ofstream f(file);
+    f << lab::surface_profile_svg(r.before[l].distance_m, r.before[l].height_m, r.after[l].height_m,
+                                  fmt::format("{}: S_d {:.1f} mm before, {:.1f} mm after", settings.profiles[l].name,
+                                              1e3 * r.flatness_before_m[l], 1e3 * r.flatness_after_m[l]));
+    if (!f) throw dem::io::OutputError(file, "cannot write");
+  }
 
   json out;
   out["machine"] = settings.machine.name;
@@ -94,48 +100,5 @@ json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSetting
   out["files"] = {{"directory", "machine"}, {"summary", "machine/machine_summary.csv"}, {"profiles", "machine/profiles.csv"}};
   return out;
 }
-
-namespace {
-json run_penetrometer_stage(const lab::PenetrometerSettings& settings, const dem::Model& bed_model,
-                            const dem::Particles& finished, const std::filesystem::path& output_dir) {
-  spdlog::info("penetrometer at ({:.3f}, {:.3f}) m: {} mm down at {} m/s", settings.x_m, settings.y_m,
-               settings.depth_m * 1e3, settings.speed_m_s);
-  dem::State bed;
-  bed.particles = finished;
-  const auto samples = static_cast<std::int64_t>(
-      std::ceil((settings.start_above_m + settings.depth_m) / settings.speed_m_s / settings.sample_interval_s));
-  ProgressBar bar(std::cerr, 0, samples, settings.rest_s + samples * settings.sample_interval_s, progress_options_for_stderr());
-  const lab::PenetrometerResult r = lab::run_penetrometer(bed_model, bed, settings, [&](double f) {
-    bar.update(static_cast<std::int64_t>(f * static_cast<double>(samples)), f * samples * settings.sample_interval_s);
-  });
-  bar.finish(samples, samples * settings.sample_interval_s);
-  {
-    std::filesystem::create_directories(output_dir / "machine");
-    std::ofstream f(output_dir / "machine" / "penetration.csv");
-    if (!f) throw dem::io::OutputError(output_dir / "machine" / "penetration.csv", "cannot write");
-    f.precision(9);
-    f << "tip_z_m,force_N,depth_m,firmness_kPa\n";
-    for (std::size_t k = 0; k < r.tip_z_m.size(); ++k) {
-      const double depth = r.curve.contact_z_m - r.tip_z_m[k];
-      f << r.tip_z_m[k] << ',' << r.force_N[k] << ',' << depth << ','
-        << r.force_N[k] / (std::numbers::pi * settings.needle_radius_m * settings.needle_radius_m) / 1e3 << '\n';
-    }
-  }
-  json at_depth = json::object();
-  for (int depth_mm : {5, 10, 20, 30, 50}) {
-    const double p = r.curve.firmness_at_Pa(depth_mm * 1e-3);
-    if (std::isfinite(p)) at_depth[std::to_string(depth_mm)] = p / 1e3;
-  }
-  json out;
-  out["firmness_kPa_at_depth_mm"] = at_depth;
-  if (at_depth.contains("50")) out["firmness_50mm_kPa"] = at_depth["50"];
-  out["penetrometer"] = {{"x_m", settings.x_m},           {"y_m", settings.y_m},
-                         {"surface_z_m", r.surface_z_m},  {"contact_z_m", r.curve.contact_z_m},
-                         {"particles", r.particles},      {"steps", r.steps},
-                         {"wall_time_s", r.wall_s},       {"file", "machine/penetration.csv"}};
-  return out;
-}
-
-}  // namespace
 
 }  // namespace rollsim::app

@@ -2,8 +2,8 @@
 // The second stage of a scene with a `machine:` section: once the bed has settled, the machine's pass
 // over it (coupling::run_machine_pass) with its own progress bar. Particle snapshots go on into the
 // run's run.h5 at output.snapshot_interval_s on the run's clock; the per-body series go into run.h5 as
-// series machine_<body> and, with the pin-board profiles and the summary, as CSV files in DIR/machine/;
-// then, when the section asks for one, a virtual penetrometer in the finished bed (lab/penetrometer.h).
+// series machine_<body> and, with the pin-board profiles and the summary, as CSV files in DIR/machine/,
+// with a plot of each profile before and after (profile_<line>.svg).
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -14,13 +14,12 @@
 
 namespace rollsim::app {
 
-// Returns the pass's figures for summary.json's "machine" (docs/output-format.md); with a
-// machine.penetrometer, the needle then goes into the finished bed and *lab_out gets summary.json's "lab"
-// (firmness at depth, machine/penetration.csv). Throws what the pass throws (coupling::StabilityError,
+// Returns the pass's figures for summary.json's "machine" (docs/output-format.md) and, when asked, the bed as
+// the pass left it in *finished (for the measure stage). Throws what the pass throws (coupling::StabilityError,
 // dem::SimulationError, std::invalid_argument when no soil is under a roller or the probe); what was written
 // before stays in run.h5.
 nlohmann::json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSettings& settings,
                                  const dem::Simulation& bed, dem::io::Hdf5RunWriter& writer,
-                                 const std::filesystem::path& output_dir, nlohmann::json* lab_out);
+                                 const std::filesystem::path& output_dir, dem::Particles* finished = nullptr);
 
 }  // namespace rollsim::app

@@ -16,6 +16,7 @@
 #include <optional>
 
 #include "app/machine_stage.h"
+#include "app/measure_stage.h"
 #include "app/particle_snapshot_output.h"
 #include "app/progress_bar.h"
 #include "app/scene_compiler.h"
@@ -278,8 +279,6 @@ coupling::MachinePassSettings checked_machine_pass(const SceneSpec& spec, const 
   } catch (const std::invalid_argument& e) {
     spec.machine->at->fail("file", e.what());
   }
-  if (const auto& probe = spec.machine->penetrometer; probe && model.material_index(probe->needle_material) < 0)
-    spec.machine->at->fail("penetrometer", "the needle's material '" + probe->needle_material + "' is not a scene material");
   return pass;
 }
 
@@ -295,6 +294,10 @@ RunResult run_scene(const RunOptions& options) {
   CompiledScene compiled = compile(spec);
   std::optional<coupling::MachinePassSettings> pass;
   if (spec.machine) pass = checked_machine_pass(spec, compiled.model);
+  if (spec.measure && spec.measure->penetrometer &&
+      compiled.model.material_index(spec.measure->penetrometer->needle_material) < 0)
+    spec.measure->at->fail("penetrometer", "the needle's material '" + spec.measure->penetrometer->needle_material +
+                                               "' is not a scene material");
   const dem::TimeStepLimits limits = compiled.limits;
   const std::string law = dem::describe(compiled.model.law);
   dem::Simulation sim(std::move(compiled.model), std::move(compiled.state));
@@ -328,7 +331,9 @@ RunResult run_scene(const RunOptions& options) {
   RunLoop loop(spec, sim, writer);
   loop.run();
   json machine, lab;
-  if (pass) machine = run_machine_stage(spec, *pass, sim, writer, dir, &lab);
+  dem::Particles after_pass;
+  if (pass) machine = run_machine_stage(spec, *pass, sim, writer, dir, spec.measure ? &after_pass : nullptr);
+  if (spec.measure) lab = run_measure_stage(*spec.measure, sim.model(), pass ? after_pass : sim.state().particles, dir);
   writer.close();
 
   json& s = result.summary;

@@ -492,7 +492,7 @@ void check_pairs_complete(const SceneSpec& spec, const YamlSection& root) {
 SceneSpec read_scene(const YamlDocument& document) {
   const YamlSection root = document.root();
   expect_keys(root, {"name", "description", "seed", "time", "gravity_m_s2", "domain", "neighbor", "contact_law",
-                     "materials", "interactions", "walls", "particles", "output", "machine"});
+                     "materials", "interactions", "walls", "particles", "output", "machine", "measure"});
   SceneSpec spec;
   spec.source_name = document.source_name();
   spec.name = std::filesystem::path(document.source_name()).stem().string();
@@ -533,6 +533,7 @@ SceneSpec read_scene(const YamlDocument& document) {
     std::visit([&](const auto& s) { names.check(s.material, s.material_at); }, source);
   spec.output = read_output(root);
   spec.machine = read_machine_section(root);
+  spec.measure = read_measure_section(root);
 
   document.reject_unknown_keys();
   check_pairs_complete(spec, root);

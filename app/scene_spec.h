@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/machine_section.h"
+#include "app/measure_section.h"
 #include "app/yaml_document.h"
 #include "dem/contact_law.h"
 #include "dem/geometry/shape.h"
@@ -130,6 +131,7 @@ struct SceneSpec {
   std::vector<ParticleSourceSpec> particles;
   OutputSpec output;
   std::optional<MachineSectionSpec> machine;  // a pass of a machine over the settled bed (app/machine_section.h)
+  std::optional<MeasureSectionSpec> measure;  // the paper's measurements at the end (app/measure_section.h)
 };
 
 // The snapshot fields a run can write, in file order (dem/io/hdf5_run_layout.h).

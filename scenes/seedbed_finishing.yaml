@@ -62,7 +62,9 @@ machine:
   profiles:
     - {name: centre_line, start_m: [0.05, 0.18, 0], end_m: [1.15, 0.18, 0]}
     - {name: across_pressed, start_m: [0.35, 0.01, 0], end_m: [0.35, 0.35, 0]}   # where the pressure roller has passed
-  # firmness of the finished bed: the paper's needle (6 mm, 0.01 m/s) pushed 60 mm into the pressed track
+
+# firmness of the finished bed: the paper's needle (6 mm, 0.01 m/s) pushed 60 mm into the pressed track
+measure:
   penetrometer: {at_m: [0.35, 0.18], material: steel, speed_m_s: 0.01, depth_m: 0.06}
 
 output:

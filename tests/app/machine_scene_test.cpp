@@ -25,7 +25,7 @@ TEST(MachineScene, ReducedSeedbedFinishingRunsFromTheCommandLineAndWritesEveryOu
   ScratchDir dir;
   // and a penetrometer into the pressed bed after the pass, 20 mm deep
   write_text(dir / "scene.yaml",
-             reduced_seedbed_scene({{36, "  penetrometer: {at_m: [0.1, 0.06], material: steel, speed_m_s: 0.05, depth_m: 0.02}"}}));
+             reduced_seedbed_scene({{36, "measure: {penetrometer: {at_m: [0.1, 0.06], material: steel, speed_m_s: 0.05, depth_m: 0.02}}"}}));
   const CliResult r = run_rollsim({"run", "scene.yaml", "-o", "out"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto out = dir / "out";
@@ -70,7 +70,9 @@ TEST(MachineScene, ReducedSeedbedFinishingRunsFromTheCommandLineAndWritesEveryOu
               lab.at("firmness_kPa_at_depth_mm").at("10").get<double>(), lab.at("firmness_kPa_at_depth_mm").at("20").get<double>());
   for (const char* depth : {"5", "10", "20"}) EXPECT_GT(lab.at("firmness_kPa_at_depth_mm").at(depth).get<double>(), 0.0);
   EXPECT_FALSE(lab.at("firmness_kPa_at_depth_mm").contains("30"));
-  EXPECT_TRUE(std::filesystem::exists(out / "machine" / "penetration.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out / "lab" / "penetration.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out / "lab" / "firmness_curve.svg"));
+  EXPECT_TRUE(std::filesystem::exists(out / "machine" / "profile_centre_line.svg"));
   // snapshots go on through the pass: t = 0, 0.1, 0.2, 0.25 (bed), 0.3, 0.4, 0.5 (pass)
   EXPECT_EQ(dem::io::snapshot_count(out / "run.h5"), 7u);
 }
@@ -111,13 +113,13 @@ TEST_F(MachineSceneErrors, AnOverrideOfAnUnknownMachineKeyNamesTheOverride) {
 }
 
 TEST_F(MachineSceneErrors, APenetrometerOfAMaterialTheSceneLacks) {
-  expect_refused({{36, "  penetrometer: {at_m: [0.1, 0.06], material: brass}"}}, "scene.yaml:36:", "machine.penetrometer",
+  expect_refused({{36, "measure: {penetrometer: {at_m: [0.1, 0.06], material: brass}}"}}, "scene.yaml:36:", "measure.penetrometer",
                  "'brass' is not a scene material");
 }
 
 TEST_F(MachineSceneErrors, APenetrometerPointIsXAndY) {
-  expect_refused({{36, "  penetrometer: {at_m: [0.1, 0.06, 0.0], material: steel}"}}, "scene.yaml:36:",
-                 "machine.penetrometer.at_m", "must be [x, y]");
+  expect_refused({{36, "measure: {penetrometer: {at_m: [0.1, 0.06, 0.0], material: steel}}"}}, "scene.yaml:36:",
+                 "measure.penetrometer.at_m", "must be [x, y]");
 }
 
 TEST_F(MachineSceneErrors, ARollerMaterialTheSceneLacks) {

@@ -48,7 +48,7 @@ inline std::string reduced_seedbed_scene(const std::map<int, std::string>& repla
       "  series_interval_s: 0.01",                                                                           // 33
       "  profiles:",                                                                                         // 34
       "    - {name: centre_line, start_m: [0.03, 0.06, 0], end_m: [0.67, 0.06, 0]}",                         // 35
-      "  # penetrometer: line 36, set by a test",                                                             // 36
+      "# measure: line 36, set by a test",                                                                     // 36
       "output: {snapshot_interval_s: 0.1, series_interval_s: 0.01}",                                         // 37
   };
   std::string text;

@@ -1,0 +1,66 @@
+#include "app/measure_section.h"
+
+namespace rollsim::app {
+
+namespace {
+
+void expect_keys(const YamlSection& section, std::initializer_list<std::string_view> keys) {
+  for (const std::string_view key : keys) section.has(key);
+  section.reject_unknown_keys();
+}
+
+// measure.penetrometer: where and how the needle goes into the bed (lab/penetrometer.h).
+lab::PenetrometerSettings read_penetrometer(const YamlSection& probe) {
+  expect_keys(probe, {"at_m", "material", "needle_radius_m", "cone_half_angle_deg", "speed_m_s", "depth_m",
+                      "start_above_m", "crop_half_width_m", "rest_s", "sample_interval_s"});
+  lab::PenetrometerSettings p;
+  const auto at = probe.required<std::vector<double>>("at_m");
+  if (at.size() != 2) probe.fail("at_m", "must be [x, y], got " + std::to_string(at.size()) + " numbers");
+  p.x_m = at[0];
+  p.y_m = at[1];
+  p.needle_material = probe.required<std::string>("material");
+  p.needle_radius_m = probe.optional<double>("needle_radius_m", p.needle_radius_m, Range::positive());
+  p.cone_half_angle_deg = probe.optional<double>("cone_half_angle_deg", p.cone_half_angle_deg, Range::open(0, 90));
+  p.speed_m_s = probe.optional<double>("speed_m_s", p.speed_m_s, Range::positive());
+  p.depth_m = probe.optional<double>("depth_m", p.depth_m, Range::positive());
+  p.start_above_m = probe.optional<double>("start_above_m", p.start_above_m, Range::non_negative());
+  p.crop_half_width_m = probe.optional<double>("crop_half_width_m", *p.crop_half_width_m, Range::positive());
+  p.rest_s = probe.optional<double>("rest_s", p.rest_s, Range::non_negative());
+  p.sample_interval_s = probe.optional<double>("sample_interval_s", p.sample_interval_s, Range::positive());
+  return p;
+}
+lab::PileAngleOptions read_stacking_angle(const YamlSection& pile) {
+  expect_keys(pile, {"column_width_m", "base_z_m", "low_fraction", "high_fraction", "x_min_m", "x_max_m"});
+  lab::PileAngleOptions o;
+  o.column_width_m = pile.optional<double>("column_width_m", o.column_width_m, Range::positive());
+  o.base_z_m = pile.optional<double>("base_z_m", o.base_z_m);
+  o.low_fraction = pile.optional<double>("low_fraction", o.low_fraction, Range::closed_open(0, 1));
+  o.high_fraction = pile.optional<double>("high_fraction", o.high_fraction, Range::open_closed(0, 1));
+  if (o.low_fraction >= o.high_fraction) pile.fail("high_fraction", "must be above low_fraction");
+  if (pile.has("x_min_m")) o.x_min_m = pile.required<double>("x_min_m");
+  if (pile.has("x_max_m")) o.x_max_m = pile.required<double>("x_max_m");
+  if (o.x_min_m && o.x_max_m && *o.x_max_m <= *o.x_min_m) pile.fail("x_max_m", "must be above x_min_m");
+  return o;
+}
+
+}  // namespace
+
+std::optional<MeasureSectionSpec> read_measure_section(const YamlSection& root) {
+  const auto measure = root.optional_section("measure");
+  if (!measure) return std::nullopt;
+  expect_keys(*measure, {"stacking_angle", "penetrometer", "measured_firmness"});
+  MeasureSectionSpec m;
+  m.at = *measure;
+  if (const auto pile = measure->optional_section("stacking_angle")) m.stacking_angle = read_stacking_angle(*pile);
+  if (const auto probe = measure->optional_section("penetrometer")) m.penetrometer = read_penetrometer(*probe);
+  if (const auto measured = measure->optional_section("measured_firmness")) {
+    expect_keys(*measured, {"file", "column"});
+    if (!m.penetrometer) measure->fail("measured_firmness", "needs a penetrometer to compare with");
+    m.measured_file = measured->required_file("file");
+    m.measured_column = measured->required<std::string>("column");
+  }
+  if (!m.stacking_angle && !m.penetrometer) root.fail("measure", "asks for nothing: give stacking_angle or penetrometer");
+  return m;
+}
+
+}  // namespace rollsim::app

@@ -1,0 +1,117 @@
+#include "app/measure_stage.h"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <numbers>
+
+#include "app/progress_bar.h"
+#include "calibration/atomic_file.h"
+#include "calibration/csv_table.h"
+#include "dem/io/io_error.h"
+#include "lab/lab_plots.h"
+
+namespace rollsim::app {
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+void write_text(const fs::path& file, const std::string& text) {
+  try {
+    calibration::write_file_atomically(file, text);
+  } catch (const std::exception& e) {
+    throw dem::io::OutputError(file, e.what());
+  }
+}
+
+json stacking_stage(const lab::PileAngleOptions& o, const dem::Particles& bed, const fs::path& dir) {
+  const lab::PileAngle a = lab::measure_pile_angle(bed.position, bed.radius, o);
+  std::string csv = "x_m,z_m,flank\n";
+  auto flank_of = [&](const lab::BoundaryPoint& b) {
+    for (const auto& p : a.left.points)
+      if (p.x_m == b.x_m && p.z_m == b.z_m) return "left";
+    for (const auto& p : a.right.points)
+      if (p.x_m == b.x_m && p.z_m == b.z_m) return "right";
+    return "";
+  };
+  for (const auto& b : a.boundary) csv += fmt::format("{:.9g},{:.9g},{}\n", b.x_m, b.z_m, flank_of(b));
+  write_text(dir / "pile_boundary.csv", csv);
+  write_text(dir / "pile_side_view.svg", lab::pile_side_view_svg(a, bed.position, bed.radius));
+  json out;
+  if (const auto angle = a.angle_deg()) out["stacking_angle_deg"] = *angle;
+  json flanks = json::object();
+  for (const auto& [name, f] : {std::pair<const char*, const lab::PileFlank*>{"left", &a.left}, {"right", &a.right}})
+    if (f->line)
+      flanks[name] = {{"angle_deg", f->line->angle_deg()}, {"slope", f->line->slope}, {"intercept_m", f->line->intercept_m},
+                      {"r_squared", f->line->r_squared}, {"points", f->line->points}};
+  out["stacking"] = {{"flanks", flanks},
+                     {"crest_m", {a.crest.x_m, a.crest.z_m}},
+                     {"boundary_points", a.boundary.size()},
+                     {"files", {"lab/pile_boundary.csv", "lab/pile_side_view.svg"}}};
+  if (a.angle_deg()) spdlog::info("stacking angle {:.2f} deg", *a.angle_deg());
+  return out;
+}
+
+json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, const dem::Particles& bed, const fs::path& dir) {
+  const lab::PenetrometerSettings& s = *m.penetrometer;
+  spdlog::info("penetrometer at ({:.3f}, {:.3f}) m: {} mm below first contact at {} m/s", s.x_m, s.y_m, s.depth_m * 1e3,
+               s.speed_m_s);
+  dem::State state;
+  state.particles = bed;
+  const double most_s = (s.start_above_m + s.depth_m + s.max_extra_travel_m) / s.speed_m_s;
+  const auto samples = static_cast<std::int64_t>(std::ceil(most_s / s.sample_interval_s));
+  ProgressBar bar(std::cerr, 0, samples, most_s, progress_options_for_stderr());
+  const lab::PenetrometerResult r = lab::run_penetrometer(model, state, s, [&](double f) {
+    bar.update(static_cast<std::int64_t>(f * static_cast<double>(samples)), f * most_s);
+  });
+  bar.finish(static_cast<std::int64_t>(r.tip_z_m.size()), static_cast<double>(r.tip_z_m.size()) * s.sample_interval_s);
+  const double area = std::numbers::pi * s.needle_radius_m * s.needle_radius_m;
+  std::string csv = "tip_z_m,force_N,depth_m,firmness_kPa\n";
+  for (std::size_t k = 0; k < r.tip_z_m.size(); ++k)
+    csv += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g}\n", r.tip_z_m[k], r.force_N[k], r.curve.contact_z_m - r.tip_z_m[k],
+                       r.force_N[k] / area / 1e3);
+  write_text(dir / "penetration.csv", csv);
+  std::vector<std::pair<double, double>> measured;
+  if (m.measured_file) {
+    const calibration::CsvTable t = calibration::read_csv(*m.measured_file);
+    const std::size_t depth = t.column("depth_mm"), value = t.column(m.measured_column);
+    for (std::size_t row = 0; row < t.row_count(); ++row) measured.emplace_back(t.number(row, depth), t.number(row, value));
+  }
+  write_text(dir / "firmness_curve.svg", lab::firmness_curve_svg(r.curve, measured, "cone penetrometer: firmness against depth"));
+  json at_depth = json::object();
+  for (int depth_mm : {5, 10, 20, 30, 50}) {
+    const double p = r.curve.firmness_at_Pa(depth_mm * 1e-3);
+    if (std::isfinite(p)) at_depth[std::to_string(depth_mm)] = p / 1e3;
+  }
+  json out;
+  out["firmness_kPa_at_depth_mm"] = at_depth;
+  if (at_depth.contains("50")) out["firmness_50mm_kPa"] = at_depth["50"];
+  out["penetrometer"] = {{"x_m", s.x_m},
+                         {"y_m", s.y_m},
+                         {"surface_z_m", r.surface_z_m},
+                         {"contact_z_m", r.curve.contact_z_m},
+                         {"particles", r.particles},
+                         {"steps", r.steps},
+                         {"wall_time_s", r.wall_s},
+                         {"files", {"lab/penetration.csv", "lab/firmness_curve.svg"}}};
+  return out;
+}
+
+}  // namespace
+
+json run_measure_stage(const MeasureSectionSpec& m, const dem::Model& model, const dem::Particles& bed, const fs::path& output_dir) {
+  const fs::path dir = output_dir / "lab";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw dem::io::OutputError(dir, "cannot create: " + ec.message());
+  json out = json::object();
+  if (m.stacking_angle) out.update(stacking_stage(*m.stacking_angle, bed, dir));
+  if (m.penetrometer) out.update(penetrometer_stage(m, model, bed, dir));
+  return out;
+}
+
+}  // namespace rollsim::app

@@ -1,0 +1,19 @@
+#pragma once
+// The last stage of a run with a `measure:` section (app/measure_section.h): on the bed as the run left it,
+// the stacking angle and/or the penetrometer; writes DIR/lab/ (pile_boundary.csv, pile_side_view.svg,
+// penetration.csv, firmness_curve.svg) and returns summary.json's `lab`.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "app/measure_section.h"
+#include "dem/model.h"
+#include "dem/particles.h"
+
+namespace rollsim::app {
+
+// Throws std::invalid_argument (no soil under the probe) and dem::io::OutputError (a file that cannot be
+// written); calibration::InputError for a measured-firmness CSV without its columns.
+nlohmann::json run_measure_stage(const MeasureSectionSpec& measure, const dem::Model& model, const dem::Particles& bed,
+                                 const std::filesystem::path& output_dir);
+
+}  // namespace rollsim::app

@@ -1,0 +1,25 @@
+#pragma once
+// The plots of the virtual lab that a person would rather look at than read (SVG, next to the run file):
+// the pile's side view with its boundary points and fitted flank lines; firmness against depth with the
+// paper's measured points; a surface profile before and after the machine's pass.
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dem/types.h"
+#include "lab/firmness_curve.h"
+#include "lab/pile_angle.h"
+
+namespace rollsim::lab {
+
+std::string pile_side_view_svg(const PileAngle& pile, std::span<const Vec3> positions_m, std::span<const double> radii_m);
+
+// measured: (depth mm, kPa) points to draw against the curve (Table 2's column for the clod size), may be empty.
+std::string firmness_curve_svg(const FirmnessCurve& curve, const std::vector<std::pair<double, double>>& measured,
+                               const std::string& title);
+
+std::string surface_profile_svg(const std::vector<double>& distance_m, const std::vector<double>& before_m,
+                                const std::vector<double>& after_m, const std::string& title);
+
+}  // namespace rollsim::lab

@@ -1,0 +1,51 @@
+// The stacking test at reduced scale through the real executable: the baffle lifts, the spheres run out,
+// the run stops on the kinetic-energy criterion and measures the pile's angle as the paper does; the angle
+// rises with sliding friction and with rolling friction.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "tests/app/reduced_stacking_scene.h"
+#include "tests/app/rollsim_cli.h"
+#include "tests/support/scratch_dir.h"
+
+namespace rollsim::test {
+namespace {
+
+struct PileRun {
+  double angle_deg = 0.0;
+  std::string stop_reason;
+  double time_s = 0.0;
+};
+
+PileRun run_pile(const ScratchDir& dir, const std::string& name, double mu_s, double mu_r) {
+  write_text(dir / (name + ".yaml"), reduced_stacking_scene(mu_s, mu_r));
+  const CliResult r = run_rollsim({"run", name + ".yaml", "-o", name}, dir.path());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const auto s = nlohmann::json::parse(read_text(dir / name / "summary.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / name / "lab" / "pile_boundary.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / name / "lab" / "pile_side_view.svg"));
+  PileRun p;
+  p.angle_deg = s.at("lab").at("stacking_angle_deg").get<double>();
+  p.stop_reason = s.at("stop_reason").get<std::string>();
+  p.time_s = s.at("simulated_time_s").get<double>();
+  std::printf("mu_s %.2f mu_r %.2f: %.1f deg, stopped at %.2f s (%s)\n", mu_s, mu_r, p.angle_deg, p.time_s,
+              p.stop_reason.c_str());
+  return p;
+}
+
+TEST(StackingScene, PileAngleRisesWithSlidingAndRollingFriction) {
+  ScratchDir dir;
+  const PileRun base = run_pile(dir, "base", 0.3, 0.05);
+  const PileRun sliding = run_pile(dir, "sliding", 0.9, 0.05);
+  const PileRun rolling = run_pile(dir, "rolling", 0.3, 0.3);
+  EXPECT_EQ(base.stop_reason, "kinetic_energy_below");  // at rest, not at the time limit
+  EXPECT_GT(base.angle_deg, 5.0);
+  EXPECT_LT(base.angle_deg, 60.0);
+  EXPECT_GT(sliding.angle_deg, base.angle_deg + 1.0);
+  EXPECT_GT(rolling.angle_deg, base.angle_deg + 1.0);
+}
+
+}  // namespace
+}  // namespace rollsim::test
