@@ -19,6 +19,7 @@
 #include "app/scene_compiler.h"
 #include "dem/energy.h"
 #include "dem/io/hdf5_run_writer.h"
+#include "dem/io/state_file.h"
 #include "dem/io/xdmf_writer.h"
 #include "dem/simulation.h"
 #include "rollsim_version.h"
@@ -287,6 +288,27 @@ class RunLoop {
   double stepping_wall_s_ = 0.0;
 };
 
+// output.state_file: the final state for later runs to start from (a `state_file` particle source), written
+// only once the run has ended well, as NAME.partial renamed to NAME so that no reader sees half a file.
+void write_final_state(const fs::path& dir, const SceneSpec& spec, const dem::State& state,
+                       const dem::io::RunMetadata& metadata, json& files) {
+  if (spec.output.state_file.empty()) return;
+  const fs::path file = dir / spec.output.state_file, partial = file.string() + ".partial";
+  try {
+    dem::io::write_state_file(partial, state, metadata);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(partial, ignored);
+    throw;
+  }
+  std::error_code ec;
+  fs::rename(partial, file, ec);
+  if (ec) throw dem::io::OutputError(file, "cannot rename " + partial.filename().string() + ": " + ec.message());
+  spdlog::info("final state: {} ({} spheres, {} bonds, {} rigid clumps)", file.string(), state.particles.size(),
+               state.bonds.size(), state.clumps.size());
+  files["state"] = spec.output.state_file;
+}
+
 std::string joined(std::span<const std::string> items, std::string_view separator) {
   std::string out;
   for (const auto& item : items) out += (out.empty() ? "" : std::string(separator)) + item;
@@ -319,6 +341,7 @@ RunResult run_scene(const RunOptions& options) {
   fs::create_directories(dir, ec);
   if (ec) throw dem::io::OutputError(dir, "cannot create the output folder: " + ec.message());
   fs::remove(dir / "summary.json", ec);  // a rerun in the same folder must not leave the old one behind
+  if (!spec.output.state_file.empty()) fs::remove(dir / spec.output.state_file, ec);  // nor the old state
 
   dem::io::RunMetadata metadata;
   metadata.scene_text = spec.scene_text;
@@ -353,6 +376,7 @@ RunResult run_scene(const RunOptions& options) {
   s["setup_wall_time_s"] = setup_wall_s;
   loop.fill_summary(s);
   s["files"] = {{"hdf5", "run.h5"}, {"xdmf", dem::io::xdmf_path_for("run.h5").string()}};
+  write_final_state(dir, spec, sim.state(), metadata, s["files"]);
   s["wall_time_s"] = seconds_since(t0);
   write_json_atomically(dir / "summary.json", s);
   return result;

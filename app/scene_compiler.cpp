@@ -3,13 +3,18 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <numbers>
 #include <set>
 #include <stdexcept>
 #include <type_traits>
 
 #include "dem/geometry/mesh_loader.h"
+#include "dem/io/io_error.h"
 #include "dem/io/lammps_data_reader.h"
+#include "dem/io/state_file.h"
 
 namespace rollsim::app {
 
@@ -68,7 +73,7 @@ void check_inside_domain(const dem::Model& model, const dem::Particles& p, std::
 
 class ParticleBuilder {
  public:
-  ParticleBuilder(const dem::Model& model, dem::Particles& particles) : model_(model), p_(particles) {}
+  ParticleBuilder(const dem::Model& model, dem::State& state) : model_(model), state_(state), p_(state.particles) {}
 
   void add(const FillSourceSpec& fill) {
     const int material = material_of(model_, fill.material);
@@ -115,9 +120,98 @@ class ParticleBuilder {
     check_inside_domain(model_, p_, first, source.file_at);
   }
 
+  void add(const SoilBedSourceSpec& bed) {
+    dem::SoilBedRequest q = bed.request;
+    q.material = material_of(model_, bed.material);
+    q.density_kg_m3 = model_.materials[static_cast<std::size_t>(q.material)].density_kg_m3;
+    std::map<std::string, double> diameter_of;  // what the table reader asks: a clod (> 0) or fines (0)
+    for (const SoilBedClassSpec& c : bed.classes) diameter_of[c.size_class] = c.clod ? 1.0 : 0.0;
+    try {
+      q.classes = dem::read_clod_size_distribution(bed.size_table, diameter_of);
+    } catch (const std::invalid_argument& e) {
+      bed.table_at.fail(std::string(e.what()) + " (every size class of the table needs an entry in 'classes')");
+    }
+    for (const SoilBedClassSpec& c : bed.classes) {
+      const auto row = std::find_if(q.classes.begin(), q.classes.end(),
+                                    [&](const dem::ClodSizeClass& k) { return k.label == c.size_class; });
+      if (row == q.classes.end())
+        c.at.fail("size class '" + c.size_class + "' is not in " + bed.size_table.filename().string());
+      row->clod_diameter_m = 0.0;
+      row->clod_shape = c.clod;
+    }
+    dem::SoilBedPlan plan;
+    dem::State loose;
+    double height_m = 0.0;
+    try {
+      plan = dem::plan_soil_bed(q, templates_);
+      loose = dem::place_soil_bed(q, plan, templates_, &height_m);
+    } catch (const dem::geometry::MeshLoadError& e) {
+      bed.classes_at.fail(std::string("cannot use a clod mesh: ") + e.what());
+    } catch (const dem::RegionFillError& e) {
+      bed.loose_at.fail(e.what());
+    } catch (const std::invalid_argument& e) {
+      bed.classes_at.fail(e.what());
+    }
+    std::string classes;
+    std::int64_t clods = 0;
+    for (const auto& c : plan.classes) {
+      classes += fmt::format("{}{} {} clods / {} spheres ({:.3f} of the volume)", classes.empty() ? "" : ", ",
+                             c.size_class.label, c.clods, c.spheres, c.achieved_fraction);
+      clods += c.clods;
+    }
+    spdlog::info("soil bed: {} spheres, {} clods, loose {:.3f} m tall; {}", loose.particles.size(), clods, height_m,
+                 classes);
+    start_from(std::move(loose), bed.loose_at);
+  }
+
+  void add(const StateFileSourceSpec& source) {
+    const int material = material_of(model_, source.material);
+    const dem::Material& m = model_.materials[static_cast<std::size_t>(material)];
+    dem::State saved;
+    try {
+      saved = dem::io::read_state_file(source.file);
+    } catch (const dem::io::InputError& e) {
+      source.file_at.fail(e.what());
+    } catch (const std::exception& e) {  // an HDF5 file of another kind
+      source.file_at.fail(std::string("not a state file: ") + e.what());
+    }
+    dem::Particles& p = saved.particles;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      // the mass must follow the material the contact law and the time step are computed from
+      const double density = p.mass[i] / (4.0 / 3.0 * std::numbers::pi * p.radius[i] * p.radius[i] * p.radius[i]);
+      if (std::abs(density - m.density_kg_m3) > 1e-9 * m.density_kg_m3)
+        source.material_at.fail(fmt::format("particle {} of {} has density {:.6g} kg/m^3 but material '{}' has {} kg/m^3",
+                                            p.id[i], source.file.filename().string(), density, m.name, m.density_kg_m3));
+      p.material[i] = material;
+    }
+    // The bed starts this run at t = 0 in this scene's walls: the saved wall states and wall-contact histories
+    // belong to the saved run's walls; the particle pairs keep theirs. Forces are computed afresh (the walls
+    // may differ), and the bonds stay formed as they were.
+    saved.time_s = 0.0;
+    saved.step = 0;
+    saved.walls.clear();
+    saved.wall_contacts = dem::WallContactList{};
+    saved.forces_from_last_step = false;
+    spdlog::info("state file {}: {} spheres, {} bonds, {} rigid clumps", source.file.filename().string(), p.size(),
+                 saved.bonds.size(), saved.clumps.size());
+    start_from(std::move(saved), source.file_at);
+  }
+
  private:
+  // A bed is the first source (read_scene checks it): it becomes the whole state, bonds and clumps included.
+  void start_from(dem::State bed, const SceneKey& at) {
+    state_ = std::move(bed);  // p_ refers to state_.particles, still
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      if (!ids_.insert(p_.id[i]).second) at.fail(fmt::format("particle id {} appears twice", p_.id[i]));
+      next_id_ = std::max(next_id_, p_.id[i] + 1);
+    }
+    check_inside_domain(model_, p_, 0, at);
+  }
+
   const dem::Model& model_;
+  dem::State& state_;
   dem::Particles& p_;
+  dem::ClodTemplateCache templates_;  // packed once per scene, shared by its beds
   dem::ParticleId next_id_ = 1;  // as LAMMPS: ids from 1
   std::set<dem::ParticleId> ids_;
 };
@@ -173,7 +267,7 @@ CompiledScene compile(const SceneSpec& spec) {
     model.walls.push_back(std::move(wall));
   }
 
-  ParticleBuilder builder(model, out.state.particles);
+  ParticleBuilder builder(model, out.state);
   for (const auto& source : spec.particles) std::visit([&](const auto& s) { builder.add(s); }, source);
 
   choose_time_step(spec, out);

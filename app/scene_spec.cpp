@@ -8,6 +8,7 @@
 #include <numbers>
 #include <set>
 #include <stdexcept>
+#include <variant>
 
 #include "dem/io/hdf5_run_layout.h"
 
@@ -41,6 +42,21 @@ using Keys = std::initializer_list<std::string_view>;
 void expect_keys(const YamlSection& section, Keys keys) {
   for (const std::string_view key : keys) section.has(key);
   section.reject_unknown_keys();
+}
+
+// Exactly one of several keys; returns it.
+std::string_view exactly_one(const YamlSection& section, Keys keys) {
+  std::vector<std::string_view> present;
+  std::string names;
+  for (const std::string_view key : keys) {
+    if (section.has(key)) present.push_back(key);
+    names += (names.empty() ? "'" : ", '") + std::string(key) + "'";
+  }
+  if (present.empty()) section.fail(*keys.begin(), "one of " + names + " is required");
+  if (present.size() > 1)
+    section.fail(present[1], "give one of " + names + ", not both '" + std::string(present[0]) + "' and '" +
+                                 std::string(present[1]) + "'");
+  return present.front();
 }
 
 // Exactly one of two keys; returns true for the first.
@@ -83,17 +99,29 @@ dem::ContactLaw read_contact_law(const YamlSection& root) {
   dem::ContactLaw law;
   const auto section = root.optional_section("contact_law");
   if (!section) return law;
-  expect_keys(*section, {"normal", "damping", "tangential", "rolling", "cohesion", "rolling_damping_ratio"});
+  expect_keys(*section, {"normal", "damping", "tangential", "rolling", "cohesion", "bond", "rolling_damping_ratio",
+                         "bond_formation_time_s", "bond_contact_radius_factor"});
   law.normal = read_part(*section, dem::ContactSlot::Normal, law.normal);
   law.damping = read_part(*section, dem::ContactSlot::Damping, law.damping);
   law.tangential = read_part(*section, dem::ContactSlot::Tangential, law.tangential);
   law.rolling = read_part(*section, dem::ContactSlot::Rolling, law.rolling);
   law.cohesion = read_part(*section, dem::ContactSlot::Cohesion, law.cohesion);
+  law.bond = read_part(*section, dem::ContactSlot::Bond, law.bond);
   if (section->has("rolling_damping_ratio")) {
     if (law.rolling != dem::RollingPart::ElasticPlasticSpringDashpot)
       section->fail("rolling_damping_ratio", "only used by 'rolling: epsd'");
     law.rolling_damping_ratio = section->required<double>("rolling_damping_ratio", Range::closed(0.0, 1.0));
   }
+  // EDEM's bond formation time and contact radius (as a multiple of the particle radius: the paper's 1.2)
+  for (const char* key : {"bond_formation_time_s", "bond_contact_radius_factor"})
+    if (section->has(key) && law.bond != dem::BondPart::ParallelBond)
+      section->fail(key, "only used by 'bond: parallel_bond'");
+  law.bond_formation_time_s =
+      section->optional<double>("bond_formation_time_s", law.bond_formation_time_s, Range::non_negative());
+  // below 1 not even touching spheres would bond; at 2 equal spheres bond up to two diameters apart, past a
+  // neighbour between them
+  law.bond_contact_radius_factor =
+      section->optional<double>("bond_contact_radius_factor", law.bond_contact_radius_factor, Range::closed(1.0, 2.0));
   return law;
 }
 
@@ -342,9 +370,11 @@ FillSourceSpec read_fill(const YamlSection& fill, std::uint64_t default_seed) {
   return spec;
 }
 
-LammpsSourceSpec read_lammps(const YamlSection& source) {
+// A source that is a file of particles of one material (lammps_data, state_file).
+template <class FileSourceSpec>
+FileSourceSpec read_file_source(const YamlSection& source) {
   expect_keys(source, {"file", "material"});
-  LammpsSourceSpec spec;
+  FileSourceSpec spec;
   spec.file = source.required_file("file");
   spec.file_at = SceneKey(source, "file");
   spec.material = source.required<std::string>("material");
@@ -352,17 +382,100 @@ LammpsSourceSpec read_lammps(const YamlSection& source) {
   return spec;
 }
 
+// A clod volume: {shape: sphere, diameter_m}, {shape: ellipsoid, diameters_m: [x, y, z]} or
+// {shape: mesh, file, scale}.
+dem::ClodShape read_clod_shape(const YamlSection& clod) {
+  enum class Type { sphere, ellipsoid, mesh };
+  if (!clod.has("shape")) expect_keys(clod, {"diameter_m", "diameters_m", "file", "scale"});
+  const Type type = clod.required_enum<Type>(
+      "shape", {{"sphere", Type::sphere}, {"ellipsoid", Type::ellipsoid}, {"mesh", Type::mesh}});
+  switch (type) {
+    case Type::sphere:
+      expect_keys(clod, {"shape", "diameter_m"});
+      return dem::ClodShape::sphere(clod.required<double>("diameter_m", Range::positive()));
+    case Type::ellipsoid:
+      expect_keys(clod, {"shape", "diameters_m"});
+      return dem::ClodShape::ellipsoid(0.5 * clod.required<Vec3>("diameters_m", Range::positive()));
+    case Type::mesh: {
+      expect_keys(clod, {"shape", "file", "scale"});
+      const auto file = clod.required_file("file");
+      return dem::ClodShape::mesh(file, clod.optional<double>("scale", 1.0, Range::positive()));
+    }
+  }
+  clod.fail("shape", "unknown clod shape");
+}
+
+SoilBedSourceSpec read_soil_bed(const YamlSection& bed, std::uint64_t default_seed) {
+  expect_keys(bed, {"size_table", "classes", "bin_m", "material", "seed", "bed_solid_fraction",
+                    "loose_solid_fraction", "clod_kind", "templates_per_class", "sphere_diameter_m", "template_seed"});
+  SoilBedSourceSpec spec;
+  dem::SoilBedRequest& q = spec.request;
+  spec.size_table = bed.required_file("size_table");
+  spec.table_at = SceneKey(bed, "size_table");
+  q.packing.sphere_radius_m = 0.5 * bed.optional<double>("sphere_diameter_m", 0.010, Range::positive());
+  q.bin_m = bed.required<Vec3>("bin_m", Range::positive());
+  spec.bin_at = SceneKey(bed, "bin_m");
+  const double smallest_side = std::min(q.bin_m.x(), q.bin_m.y());
+  if (!(q.bin_m.minCoeff() > 4 * q.packing.sphere_radius_m))
+    bed.fail("bin_m", "each side must be more than two sphere diameters (" +
+                          std::to_string(4 * q.packing.sphere_radius_m) + " m)");
+  spec.classes_at = SceneKey(bed, "classes");
+  std::set<std::string> labels;
+  for (const YamlSection& item : bed.section_list("classes")) {
+    expect_keys(item, {"size_class", "clod", "fines"});
+    SoilBedClassSpec c;
+    c.size_class = item.required<std::string>("size_class");
+    c.at = SceneKey(item, "size_class");
+    if (!labels.insert(c.size_class).second) item.fail("size_class", "size class '" + c.size_class + "' is given twice");
+    if (exactly_one(item, {"clod", "fines"}) == "fines") {
+      if (!item.required<bool>("fines")) item.fail("fines", "write 'fines: true', or give the class a 'clod'");
+    } else {
+      const YamlSection clod = item.section("clod");
+      c.clod = read_clod_shape(clod);
+      // a clod must fit in the bin (with room to turn): its largest diameter below the bin's width and length
+      if (c.clod->kind != dem::ClodShape::Kind::Mesh && !(2 * c.clod->semi_axes_m.maxCoeff() < smallest_side))
+        clod.fail(c.clod->kind == dem::ClodShape::Kind::Sphere ? "diameter_m" : "diameters_m",
+                  "a clod must be smaller than the bin's length and width (" + std::to_string(smallest_side) + " m)");
+    }
+    spec.classes.push_back(std::move(c));
+  }
+  if (spec.classes.empty()) bed.fail("classes", "needs the size classes of the table (a clod or fines each)");
+  q.bed_solid_fraction = bed.optional<double>("bed_solid_fraction", q.bed_solid_fraction, Range::open(0.0, 0.74));
+  // random sequential addition jams near 0.38 for equal spheres: the loose bed must stay well below
+  q.loose_solid_fraction = bed.optional<double>("loose_solid_fraction", q.loose_solid_fraction, Range::open_closed(0.0, 0.35));
+  spec.loose_at = SceneKey(bed, "loose_solid_fraction");
+  q.clod_kind = bed.optional_enum("clod_kind", dem::ClodKind::Bonded,
+                                  {{"bonded", dem::ClodKind::Bonded}, {"rigid", dem::ClodKind::Rigid}});
+  spec.kind_at = SceneKey(bed, "clod_kind");
+  q.templates_per_class = bed.optional<int>("templates_per_class", q.templates_per_class, Range::closed(1, 16));
+  q.packing.seed = static_cast<std::uint64_t>(bed.optional<std::int64_t>("template_seed", 1, Range::non_negative()));
+  q.seed = static_cast<std::uint64_t>(
+      bed.optional<std::int64_t>("seed", static_cast<std::int64_t>(default_seed), Range::non_negative()));
+  spec.material = bed.required<std::string>("material");
+  spec.material_at = SceneKey(bed, "material");
+  return spec;
+}
+
 std::vector<ParticleSourceSpec> read_particles(const YamlSection& root, std::uint64_t seed) {
   const auto items = root.section_list("particles");
-  if (items.empty()) root.fail("particles", "needs at least one particle source (fill or lammps_data)");
+  if (items.empty())
+    root.fail("particles", "needs at least one particle source (fill, lammps_data, soil_bed or state_file)");
   std::vector<ParticleSourceSpec> out;
   for (std::size_t i = 0; i < items.size(); ++i) {
     const YamlSection& item = items[i];
-    expect_keys(item, {"fill", "lammps_data"});
-    if (one_of(item, "fill", "lammps_data"))
+    expect_keys(item, {"fill", "lammps_data", "soil_bed", "state_file"});
+    const std::string_view kind = exactly_one(item, {"fill", "lammps_data", "soil_bed", "state_file"});
+    // a bed brings bonds and clumps that hold particle indices: it comes first, the others are added after it
+    if ((kind == "soil_bed" || kind == "state_file") && i > 0)
+      item.fail(kind, "a " + std::string(kind) + " source must be the first particle source");
+    if (kind == "fill")
       out.emplace_back(read_fill(item.section("fill"), seed + i));  // each fill its own default seed
+    else if (kind == "lammps_data")
+      out.emplace_back(read_file_source<LammpsSourceSpec>(item.section("lammps_data")));
+    else if (kind == "soil_bed")
+      out.emplace_back(read_soil_bed(item.section("soil_bed"), seed + i));
     else
-      out.emplace_back(read_lammps(item.section("lammps_data")));
+      out.emplace_back(read_file_source<StateFileSourceSpec>(item.section("state_file")));
   }
   return out;
 }
@@ -372,7 +485,16 @@ OutputSpec read_output(const YamlSection& root) {
   spec.fields = snapshot_field_names();
   const auto output = root.optional_section("output");
   if (!output) return spec;
-  expect_keys(*output, {"snapshot_interval_s", "series_interval_s", "fields"});
+  expect_keys(*output, {"snapshot_interval_s", "series_interval_s", "fields", "state_file"});
+  if (output->has("state_file")) {
+    // a file of the output folder, beside run.h5 (a later scene names it relative to its own folder)
+    spec.state_file = output->required<std::string>("state_file");
+    const std::filesystem::path name(spec.state_file);
+    if (!is_plain_name(spec.state_file, "-.") || spec.state_file.front() == '.' || name.extension() != ".h5" ||
+        spec.state_file == "run.h5")
+      output->fail("state_file", "must be a file name ending in .h5 (letters, digits, '_', '-', '.'), written to the "
+                                 "output folder beside run.h5, got '" + spec.state_file + "'");
+  }
   if (output->has("snapshot_interval_s"))
     spec.snapshot_interval_s = output->required<double>("snapshot_interval_s", Range::positive());
   spec.series_interval_s = output->optional<double>("series_interval_s", spec.series_interval_s, Range::positive());
@@ -428,12 +550,25 @@ std::vector<MaterialSpec> read_materials(const YamlSection& root) {
   return out;
 }
 
+// EDEM's "Hertz-Mindlin with Bonding" values of a material pair (dem/bonds.h).
+dem::BondProperties read_bond(const YamlSection& bond) {
+  expect_keys(bond, {"normal_stiffness_N_m3", "shear_stiffness_N_m3", "normal_strength_Pa", "shear_strength_Pa",
+                     "disc_radius_m"});
+  dem::BondProperties b;
+  b.normal_stiffness_N_m3 = bond.required<double>("normal_stiffness_N_m3", Range::positive());
+  b.shear_stiffness_N_m3 = bond.required<double>("shear_stiffness_N_m3", Range::positive());
+  b.normal_strength_Pa = bond.required<double>("normal_strength_Pa", Range::positive());
+  b.shear_strength_Pa = bond.required<double>("shear_strength_Pa", Range::positive());
+  b.radius_m = bond.required<double>("disc_radius_m", Range::positive());
+  return b;
+}
+
 std::vector<InteractionSpec> read_interactions(const YamlSection& root, const MaterialNames& names,
                                                const dem::ContactLaw& law) {
   std::vector<InteractionSpec> out;
   std::map<std::pair<std::string, std::string>, std::string> seen;  // sorted pair -> its key path
   for (const YamlSection& item : root.section_list("interactions")) {
-    expect_keys(item, {"pair", "restitution", "friction_static", "friction_rolling", "surface_energy_J_m2"});
+    expect_keys(item, {"pair", "restitution", "friction_static", "friction_rolling", "surface_energy_J_m2", "bond"});
     InteractionSpec spec;
     spec.at = SceneKey(item, "pair");
     const auto pair = item.required<std::vector<std::string>>("pair");
@@ -451,6 +586,11 @@ std::vector<InteractionSpec> read_interactions(const YamlSection& root, const Ma
     p.surface_energy_J_m2 = item.optional<double>("surface_energy_J_m2", 0.0, Range::non_negative());
     if (p.surface_energy_J_m2 > 0 && law.cohesion == dem::CohesionPart::None)
       item.fail("surface_energy_J_m2", "has no effect with contact_law.cohesion 'none'; remove it or choose a cohesion part");
+    if (const auto bond = item.optional_section("bond")) {
+      if (law.bond != dem::BondPart::ParallelBond)
+        item.fail("bond", "has no effect without contact_law.bond 'parallel_bond'; remove it or choose the bond part");
+      p.bond = read_bond(*bond);
+    }
     out.push_back(spec);
   }
   return out;
@@ -485,6 +625,22 @@ void check_pairs_complete(const SceneSpec& spec, const YamlSection& root) {
     for (const auto& p : particle_materials)
       if (!has_pair(p, wall.material))
         missing(p, wall.material, "particles of '" + p + "' meet wall '" + wall.name + "' of '" + wall.material + "'");
+}
+
+// Bonded clods hold together only through bonds: the law's bond part and bond values for the soil's own pair.
+void check_bonded_clods(const SceneSpec& spec) {
+  for (const auto& source : spec.particles) {
+    const auto* bed = std::get_if<SoilBedSourceSpec>(&source);
+    if (bed == nullptr || bed->request.clod_kind != dem::ClodKind::Bonded) continue;
+    if (spec.law.bond != dem::BondPart::ParallelBond)
+      bed->kind_at.fail("bonded clods need contact_law.bond 'parallel_bond' (or use 'clod_kind: rigid')");
+    const auto pair = std::find_if(spec.interactions.begin(), spec.interactions.end(), [&](const InteractionSpec& i) {
+      return i.pair[0] == bed->material && i.pair[1] == bed->material;
+    });
+    if (pair != spec.interactions.end() && !pair->properties.bond.enabled())
+      bed->kind_at.fail("bonded clods of '" + bed->material + "' need a 'bond' in the [" + bed->material + ", " +
+                        bed->material + "] interaction (at " + pair->at.path() + ")");
+  }
 }
 
 }  // namespace
@@ -535,6 +691,7 @@ SceneSpec read_scene(const YamlDocument& document) {
 
   document.reject_unknown_keys();
   check_pairs_complete(spec, root);
+  check_bonded_clods(spec);
   spec.scene_text = document.text();
   return spec;
 }

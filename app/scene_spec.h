@@ -20,6 +20,7 @@
 #include "dem/interaction_table.h"
 #include "dem/material.h"
 #include "dem/region_fill.h"
+#include "dem/soil_bed_builder.h"
 #include "dem/types.h"
 #include "dem/wall.h"
 
@@ -86,7 +87,33 @@ struct LammpsSourceSpec {
   SceneKey file_at, material_at;
 };
 
-using ParticleSourceSpec = std::variant<FillSourceSpec, LammpsSourceSpec>;
+// One size class of a soil bed's table: its clods' volume (a template is packed for it), or fines.
+struct SoilBedClassSpec {
+  std::string size_class;              // a size_class_mm label of the table, e.g. "70-109"
+  std::optional<dem::ClodShape> clod;  // nullopt: loose elementary spheres (fines); a mesh file exists
+  SceneKey at;                         // classes[i].size_class
+};
+
+// A tilled-soil bed (dem/soil_bed_builder.h) built from a clod size table: clods by particle replacement and
+// fines, placed loose in the bin [0, L] x [0, W] x [0, H] (floor at z = 0), to settle in the scene's walls.
+struct SoilBedSourceSpec {
+  dem::SoilBedRequest request;  // bin, solid fractions, clod kind, packing, templates per class, seed (classes,
+                                // material and density are set by compile())
+  std::filesystem::path size_table;  // absolute; exists (read by compile())
+  std::vector<SoilBedClassSpec> classes;
+  std::string material;
+  SceneKey table_at, classes_at, bin_at, kind_at, loose_at, material_at;
+};
+
+// A whole saved state (dem/io/state_file.h), e.g. a bed a run wrote with output.state_file: its particles,
+// bonds, clumps and contact histories, started at t = 0 in this scene's walls.
+struct StateFileSourceSpec {
+  std::filesystem::path file;  // absolute; exists
+  std::string material;        // of every particle; the file's masses must follow its density
+  SceneKey file_at, material_at;
+};
+
+using ParticleSourceSpec = std::variant<FillSourceSpec, LammpsSourceSpec, SoilBedSourceSpec, StateFileSourceSpec>;
 
 // Stop once the kinetic energy has fallen below a threshold (a bed at rest).
 struct StopWhenSpec {
@@ -109,6 +136,7 @@ struct OutputSpec {
   std::optional<double> snapshot_interval_s;  // s; nullopt: only the first and the last snapshot
   double series_interval_s = 1e-3;            // s, wall and energy series rows
   std::vector<std::string> fields;            // snapshot fields; always holds position, radius and id
+  std::string state_file;  // a file name in the output folder: the final state, for later runs; "" for none
 };
 
 struct SceneSpec {

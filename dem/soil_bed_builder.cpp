@@ -43,12 +43,12 @@ Quat random_rotation(std::mt19937_64& rng) {
   return Quat(a * std::sin(u2), a * std::cos(u2), b * std::sin(u3), b * std::cos(u3)).normalized();
 }
 
-std::vector<const ClodTemplate*> templates_of(const SoilBedRequest& q, double diameter, ClodTemplateCache& cache) {
+std::vector<const ClodTemplate*> templates_of(const SoilBedRequest& q, const ClodSizeClass& c, ClodTemplateCache& cache) {
   std::vector<const ClodTemplate*> out;
   for (int k = 0; k < std::max(1, q.templates_per_class); ++k) {
     ClodPackingOptions o = q.packing;
     o.seed = q.packing.seed + static_cast<std::uint64_t>(k);
-    out.push_back(&cache.get(ClodShape::sphere(diameter), o));
+    out.push_back(&cache.get(c.shape(), o));
   }
   return out;
 }
@@ -79,7 +79,18 @@ std::vector<ClodSizeClass> read_clod_size_distribution(const std::filesystem::pa
       throw std::invalid_argument(fmt::format("{}:{}: too few columns", csv.string(), line_no));
     ClodSizeClass c;
     c.label = cells[label_col];
-    c.volume_fraction = std::stod(cells[fraction_col]) / 100.0;
+    const std::string& fraction = cells[fraction_col];
+    std::size_t used = 0;
+    double pct = -1.0;
+    try {
+      pct = std::stod(fraction, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != fraction.size() || !std::isfinite(pct) || pct < 0)
+      throw std::invalid_argument(fmt::format("{}:{}: volume_fraction_pct must be a number >= 0, got '{}'",
+                                              csv.string(), line_no, fraction));
+    c.volume_fraction = pct / 100.0;
     const auto d = diameter_of.find(c.label);
     if (d == diameter_of.end())
       throw std::invalid_argument(fmt::format("{}:{}: no clod diameter given for size class '{}'", csv.string(),
@@ -113,8 +124,8 @@ SoilBedPlan plan_soil_bed(const SoilBedRequest& q, ClodTemplateCache& cache) {
   double fines_fraction = 0.0;
   for (size_t c = 0; c < q.classes.size(); ++c) {
     const ClodSizeClass& sc = q.classes[c];
-    if (sc.clod_diameter_m > 0) {
-      ClodClass cc{c, templates_of(q, sc.clod_diameter_m, cache), 0.0};
+    if (sc.is_clod()) {
+      ClodClass cc{c, templates_of(q, sc, cache), 0.0};
       double v_mean = 0.0;
       for (const ClodTemplate* t : cc.templates) v_mean += t->solid_volume_m3() / static_cast<double>(cc.templates.size());
       cc.estimate = sc.volume_fraction * plan.target_solid_volume_m3 / v_mean;
@@ -148,7 +159,7 @@ SoilBedPlan plan_soil_bed(const SoilBedRequest& q, ClodTemplateCache& cache) {
     for (size_t c = 0; c < q.classes.size(); ++c) {
       SoilBedClass& o = out.classes[c];
       o.size_class = q.classes[c];
-      if (q.classes[c].clod_diameter_m <= 0) {
+      if (!q.classes[c].is_clod()) {
         o.spheres = std::llround(q.classes[c].volume_fraction * v_total / v_sphere);
         o.solid_volume_m3 = static_cast<double>(o.spheres) * v_sphere;
       }
@@ -254,7 +265,7 @@ State place_soil_bed(const SoilBedRequest& q, const SoilBedPlan& plan, ClodTempl
   std::vector<Placing> order;
   for (const SoilBedClass& c : plan.classes) {
     if (c.clods > 0) {
-      Placing p{&c, templates_of(q, c.size_class.clod_diameter_m, cache), 0.0};
+      Placing p{&c, templates_of(q, c.size_class, cache), 0.0};
       for (const ClodTemplate* t : p.templates) p.radius = std::max(p.radius, t->bounding_radius_m);
       loose_volume += static_cast<double>(c.clods) * sphere_volume(p.radius);
       order.push_back(p);

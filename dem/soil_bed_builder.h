@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,12 +26,17 @@ struct ClodSizeClass {
   std::string label;           // as in the table, e.g. "70-109" (mm)
   double volume_fraction = 0;  // share of the soil's solid volume, 0..1
   double clod_diameter_m = 0;  // the clods that stand for the class; 0: loose elementary spheres (fines)
+  // the clod volume when it is not a sphere of clod_diameter_m (an ellipsoid or a mesh, from a scene)
+  std::optional<ClodShape> clod_shape;
+
+  bool is_clod() const { return clod_shape.has_value() || clod_diameter_m > 0; }
+  ClodShape shape() const { return clod_shape ? *clod_shape : ClodShape::sphere(clod_diameter_m); }
 };
 
 // Reads a size-distribution table with the columns size_class_mm, count, volume_fraction_pct (Table 1 of the
 // paper); diameter_of gives each class's clod diameter (m, 0 for fines) by its label. Throws
-// std::invalid_argument for a missing column, a label diameter_of lacks, or fractions that do not sum to
-// 100 % within 1 % (they are used normalised).
+// std::invalid_argument for a missing column, a fraction that is not a number >= 0, a label diameter_of lacks,
+// or fractions that do not sum to 100 % within 1 % (they are used normalised); the message names file and line.
 std::vector<ClodSizeClass> read_clod_size_distribution(const std::filesystem::path& csv,
                                                        const std::map<std::string, double>& diameter_of);
 

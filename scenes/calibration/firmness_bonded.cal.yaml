@@ -5,9 +5,9 @@
 # the target (Table 10) and a quadratic response surface. The non-significant strengths stay at their
 # centre, 0.55 MPa, as in the paper.
 #   rollsim calibrate scenes/calibration/firmness_bonded.cal.yaml --jobs 4
-# The bond keys are provisional: docs/scene-format.md has no bond parameters yet (they come with the
-# clod issue), and these must be renamed to its keys then; the response key is the one the penetrometer
-# writes into summary.json.
+# The factor keys are the [soil, soil] pair's `bond` values of docs/scene-format.md ("interactions",
+# "bond"), with that pair listed first in the scene; the response key is the one the penetrometer writes
+# into summary.json (provisional until the penetration test lands).
 name: clod firmness (Hertz-Mindlin with bonding), paper section 3.4
 description: >
   Bond normal and tangential stiffness, normal and tangential strength and bond radius, screened and
@@ -21,7 +21,7 @@ factors:   # the paper's Table 3 levels -1 and +1, in SI units
   - {name: bond_kt_N_m3, key: interactions.0.bond.shear_stiffness_N_m3, low: 1.0e6, high: 7.0e6}
   - {name: bond_sigma_n_Pa, key: interactions.0.bond.normal_strength_Pa, low: 1.0e5, high: 1.0e6}
   - {name: bond_sigma_t_Pa, key: interactions.0.bond.shear_strength_Pa, low: 1.0e5, high: 1.0e6}
-  - {name: bond_radius_m, key: interactions.0.bond.radius_m, low: 0.011, high: 0.015}
+  - {name: bond_radius_m, key: interactions.0.bond.disc_radius_m, low: 0.011, high: 0.015}
 screening: {design: plackett_burman, runs: 12, significance: 0.05}
 steepest_ascent: {points: 5, step: 0.5, origin: low}
 response_surface: {design: box_behnken, centre_points: 5, model: quadratic}

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/app/refused_scene.h"
 #include "tests/app/rollsim_cli.h"
 #include "tests/app/tiny_scene.h"
 #include "tests/support/scratch_dir.h"
@@ -23,16 +24,7 @@ class SceneErrors : public ::testing::Test {
   // saying `reason`.
   void expect_refused(const std::map<int, std::string>& replaced, int line, const std::string& key,
                       const std::string& reason, const std::vector<std::string>& extra_args = {}) {
-    write_text(dir_ / "scene.yaml", tiny_scene(replaced));
-    std::vector<std::string> args{"run", "scene.yaml", "-o", "out"};
-    args.insert(args.end(), extra_args.begin(), extra_args.end());
-    const CliResult r = run_rollsim(args, dir_.path());
-    EXPECT_NE(r.exit_code, 0) << r.output;
-    EXPECT_NE(r.output.find("scene.yaml:" + std::to_string(line) + ":"), std::string::npos)
-        << "expected line " << line << " in:\n" << r.output;
-    EXPECT_NE(r.output.find("key '" + key + "'"), std::string::npos) << "expected key " << key << " in:\n" << r.output;
-    EXPECT_NE(r.output.find(reason), std::string::npos) << "expected '" << reason << "' in:\n" << r.output;
-    EXPECT_FALSE(std::filesystem::exists(dir_ / "out")) << "the output folder was created for a refused scene";
+    expect_scene_refused(dir_.path(), tiny_scene(replaced), line, key, reason, extra_args);
   }
 
   ScratchDir dir_;

@@ -4,10 +4,10 @@
 // messages are the ones below.
 #include <filesystem>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "tests/app/refused_scene.h"
 #include "tests/app/rollsim_cli.h"
 
 namespace rollsim::test {
@@ -57,16 +57,7 @@ inline const std::vector<std::string>& tiny_scene_lines() {
 
 // The scene with some lines (1-based) replaced; a replacement may hold several lines, or none ("").
 inline std::string tiny_scene(const std::map<int, std::string>& replaced = {}) {
-  std::ostringstream out;
-  const auto& lines = tiny_scene_lines();
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const auto it = replaced.find(static_cast<int>(i) + 1);
-    if (it == replaced.end())
-      out << lines[i] << "\n";
-    else if (!it->second.empty())
-      out << it->second << "\n";
-  }
-  return out.str();
+  return with_lines_replaced(tiny_scene_lines(), replaced);
 }
 
 // A 50 x 50 mm square of two triangles in the plane z = 0, in mm (the scene's lid, scale 0.001).
