@@ -184,6 +184,12 @@ class ParticleBuilder {
                                             p.id[i], source.file.filename().string(), density, m.name, m.density_kg_m3));
       p.material[i] = material;
     }
+    // bonds of the file hold only through this scene's bond part and its values for the pair
+    if (!saved.bonds.empty() && (model_.law.bond != dem::BondPart::ParallelBond ||
+                                 !model_.interactions.get(material, material).bond.enabled()))
+      source.file_at.fail(fmt::format("the state holds {} bonds: the scene needs contact_law.bond 'parallel_bond' "
+                                      "and a 'bond' in the [{}, {}] interaction",
+                                      saved.bonds.size(), m.name, m.name));
     // The bed starts this run at t = 0 in this scene's walls: the saved wall states and wall-contact histories
     // belong to the saved run's walls; the particle pairs keep theirs. Forces are computed afresh (the walls
     // may differ), and the bonds stay formed as they were.

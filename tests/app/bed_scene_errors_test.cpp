@@ -183,5 +183,15 @@ TEST_F(BedSceneErrors, BedFileThatIsNotAStateFile) {
                  31, "particles[0].state_file.file", "not_a_bed.h5: cannot open as HDF5");
 }
 
+TEST_F(BedSceneErrors, BondedBedInASceneWithoutBonds) {
+  write_text(dir_ / "bed.yaml", tiny_bed_scene());
+  const CliResult bed = run_rollsim({"run", "bed.yaml", "-o", "bed_out"}, dir_.path());
+  ASSERT_EQ(bed.exit_code, 0) << bed.output;
+  // the same bin with the bed file, but neither the bond part nor bond values: the clods would fall apart
+  std::map<int, std::string> replaced{{6, ""}, {7, ""}, {31, "  - state_file: {file: bed_out/bed.h5, material: soil}"}};
+  for (int line : {17, 18, 19, 20, 21, 22, 32, 33, 34, 35, 36, 37, 38, 39, 40}) replaced[line] = "";
+  expect_refused(replaced, 23, "particles[0].state_file.file", "bonds: the scene needs contact_law.bond 'parallel_bond'");
+}
+
 }  // namespace
 }  // namespace rollsim::test
