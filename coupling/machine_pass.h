@@ -68,14 +68,17 @@ struct MachinePassResult {
   std::vector<double> flatness_before_m, flatness_after_m;
   double simulated_s = 0.0, wall_s = 0.0;
   std::int64_t coupling_steps = 0;
+  dem::Particles final_particles;               // the bed as the pass left it (for a penetrometer after it)
 
   // <dir>/body_<name>.csv (one row per sample, a header naming each column with its unit),
   // <dir>/profiles.csv (line, distance, height before, height after) and <dir>/machine_summary.csv.
   void write_csv(const std::filesystem::path& dir) const;
 };
 
-// progress(fraction done in [0, 1]) after every coupling step.
+// progress(fraction done in [0, 1]) after every coupling step; after_step(cosim) then too, for output
+// at the coupling's pace (particle snapshots, the rollers' walls).
+using PassObserver = std::function<void(const CoSimulation&)>;
 MachinePassResult run_machine_pass(dem::Model model, dem::State settled, const MachinePassSettings& settings,
-                                   const std::function<void(double)>& progress = {});
+                                   const std::function<void(double)>& progress = {}, const PassObserver& after_step = {});
 
 }  // namespace rollsim::coupling
