@@ -14,10 +14,15 @@ lab::PenetrometerSettings read_penetrometer(const YamlSection& probe) {
   expect_keys(probe, {"at_m", "material", "needle_radius_m", "cone_half_angle_deg", "speed_m_s", "depth_m",
                       "start_above_m", "crop_half_width_m", "rest_s", "sample_interval_s"});
   lab::PenetrometerSettings p;
-  const auto at = probe.required<std::vector<double>>("at_m");
-  if (at.size() != 2) probe.fail("at_m", "must be [x, y], got " + std::to_string(at.size()) + " numbers");
-  p.x_m = at[0];
-  p.y_m = at[1];
+  // [x, y], or "highest": under the bed's highest sphere (a single clod that may have rolled on its plate)
+  if (probe.has("at_m") && probe.value_text("at_m") == "highest") {
+    p.at_highest_point = true;
+  } else {
+    const auto at = probe.required<std::vector<double>>("at_m");
+    if (at.size() != 2) probe.fail("at_m", "must be [x, y] or highest, got " + std::to_string(at.size()) + " numbers");
+    p.x_m = at[0];
+    p.y_m = at[1];
+  }
   p.needle_material = probe.required<std::string>("material");
   p.needle_radius_m = probe.optional<double>("needle_radius_m", p.needle_radius_m, Range::positive());
   p.cone_half_angle_deg = probe.optional<double>("cone_half_angle_deg", p.cone_half_angle_deg, Range::open(0, 90));

@@ -58,8 +58,11 @@ json stacking_stage(const lab::PileAngleOptions& o, const dem::Particles& bed, c
 
 json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, const dem::Particles& bed, const fs::path& dir) {
   const lab::PenetrometerSettings& s = *m.penetrometer;
-  spdlog::info("penetrometer at ({:.3f}, {:.3f}) m: {} mm below first contact at {} m/s", s.x_m, s.y_m, s.depth_m * 1e3,
-               s.speed_m_s);
+  if (s.at_highest_point)
+    spdlog::info("penetrometer under the highest sphere: {} mm below first contact at {} m/s", s.depth_m * 1e3, s.speed_m_s);
+  else
+    spdlog::info("penetrometer at ({:.3f}, {:.3f}) m: {} mm below first contact at {} m/s", s.x_m, s.y_m, s.depth_m * 1e3,
+                 s.speed_m_s);
   dem::State state;
   state.particles = bed;
   const double most_s = (s.start_above_m + s.depth_m + s.max_extra_travel_m) / s.speed_m_s;
@@ -90,8 +93,8 @@ json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, co
   json out;
   out["firmness_kPa_at_depth_mm"] = at_depth;
   if (at_depth.contains("50")) out["firmness_50mm_kPa"] = at_depth["50"];
-  out["penetrometer"] = {{"x_m", s.x_m},
-                         {"y_m", s.y_m},
+  out["penetrometer"] = {{"x_m", r.x_m},
+                         {"y_m", r.y_m},
                          {"surface_z_m", r.surface_z_m},
                          {"contact_z_m", r.curve.contact_z_m},
                          {"particles", r.particles},

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "dem/simulation.h"
+#include "dem/state_subset.h"
 
 namespace rollsim::lab {
 
@@ -25,8 +26,19 @@ dem::Wall plane_wall(const std::string& name, std::int32_t material, const Vec3&
 
 }  // namespace
 
-PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::State& bed, const PenetrometerSettings& s,
+PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::State& bed, const PenetrometerSettings& asked,
                                     const std::function<void(double)>& progress) {
+  PenetrometerSettings s = asked;
+  if (s.at_highest_point) {
+    const dem::Particles& p = bed.particles;
+    double top = -INFINITY;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.position[i].z() + p.radius[i] > top) {
+        top = p.position[i].z() + p.radius[i];
+        s.x_m = p.position[i].x();
+        s.y_m = p.position[i].y();
+      }
+  }
   const auto wall0 = std::chrono::steady_clock::now();
   if (!(s.needle_radius_m > 0 && s.speed_m_s > 0 && s.depth_m > 0 && s.sample_interval_s > 0 &&
         s.cone_half_angle_deg > 0 && s.cone_half_angle_deg < 90))
@@ -34,35 +46,42 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
   const int needle_material = bed_model.material_index(s.needle_material);
   if (needle_material < 0) throw std::invalid_argument("penetrometer: no material '" + s.needle_material + "' in the model");
 
-  // the column: particles (free spheres only; a clod is kept whole or not at all would need its bonds) within
-  // the crop square, at rest, without their contact histories
+  // the column: the particles within the crop square, every clod touching it kept whole with its bonds (or as
+  // its rigid clump), at the velocities the bed had; contact histories start afresh
   const dem::Particles& p = bed.particles;
   PenetrometerResult out;
-  dem::State column;
-  column.time_s = 0.0;
+  out.x_m = s.x_m;
+  out.y_m = s.y_m;
   out.surface_z_m = -INFINITY;
-  dem::ParticleId next = 0;
+  std::vector<dem::ParticleIndex> inside;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec3& x = p.position[i];
     const double dx = x.x() - s.x_m, dy = x.y() - s.y_m;
     if (s.crop_half_width_m && (std::abs(dx) > *s.crop_half_width_m || std::abs(dy) > *s.crop_half_width_m)) continue;
-    const double r = p.radius[i];
-    const double density = p.mass[i] / (4.0 / 3.0 * std::numbers::pi * r * r * r);
-    column.particles.add(next++, x, r, density, p.material[i], p.body[i]);
-    if (std::hypot(dx, dy) < s.needle_radius_m + r) out.surface_z_m = std::max(out.surface_z_m, x.z() + r);
+    inside.push_back(static_cast<dem::ParticleIndex>(i));
+    if (std::hypot(dx, dy) < s.needle_radius_m + p.radius[i]) out.surface_z_m = std::max(out.surface_z_m, x.z() + p.radius[i]);
   }
   if (!std::isfinite(out.surface_z_m))
     throw std::invalid_argument("penetrometer: no soil under the probe point");
+  dem::State column = dem::state_subset(bed, dem::with_whole_bodies(p, inside));
+  column.time_s = 0.0;
+  column.step = 0;
   out.particles = column.particles.size();
 
   dem::Model model = bed_model;
   if (s.crop_half_width_m) {
-    const double h = *s.crop_half_width_m;
+    // the side walls just outside every kept sphere (whole clods may reach past the crop square), 1 mm clear
+    Vec3 lo = Vec3::Constant(INFINITY), hi = -lo;
+    const dem::Particles& c = column.particles;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      lo = lo.cwiseMin(c.position[i] - Vec3::Constant(c.radius[i]));
+      hi = hi.cwiseMax(c.position[i] + Vec3::Constant(c.radius[i]));
+    }
     const std::int32_t m = needle_material;
-    model.walls.push_back(plane_wall("column_x_lo", m, Vec3(s.x_m - h - 0.006, 0, 0), Vec3::UnitX()));
-    model.walls.push_back(plane_wall("column_x_hi", m, Vec3(s.x_m + h + 0.006, 0, 0), -Vec3::UnitX()));
-    model.walls.push_back(plane_wall("column_y_lo", m, Vec3(0, s.y_m - h - 0.006, 0), Vec3::UnitY()));
-    model.walls.push_back(plane_wall("column_y_hi", m, Vec3(0, s.y_m + h + 0.006, 0), -Vec3::UnitY()));
+    model.walls.push_back(plane_wall("column_x_lo", m, Vec3(lo.x() - 1e-3, 0, 0), Vec3::UnitX()));
+    model.walls.push_back(plane_wall("column_x_hi", m, Vec3(hi.x() + 1e-3, 0, 0), -Vec3::UnitX()));
+    model.walls.push_back(plane_wall("column_y_lo", m, Vec3(0, lo.y() - 1e-3, 0), Vec3::UnitY()));
+    model.walls.push_back(plane_wall("column_y_hi", m, Vec3(0, hi.y() + 1e-3, 0), -Vec3::UnitY()));
   }
   // the needle: a solid cone with its apex at the local origin (tip), then the shaft, both moving down
   const double cone_height = s.needle_radius_m / std::tan(s.cone_half_angle_deg * std::numbers::pi / 180.0);

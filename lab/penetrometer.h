@@ -5,9 +5,10 @@
 // and shaft against the tip's depth gives the firmness curve (lab/firmness_curve.h).
 //
 // In a large bed only a column around the probe point is kept (crop_half_width_m each side, rigid side
-// walls at its faces): the needle's 6 mm disturbs a few radii around it, and a column of 3000 spheres runs
-// a 60 mm push in seconds where the whole bed would take minutes. Contact histories are not carried into
-// the column; it rests for rest_s before the needle arrives.
+// walls at its faces; a clod reaching into the column is kept whole, with its bonds or as its rigid clump):
+// the needle's 6 mm disturbs a few radii around it, and a column of 3000 spheres runs a 60 mm push in
+// seconds where the whole bed would take minutes. Contact histories are not carried into the column; it
+// rests for rest_s before the needle arrives.
 #include <functional>
 #include <optional>
 
@@ -19,6 +20,7 @@ namespace rollsim::lab {
 
 struct PenetrometerSettings {
   double x_m = 0.0, y_m = 0.0;        // the probe point
+  bool at_highest_point = false;      // instead: under the highest sphere of the bed (a single clod's top)
   double needle_radius_m = 0.006;
   double cone_half_angle_deg = 15.0;  // a 30 degree cone
   double speed_m_s = 0.01;            // the paper's
@@ -34,6 +36,7 @@ struct PenetrometerSettings {
 struct PenetrometerResult {
   FirmnessCurve curve;
   std::vector<double> tip_z_m, force_N;  // the raw record, one row per sample
+  double x_m = 0.0, y_m = 0.0;           // where it went in
   double surface_z_m = 0.0;              // the highest sphere top within the needle's radius of the axis
   std::size_t particles = 0;             // in the column
   std::int64_t steps = 0;

@@ -1,0 +1,108 @@
+#include "dem/state_subset.h"
+
+#include <set>
+#include <stdexcept>
+
+namespace rollsim::dem {
+
+namespace {
+
+template <class T>
+std::vector<T> gather(const std::vector<T>& a, const std::vector<ParticleIndex>& keep) {
+  std::vector<T> out;
+  out.reserve(keep.size());
+  for (ParticleIndex k : keep) out.push_back(a[static_cast<size_t>(k)]);
+  return out;
+}
+
+}  // namespace
+
+std::vector<ParticleIndex> with_whole_bodies(const Particles& p, const std::vector<ParticleIndex>& keep) {
+  std::set<std::int32_t> bodies;
+  for (ParticleIndex k : keep)
+    if (p.body[static_cast<size_t>(k)] >= 0) bodies.insert(p.body[static_cast<size_t>(k)]);
+  std::vector<char> chosen(p.size(), 0);
+  for (ParticleIndex k : keep) chosen[static_cast<size_t>(k)] = 1;
+  std::vector<ParticleIndex> out;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (chosen[i] || (p.body[i] >= 0 && bodies.count(p.body[i]) > 0)) out.push_back(static_cast<ParticleIndex>(i));
+  return out;
+}
+
+State state_subset(const State& s, const std::vector<ParticleIndex>& keep) {
+  const Particles& p = s.particles;
+  std::vector<ParticleIndex> new_index(p.size(), -1);
+  for (size_t k = 0; k < keep.size(); ++k) {
+    const auto i = static_cast<size_t>(keep[k]);
+    if (i >= p.size() || (k > 0 && keep[k] <= keep[k - 1])) throw std::invalid_argument("state subset: indices must increase and exist");
+    new_index[i] = static_cast<ParticleIndex>(k);
+  }
+  State out;
+  out.time_s = s.time_s;
+  out.step = s.step;
+  Particles& q = out.particles;
+  q.position = gather(p.position, keep);
+  q.velocity = gather(p.velocity, keep);
+  q.angular_velocity = gather(p.angular_velocity, keep);
+  q.force = gather(p.force, keep);
+  q.torque = gather(p.torque, keep);
+  q.radius = gather(p.radius, keep);
+  q.mass = gather(p.mass, keep);
+  q.inv_mass = gather(p.inv_mass, keep);
+  q.inv_inertia = gather(p.inv_inertia, keep);
+  q.material = gather(p.material, keep);
+  q.id = gather(p.id, keep);
+  q.body = gather(p.body, keep);
+  q.clump = gather(p.clump, keep);
+
+  // bonds with both ends kept, their carried state with them (indices stay i < j: keep is increasing)
+  const BondList& b = s.bonds;
+  BondList& nb = out.bonds;
+  for (size_t k = 0; k < b.size(); ++k) {
+    const ParticleIndex i = new_index[static_cast<size_t>(b.i[k])], j = new_index[static_cast<size_t>(b.j[k])];
+    if (i < 0 || j < 0) continue;
+    nb.add(i, j);
+    nb.normal_force.back() = b.normal_force[k];
+    nb.shear_force.back() = b.shear_force[k];
+    nb.twist_moment.back() = b.twist_moment[k];
+    nb.bending_moment.back() = b.bending_moment[k];
+  }
+  nb.formed = b.formed;
+  nb.broken_total = b.broken_total;
+  nb.index(q.size());
+
+  // clumps whose members are all kept
+  const ClumpList& c = s.clumps;
+  ClumpList& nc = out.clumps;
+  std::vector<std::int32_t> new_clump(c.size(), -1);
+  for (size_t k = 0; k < c.size(); ++k) {
+    bool all = true, any = false;
+    for (auto m = c.member_start[k]; m < c.member_start[k + 1]; ++m) {
+      const bool kept = new_index[static_cast<size_t>(c.member[static_cast<size_t>(m)])] >= 0;
+      all = all && kept;
+      any = any || kept;
+    }
+    if (any && !all) throw std::invalid_argument("state subset: a rigid clump is cut (keep whole bodies)");
+    if (!all) continue;
+    new_clump[k] = static_cast<std::int32_t>(nc.size());
+    nc.mass.push_back(c.mass[k]);
+    nc.principal_inertia.push_back(c.principal_inertia[k]);
+    nc.position.push_back(c.position[k]);
+    nc.orientation.push_back(c.orientation[k]);
+    nc.velocity.push_back(c.velocity[k]);
+    nc.angular_momentum.push_back(c.angular_momentum[k]);
+    nc.force.push_back(c.force[k]);
+    nc.torque.push_back(c.torque[k]);
+    nc.body.push_back(c.body[k]);
+    for (auto m = c.member_start[k]; m < c.member_start[k + 1]; ++m) {
+      nc.member.push_back(new_index[static_cast<size_t>(c.member[static_cast<size_t>(m)])]);
+      nc.member_offset.push_back(c.member_offset[static_cast<size_t>(m)]);
+    }
+    nc.member_start.push_back(static_cast<std::int32_t>(nc.member.size()));
+  }
+  for (auto& k : q.clump)
+    if (k >= 0) k = new_clump[static_cast<size_t>(k)];
+  return out;
+}
+
+}  // namespace rollsim::dem

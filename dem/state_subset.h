@@ -1,0 +1,21 @@
+#pragma once
+// A part of a state as a state of its own: the chosen particles (in their order), the bonds between two of
+// them with their carried forces and moments, and the rigid clumps all of whose members are chosen. What a
+// local test needs from a large bed (the penetrometer's column): a clod is kept whole when the caller keeps
+// every member of it. Walls, wall contacts and particle-pair histories are not carried: the new state runs
+// in its own walls and its first neighbour build finds the contacts again.
+#include <vector>
+
+#include "dem/state.h"
+
+namespace rollsim::dem {
+
+// keep: particle indices, increasing, each < state.particles.size(). Throws std::invalid_argument otherwise,
+// or when a kept particle's clump has a member that is not kept.
+State state_subset(const State& state, const std::vector<ParticleIndex>& keep);
+
+// keep extended to whole bodies: every particle of a body (Particles::body >= 0) one of whose particles is
+// in `keep`; increasing.
+std::vector<ParticleIndex> with_whole_bodies(const Particles& particles, const std::vector<ParticleIndex>& keep);
+
+}  // namespace rollsim::dem

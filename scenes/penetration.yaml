@@ -1,0 +1,68 @@
+# The paper's cone-penetrometer firmness test (../shared/seed/, section 2.4): one bonded clod (90 mm here; set
+# particles[0].soil_bed.classes[0].clod.diameter_m to 0.05 or 0.13 for the other two, and
+# measure.measured_firmness.column to match) of 10 mm spheres with the calibrated bonds rests on a steel plate;
+# a conical steel needle of radius 6 mm is pushed down into it at 0.01 m/s; firmness P = F / (pi r^2) against
+# depth, with the values at 5, 10, 20, 30 and 50 mm (Table 2) in summary.json's lab and the curve against the
+# paper's points in lab/firmness_curve.svg.
+#   ./build/rollsim run scenes/penetration.yaml
+#   ./build/rollsim compare --penetration out/penetration
+# The clod is the only class of a one-row size table (a bed of one clod), settled on the plate for 0.3 s; the
+# needle goes in at its top (at_m: highest: a round clod may roll a little on the plate).
+name: penetration
+description: cone penetrometer (6 mm, 0.01 m/s) into one bonded 90 mm clod on a steel plate
+seed: 2024
+
+time:
+  step_s: auto
+  safety_fraction: 0.1
+  duration_s: 0.3
+
+domain: {lo: [-0.02, -0.02, -0.02], hi: [0.16, 0.16, 0.4]}
+
+contact_law:
+  normal: hertz
+  damping: hertz_restitution
+  tangential: mindlin_no_slip
+  rolling: cdt
+  cohesion: jkr
+  bond: parallel_bond
+  bond_formation_time_s: 0.0
+  bond_contact_radius_factor: 1.2
+
+materials:
+  soil:  {density_kg_m3: 2680, shear_modulus_Pa: 1.2e6, poisson_ratio: 0.38}
+  steel: {density_kg_m3: 7850, shear_modulus_Pa: 7.0e10, poisson_ratio: 0.3}
+
+interactions:
+  - pair: [soil, soil]
+    restitution: 0.45
+    friction_static: 0.32
+    friction_rolling: 0.10
+    surface_energy_J_m2: 5.5
+    bond: {normal_stiffness_N_m3: 2.1e6, shear_stiffness_N_m3: 2.2e6, normal_strength_Pa: 0.55e6,
+           shear_strength_Pa: 0.55e6, disc_radius_m: 0.012}
+  - {pair: [soil, steel], restitution: 0.40, friction_static: 0.51, friction_rolling: 0.15}
+
+walls:
+  - {name: plate, material: steel, shape: {type: plane, normal: [0, 0, 1]}}
+
+particles:
+  - soil_bed:
+      size_table: one_clod.csv
+      classes:
+        - {size_class: "90", clod: {shape: sphere, diameter_m: 0.09}}
+      bin_m: [0.14, 0.14, 0.05]
+      bed_solid_fraction: 0.16        # one 90 mm clod's solid volume in the 0.14 x 0.14 m bin
+      loose_solid_fraction: 0.2
+      sphere_diameter_m: 0.010
+      clod_kind: bonded
+      templates_per_class: 1
+      material: soil
+
+measure:
+  penetrometer: {at_m: highest, material: steel, speed_m_s: 0.01, depth_m: 0.06}   # the clod's top
+  measured_firmness: {file: ../../shared/data/paper/table2_firmness_vs_depth.csv, column: block_90mm_kPa}
+
+output:
+  series_interval_s: 0.005
+  fields: [position, radius, id, velocity, body]

@@ -1,0 +1,71 @@
+# The paper's stacking (repose) test (../shared/seed/, section 2.3): a steel box 400 x 350 x 400 mm filled with
+# the soil's clods as rigid multi-sphere bodies (Table 1 sizes: 50/90/130 mm clods of 10 mm spheres, fines
+# loose), a baffle plate 440 x 400 mm forming its +x side lifted at 0.05 m/s, the clods running out onto the
+# base plate (1000 x 1200 mm: the floor here is an unbounded plane and the domain is the plate's size). The
+# run stops when the pile is at rest (kinetic-energy criterion), then measures the angle as the paper does:
+# the side view's boundary points, a least-squares line, atan of its slope (measure.stacking_angle).
+#   ./build/rollsim run scenes/stacking_box.yaml
+# writes lab/pile_boundary.csv, lab/pile_side_view.svg and summary.json's lab.stacking_angle_deg
+# (rollsim compare --stacking out/stacking_box). The box's walls reach 0.8 m so that the loose clods, placed
+# above the box before they fall (soil_bed: loose solid fraction 0.25), fall into it; it is filled to 0.3 m.
+# Calibrated soil (physics.md): mu_s 0.32, mu_r 0.10 soil-soil, mu_s 0.51 soil-steel, JKR 5.5 J/m^2.
+name: stacking_box
+description: the paper's stacking test, rigid Table 1 clods in a 400 x 350 x 400 mm box, baffle lifted at 0.05 m/s
+seed: 2024
+
+time:
+  step_s: auto
+  safety_fraction: 0.1        # as the paper's JKR bed (docs/clods.md)
+  stop_when:
+    kinetic_energy_below_J: 1.0e-3
+    check_every_s: 0.05
+    min_time_s: 9.0           # the baffle starts at 1.0 s and clears the 0.3 m fill by 7 s; no stop before 9 s
+    max_time_s: 15.0
+
+domain: {lo: [-0.05, -0.45, -0.02], hi: [1.0, 0.8, 0.9]}
+
+contact_law: {normal: hertz, damping: hertz_restitution, tangential: mindlin_no_slip, rolling: cdt, cohesion: jkr}
+
+materials:
+  soil:  {density_kg_m3: 2680, shear_modulus_Pa: 1.2e6, poisson_ratio: 0.38}
+  steel: {density_kg_m3: 7850, shear_modulus_Pa: 7.0e10, poisson_ratio: 0.3}
+
+interactions:
+  - {pair: [soil, soil], restitution: 0.45, friction_static: 0.32, friction_rolling: 0.10, surface_energy_J_m2: 5.5}
+  - {pair: [soil, steel], restitution: 0.40, friction_static: 0.51, friction_rolling: 0.15}
+
+walls:   # the box [0, 0.4] x [0, 0.35], the baffle its +x face
+  - {name: base_plate, material: steel, shape: {type: plane, normal: [0, 0, 1]}}
+  - {name: back, material: steel, shape: {type: plate, size_m: [0.35, 0.8], normal: [1, 0, 0], axis_u: [0, 1, 0]}, position: [0, 0.175, 0.4]}
+  - {name: side_right, material: steel, shape: {type: plate, size_m: [0.4, 0.8], normal: [0, 1, 0], axis_u: [1, 0, 0]}, position: [0.2, 0, 0.4]}
+  - {name: side_left, material: steel, shape: {type: plate, size_m: [0.4, 0.8], normal: [0, 1, 0], axis_u: [1, 0, 0]}, position: [0.2, 0.35, 0.4]}
+  - name: baffle             # 440 x 400 mm, lifted at 0.05 m/s from 1 s (the clods have fallen and settled)
+    material: steel
+    shape: {type: plate, size_m: [0.44, 0.8], normal: [1, 0, 0], axis_u: [0, 1, 0]}
+    position: [0.4, 0.175, 0.4]
+    motion: {velocity_m_s: [0, 0, 0.05], start_s: 1.0}
+
+particles:
+  - soil_bed:
+      size_table: ../../shared/data/paper/table1_clod_size_distribution.csv
+      classes:
+        - {size_class: "<=10", fines: true}
+        - {size_class: "10-29", fines: true}
+        - {size_class: "30-69", clod: {shape: sphere, diameter_m: 0.05}}
+        - {size_class: "70-109", clod: {shape: sphere, diameter_m: 0.09}}
+        - {size_class: "110-150", clod: {shape: sphere, diameter_m: 0.13}}
+      bin_m: [0.4, 0.35, 0.3]
+      bed_solid_fraction: 0.5
+      loose_solid_fraction: 0.25
+      sphere_diameter_m: 0.010
+      clod_kind: rigid          # the paper's stacking test: rigid multi-sphere clods
+      templates_per_class: 2
+      material: soil
+
+measure:
+  stacking_angle: {column_width_m: 0.02, x_min_m: 0.0}
+
+output:
+  snapshot_interval_s: 0.5
+  series_interval_s: 0.01
+  fields: [position, radius, id, velocity, body]

@@ -1,0 +1,50 @@
+// A part of a state: bonds between kept particles go with their carried forces, clumps go whole or not at
+// all, and whole bodies are what a caller keeps with with_whole_bodies.
+#include "dem/state_subset.h"
+
+#include <gtest/gtest.h>
+
+using namespace rollsim::dem;
+
+namespace {
+
+State four_in_a_row() {
+  State s;
+  for (int k = 0; k < 4; ++k) s.particles.add(10 + k, Vec3(0.01 * k, 0, 0), 0.005, 2680.0, 0, k < 2 ? 0 : 1);
+  s.bonds.add(0, 1);
+  s.bonds.add(1, 2);
+  s.bonds.add(2, 3);
+  s.bonds.normal_force = {1.0, 2.0, 3.0};
+  s.bonds.formed = true;
+  s.bonds.index(4);
+  return s;
+}
+
+}  // namespace
+
+TEST(StateSubset, BondsBetweenKeptParticlesGoWithTheirForces) {
+  const State s = four_in_a_row();
+  const State t = state_subset(s, {0, 1, 3});
+  ASSERT_EQ(t.particles.size(), 3u);
+  EXPECT_EQ(t.particles.id[2], 13);
+  ASSERT_EQ(t.bonds.size(), 1u);  // only 0-1: 1-2 and 2-3 lost their particle 2
+  EXPECT_EQ(t.bonds.i[0], 0);
+  EXPECT_EQ(t.bonds.j[0], 1);
+  EXPECT_EQ(t.bonds.normal_force[0], 1.0);
+  EXPECT_TRUE(t.bonds.formed);
+  EXPECT_EQ(t.bonds.row_start.size(), 4u);
+}
+
+TEST(StateSubset, WholeBodiesAndClumps) {
+  State s = four_in_a_row();
+  EXPECT_EQ(with_whole_bodies(s.particles, {3}), (std::vector<ParticleIndex>{2, 3}));  // body 1 is 2 and 3
+  s.clumps.make(s.particles, {2, 3});
+  const State t = state_subset(s, {2, 3});
+  ASSERT_EQ(t.clumps.size(), 1u);
+  EXPECT_EQ(t.clumps.member[0], 0);
+  EXPECT_EQ(t.clumps.member[1], 1);
+  EXPECT_EQ(t.particles.clump[0], 0);
+  EXPECT_NEAR(t.clumps.mass[0], s.clumps.mass[0], 0.0);
+  EXPECT_THROW(state_subset(s, {0, 1, 3}), std::invalid_argument);  // the clump 2-3 would be cut
+  EXPECT_THROW(state_subset(s, {1, 0}), std::invalid_argument);
+}
