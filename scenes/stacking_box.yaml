@@ -6,8 +6,9 @@
 # the side view's boundary points, a least-squares line, atan of its slope (measure.stacking_angle).
 #   ./build/rollsim run scenes/stacking_box.yaml
 # writes lab/pile_boundary.csv, lab/pile_side_view.svg and summary.json's lab.stacking_angle_deg
-# (rollsim compare --stacking out/stacking_box). The box's walls reach 0.8 m so that the loose clods, placed
-# above the box before they fall (soil_bed: loose solid fraction 0.25), fall into it; it is filled to 0.3 m.
+# (rollsim compare --stacking out/stacking_box). The box's walls (and the baffle) reach 1.0 m so that the loose
+# clods, placed above the box before they fall (soil_bed: loose solid fraction 0.3, about 0.9 m tall), fall into
+# it; it is filled to 0.3 m, and the baffle is lifted once they have settled.
 # Calibrated soil (physics.md): mu_s 0.32, mu_r 0.10 soil-soil, mu_s 0.51 soil-steel, JKR 5.5 J/m^2.
 name: stacking_box
 description: the paper's stacking test, rigid Table 1 clods in a 400 x 350 x 400 mm box, baffle lifted at 0.05 m/s
@@ -19,10 +20,10 @@ time:
   stop_when:
     kinetic_energy_below_J: 1.0e-3
     check_every_s: 0.05
-    min_time_s: 9.0           # the baffle starts at 1.0 s and clears the 0.3 m fill by 7 s; no stop before 9 s
+    min_time_s: 9.5           # the baffle starts at 1.5 s and clears the 0.3 m fill by 7.5 s; no stop before 9.5 s
     max_time_s: 15.0
 
-domain: {lo: [-0.05, -0.45, -0.02], hi: [1.0, 0.8, 0.9]}
+domain: {lo: [-0.05, -0.45, -0.02], hi: [1.0, 0.8, 1.1]}
 
 contact_law: {normal: hertz, damping: hertz_restitution, tangential: mindlin_no_slip, rolling: cdt, cohesion: jkr}
 
@@ -36,14 +37,14 @@ interactions:
 
 walls:   # the box [0, 0.4] x [0, 0.35], the baffle its +x face
   - {name: base_plate, material: steel, shape: {type: plane, normal: [0, 0, 1]}}
-  - {name: back, material: steel, shape: {type: plate, size_m: [0.35, 0.8], normal: [1, 0, 0], axis_u: [0, 1, 0]}, position: [0, 0.175, 0.4]}
-  - {name: side_right, material: steel, shape: {type: plate, size_m: [0.4, 0.8], normal: [0, 1, 0], axis_u: [1, 0, 0]}, position: [0.2, 0, 0.4]}
-  - {name: side_left, material: steel, shape: {type: plate, size_m: [0.4, 0.8], normal: [0, 1, 0], axis_u: [1, 0, 0]}, position: [0.2, 0.35, 0.4]}
-  - name: baffle             # 440 x 400 mm, lifted at 0.05 m/s from 1 s (the clods have fallen and settled)
+  - {name: back, material: steel, shape: {type: plate, size_m: [0.35, 1.0], normal: [1, 0, 0], axis_u: [0, 1, 0]}, position: [0, 0.175, 0.5]}
+  - {name: side_right, material: steel, shape: {type: plate, size_m: [0.4, 1.0], normal: [0, 1, 0], axis_u: [1, 0, 0]}, position: [0.2, 0, 0.5]}
+  - {name: side_left, material: steel, shape: {type: plate, size_m: [0.4, 1.0], normal: [0, 1, 0], axis_u: [1, 0, 0]}, position: [0.2, 0.35, 0.5]}
+  - name: baffle             # 440 mm wide, lifted at 0.05 m/s from 1.5 s (the clods have fallen and settled)
     material: steel
-    shape: {type: plate, size_m: [0.44, 0.8], normal: [1, 0, 0], axis_u: [0, 1, 0]}
-    position: [0.4, 0.175, 0.4]
-    motion: {velocity_m_s: [0, 0, 0.05], start_s: 1.0}
+    shape: {type: plate, size_m: [0.44, 1.0], normal: [1, 0, 0], axis_u: [0, 1, 0]}
+    position: [0.4, 0.175, 0.5]
+    motion: {velocity_m_s: [0, 0, 0.05], start_s: 1.5}
 
 particles:
   - soil_bed:
@@ -56,7 +57,7 @@ particles:
         - {size_class: "110-150", clod: {shape: sphere, diameter_m: 0.13}}
       bin_m: [0.4, 0.35, 0.3]
       bed_solid_fraction: 0.5
-      loose_solid_fraction: 0.25
+      loose_solid_fraction: 0.3
       sphere_diameter_m: 0.010
       clod_kind: rigid          # the paper's stacking test: rigid multi-sphere clods
       templates_per_class: 2
