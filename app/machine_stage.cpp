@@ -3,10 +3,13 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <fstream>
+#include <numbers>
 #include <iostream>
 
 #include "app/particle_snapshot_output.h"
 #include "app/progress_bar.h"
+#include "lab/lab_plots.h"
 
 namespace rollsim::app {
 
@@ -22,7 +25,8 @@ const std::vector<std::string> kBodyColumns{
 }  // namespace
 
 json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSettings& settings, const dem::Simulation& bed,
-                       dem::io::Hdf5RunWriter& writer, const std::filesystem::path& output_dir) {
+                       dem::io::Hdf5RunWriter& writer, const std::filesystem::path& output_dir,
+                       dem::Particles* finished) {
   const double bed_time_s = bed.state().time_s;
   const double coupling_step_s = settings.coupling.substeps * bed.model().time_step_s;
   const auto steps = static_cast<std::int64_t>(std::llround(settings.duration_s / coupling_step_s));
@@ -47,6 +51,7 @@ json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSetting
   };
   const coupling::MachinePassResult r = coupling::run_machine_pass(bed.model(), bed.state(), settings, {}, after_step);
   bar.finish(done, r.simulated_s);
+  if (finished) *finished = r.final_particles;
 
   for (std::size_t c = 0; c < r.series.size(); ++c) {
     bool first = true;
@@ -61,6 +66,14 @@ json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSetting
     }
   }
   r.write_csv(output_dir / "machine");
+  for (std::size_t l = 0; l < r.before.size(); ++l) {
+    const auto file = output_dir / "machine" / ("profile_" + settings.profiles[l].name + ".svg");
+    std::ofstream f(file);
+    f << lab::surface_profile_svg(r.before[l].distance_m, r.before[l].height_m, r.after[l].height_m,
+                                  fmt::format("{}: S_d {:.1f} mm before, {:.1f} mm after", settings.profiles[l].name,
+                                              1e3 * r.flatness_before_m[l], 1e3 * r.flatness_after_m[l]));
+    if (!f) throw dem::io::OutputError(file, "cannot write");
+  }
 
   json out;
   out["machine"] = settings.machine.name;

@@ -14,6 +14,7 @@
 
 #include "app/checkpoint.h"
 #include "app/machine_stage.h"
+#include "app/measure_stage.h"
 #include "app/particle_snapshot_output.h"
 #include "app/progress_bar.h"
 #include "app/stop_request.h"
@@ -24,6 +25,7 @@
 #include "dem/io/run_file_resume.h"
 #include "dem/io/state_file.h"
 #include "dem/io/hdf5_run_writer.h"
+#include "dem/io/state_file.h"
 #include "dem/io/xdmf_writer.h"
 #include "dem/simulation.h"
 #include "rollsim_version.h"
@@ -389,6 +391,27 @@ class RunLoop {
   std::int64_t last_good_step_ = -1;
 };
 
+// output.state_file: the final state for later runs to start from (a `state_file` particle source), written
+// only once the run has ended well, as NAME.partial renamed to NAME so that no reader sees half a file.
+void write_final_state(const fs::path& dir, const SceneSpec& spec, const dem::State& state,
+                       const dem::io::RunMetadata& metadata, json& files) {
+  if (spec.output.state_file.empty()) return;
+  const fs::path file = dir / spec.output.state_file, partial = file.string() + ".partial";
+  try {
+    dem::io::write_state_file(partial, state, metadata);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(partial, ignored);
+    throw;
+  }
+  std::error_code ec;
+  fs::rename(partial, file, ec);
+  if (ec) throw dem::io::OutputError(file, "cannot rename " + partial.filename().string() + ": " + ec.message());
+  spdlog::info("final state: {} ({} spheres, {} bonds, {} rigid clumps)", file.string(), state.particles.size(),
+               state.bonds.size(), state.clumps.size());
+  files["state"] = spec.output.state_file;
+}
+
 std::string joined(std::span<const std::string> items, std::string_view separator) {
   std::string out;
   for (const auto& item : items) out += (out.empty() ? "" : std::string(separator)) + item;
@@ -462,6 +485,10 @@ RunResult run_scene(const RunOptions& given) {
   }
   std::optional<coupling::MachinePassSettings> pass;
   if (spec.machine) pass = checked_machine_pass(spec, compiled.model);
+  if (spec.measure && spec.measure->penetrometer &&
+      compiled.model.material_index(spec.measure->penetrometer->needle_material) < 0)
+    spec.measure->at->fail("penetrometer", "the needle's material '" + spec.measure->penetrometer->needle_material +
+                                               "' is not a scene material");
   const dem::TimeStepLimits limits = compiled.limits;
   const std::string law = dem::describe(compiled.model.law);
   if (resume) compiled.state = read_checkpoint_state(resume->checkpoint);
@@ -490,6 +517,7 @@ RunResult run_scene(const RunOptions& given) {
     for (const char* name : {"checkpoint", "checkpoint.new", "checkpoint.old"}) fs::remove_all(dir / name, ec);
     fs::remove(dir / "run.h5.before_resume", ec);
   }
+  if (!spec.output.state_file.empty()) fs::remove(dir / spec.output.state_file, ec);  // nor the old state
 
   dem::io::RunMetadata metadata;
   metadata.scene_text = spec.scene_text;
@@ -526,8 +554,10 @@ RunResult run_scene(const RunOptions& given) {
     const StopRequest stop_request;
     loop.run();
   }
-  json machine;
-  if (pass) machine = run_machine_stage(spec, *pass, sim, writer, dir);
+  json machine, lab;
+  dem::Particles after_pass;
+  if (pass) machine = run_machine_stage(spec, *pass, sim, writer, dir, spec.measure ? &after_pass : nullptr);
+  if (spec.measure) lab = run_measure_stage(*spec.measure, sim.model(), pass ? after_pass : sim.state().particles, dir);
   writer.close();
 
   json& s = result.summary;
@@ -546,7 +576,9 @@ RunResult run_scene(const RunOptions& given) {
   s["setup_wall_time_s"] = setup_wall_s;
   loop.fill_summary(s);
   if (pass) s["machine"] = machine;
+  if (!lab.is_null()) s["lab"] = lab;
   s["files"] = {{"hdf5", "run.h5"}, {"xdmf", dem::io::xdmf_path_for("run.h5").string()}};
+  write_final_state(dir, spec, sim.state(), metadata, s["files"]);
   s["wall_time_s"] = seconds_since(t0);
   write_file_atomically(dir / "summary.json", s.dump(2) + "\n");
   return result;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/machine_section.h"
+#include "app/measure_section.h"
 #include "app/yaml_document.h"
 #include "dem/blowup_monitor.h"
 #include "dem/contact_law.h"
@@ -22,6 +23,7 @@
 #include "dem/interaction_table.h"
 #include "dem/material.h"
 #include "dem/region_fill.h"
+#include "dem/soil_bed_builder.h"
 #include "dem/types.h"
 #include "dem/wall.h"
 
@@ -88,7 +90,33 @@ struct LammpsSourceSpec {
   SceneKey file_at, material_at;
 };
 
-using ParticleSourceSpec = std::variant<FillSourceSpec, LammpsSourceSpec>;
+// One size class of a soil bed's table: its clods' volume (a template is packed for it), or fines.
+struct SoilBedClassSpec {
+  std::string size_class;              // a size_class_mm label of the table, e.g. "70-109"
+  std::optional<dem::ClodShape> clod;  // nullopt: loose elementary spheres (fines); a mesh file exists
+  SceneKey at;                         // classes[i].size_class
+};
+
+// A tilled-soil bed (dem/soil_bed_builder.h) built from a clod size table: clods by particle replacement and
+// fines, placed loose in the bin [0, L] x [0, W] x [0, H] (floor at z = 0), to settle in the scene's walls.
+struct SoilBedSourceSpec {
+  dem::SoilBedRequest request;  // bin, solid fractions, clod kind, packing, templates per class, seed (classes,
+                                // material and density are set by compile())
+  std::filesystem::path size_table;  // absolute; exists (read by compile())
+  std::vector<SoilBedClassSpec> classes;
+  std::string material;
+  SceneKey table_at, classes_at, bin_at, kind_at, loose_at, material_at;
+};
+
+// A whole saved state (dem/io/state_file.h), e.g. a bed a run wrote with output.state_file: its particles,
+// bonds, clumps and contact histories, started at t = 0 in this scene's walls.
+struct StateFileSourceSpec {
+  std::filesystem::path file;  // absolute; exists
+  std::string material;        // of every particle; the file's masses must follow its density
+  SceneKey file_at, material_at;
+};
+
+using ParticleSourceSpec = std::variant<FillSourceSpec, LammpsSourceSpec, SoilBedSourceSpec, StateFileSourceSpec>;
 
 // Stop once the kinetic energy has fallen below a threshold (a bed at rest).
 struct StopWhenSpec {
@@ -111,6 +139,7 @@ struct OutputSpec {
   std::optional<double> snapshot_interval_s;  // s; nullopt: only the first and the last snapshot
   double series_interval_s = 1e-3;            // s, wall and energy series rows
   std::vector<std::string> fields;            // snapshot fields; always holds position, radius and id
+  std::string state_file;  // a file name in the output folder: the final state, for later runs; "" for none
   // Checkpoints for `rollsim run --resume` (docs/robustness.md): every so much simulated time and/or
   // every so many wall-clock minutes; neither: none (except on SIGINT/SIGTERM).
   std::optional<double> checkpoint_interval_s;     // s, simulated
@@ -136,6 +165,7 @@ struct SceneSpec {
   OutputSpec output;
   dem::BlowUpLimits checks;  // the `checks:` section: blow-up detection (docs/robustness.md)
   std::optional<MachineSectionSpec> machine;  // a pass of a machine over the settled bed (app/machine_section.h)
+  std::optional<MeasureSectionSpec> measure;  // the paper's measurements at the end (app/measure_section.h)
 };
 
 // The snapshot fields a run can write, in file order (dem/io/hdf5_run_layout.h).

@@ -81,6 +81,7 @@ std::optional<BlowUp> BlowUpMonitor::check(const Model& model, const State& stat
       const auto kk = static_cast<std::size_t>(k);
       if (!pl.touching[kk]) continue;
       const auto j = static_cast<std::size_t>(pl.partner[kk]);
+      if (p.body[i] >= 0 && p.body[i] == p.body[j]) continue;  // one clod: overlapping by its template
       const double overlap = p.radius[i] + p.radius[j] - (p.position[i] - p.position[j]).norm();
       const double fraction = overlap / std::min(p.radius[i], p.radius[j]);
       if (fraction > worst) {

@@ -4,7 +4,8 @@
 // neighbour search on a NaN position). Four classes, checked in this order:
 //   non_finite      a position, velocity, angular velocity or force that is NaN or infinite
 //   outside_domain  a particle centre outside [Model::domain_lo, domain_hi]
-//   overlap         a sphere-sphere overlap beyond max_overlap_fraction of the smaller radius
+//   overlap         a sphere-sphere overlap beyond max_overlap_fraction of the smaller radius (pairs of one
+//                   clod left out: their overlaps are the template's)
 //   kinetic_energy  the kinetic energy grew by more than kinetic_energy_jump_factor since the last check,
 //                   beyond what gravity and the walls can give in that time (a floor, see check())
 // O(particles + pairs) per check; the run driver checks every check_every_steps steps.
@@ -18,7 +19,7 @@
 namespace rollsim::dem {
 
 struct BlowUpLimits {
-  double max_overlap_fraction = 0.3;         // overlap / smaller radius; a sound run stays below ~0.05
+  double max_overlap_fraction = 0.5;         // overlap / smaller radius; soft soil under clods reaches ~0.3
   double kinetic_energy_jump_factor = 100.0;  // KE(now) / max(KE(last check), floor)
   std::int64_t check_every_steps = 10;
 };
