@@ -53,7 +53,7 @@ lab::PileAngleOptions read_stacking_angle(const YamlSection& pile) {
 std::optional<MeasureSectionSpec> read_measure_section(const YamlSection& root) {
   const auto measure = root.optional_section("measure");
   if (!measure) return std::nullopt;
-  expect_keys(*measure, {"stacking_angle", "penetrometer", "measured_firmness"});
+  expect_keys(*measure, {"stacking_angle", "penetrometer", "measured_firmness", "block_diameter_mm"});
   MeasureSectionSpec m;
   m.at = *measure;
   if (const auto pile = measure->optional_section("stacking_angle")) m.stacking_angle = read_stacking_angle(*pile);
@@ -63,6 +63,10 @@ std::optional<MeasureSectionSpec> read_measure_section(const YamlSection& root) 
     if (!m.penetrometer) measure->fail("measured_firmness", "needs a penetrometer to compare with");
     m.measured_file = measured->required_file("file");
     m.measured_column = measured->required<std::string>("column");
+  }
+  if (measure->has("block_diameter_mm")) {
+    if (!m.penetrometer) measure->fail("block_diameter_mm", "labels a penetration run: needs a penetrometer");
+    m.block_diameter_mm = measure->required<double>("block_diameter_mm", Range::positive());
   }
   if (!m.stacking_angle && !m.penetrometer) root.fail("measure", "asks for nothing: give stacking_angle or penetrometer");
   return m;

@@ -19,6 +19,8 @@ struct MeasureSectionSpec {
   // measured firmness drawn against the curve: a CSV with depth_mm and this column (Table 2's block_90mm_kPa)
   std::optional<std::filesystem::path> measured_file;
   std::string measured_column;
+  // the clod size a penetration run tests, mm: written as lab.block_diameter_mm for `rollsim compare`
+  std::optional<double> block_diameter_mm;
   std::optional<YamlSection> at;
 };
 

@@ -91,6 +91,7 @@ json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, co
     if (std::isfinite(p)) at_depth[std::to_string(depth_mm)] = p / 1e3;
   }
   json out;
+  if (m.block_diameter_mm) out["block_diameter_mm"] = *m.block_diameter_mm;
   out["firmness_kPa_at_depth_mm"] = at_depth;
   if (at_depth.contains("50")) out["firmness_50mm_kPa"] = at_depth["50"];
   out["penetrometer"] = {{"x_m", r.x_m},

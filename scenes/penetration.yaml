@@ -1,6 +1,6 @@
 # The paper's cone-penetrometer firmness test (../shared/seed/, section 2.4): one bonded clod (90 mm here; set
 # particles[0].soil_bed.classes[0].clod.diameter_m to 0.05 or 0.13 for the other two, and
-# measure.measured_firmness.column to match) of 10 mm spheres with the calibrated bonds rests on a steel plate;
+# measure.measured_firmness.column and measure.block_diameter_mm to match; docs/lab.md has the commands) of 10 mm spheres with the calibrated bonds rests on a steel plate;
 # a conical steel needle of radius 6 mm is pushed down into it at 0.01 m/s; firmness P = F / (pi r^2) against
 # depth, with the values at 5, 10, 20, 30 and 50 mm (Table 2) in summary.json's lab and the curve against the
 # paper's points in lab/firmness_curve.svg.
@@ -62,6 +62,7 @@ particles:
 measure:
   penetrometer: {at_m: highest, material: steel, speed_m_s: 0.01, depth_m: 0.06}   # the clod's top
   measured_firmness: {file: ../../shared/data/paper/table2_firmness_vs_depth.csv, column: block_90mm_kPa}
+  block_diameter_mm: 90      # the clod size, for rollsim compare (Table 2's column)
 
 output:
   series_interval_s: 0.005

@@ -45,6 +45,7 @@ particles:
       material: soil
 measure:
   penetrometer: {{at_m: highest, material: steel, speed_m_s: 0.05, depth_m: 0.02}}
+  block_diameter_mm: 50
 )",
                      bond_stiffness_N_m3);
 }
@@ -64,6 +65,8 @@ Curve run_clod(const ScratchDir& dir, const std::string& name, double stiffness)
   write_text(dir / (name + ".yaml"), one_clod_scene(stiffness));
   const CliResult r = run_rollsim({"run", name + ".yaml", "-o", name}, dir.path());
   EXPECT_EQ(r.exit_code, 0) << r.output;
+  const auto summary = nlohmann::json::parse(read_text(dir / name / "summary.json"));
+  EXPECT_EQ(summary.at("lab").at("block_diameter_mm").get<double>(), 50.0);
   const auto t = calibration::read_csv(dir / name / "lab" / "penetration.csv");
   Curve c;
   for (std::size_t row = 0; row < t.row_count(); ++row)
