@@ -7,7 +7,7 @@
 #   ./build/rollsim run scenes/stacking_box.yaml
 # writes lab/pile_boundary.csv, lab/pile_side_view.svg and summary.json's lab.stacking_angle_deg
 # (rollsim compare --stacking out/stacking_box). The box's walls (and the baffle) reach 1.0 m so that the loose
-# clods, placed above the box before they fall (soil_bed: loose solid fraction 0.3, about 0.9 m tall), fall into
+# clods, placed above the box before they fall (soil_bed: loose solid fraction 0.35, about 0.75 m tall), fall into
 # it; it is filled to 0.3 m, and the baffle is lifted once they have settled.
 # Calibrated soil (physics.md): mu_s 0.32, mu_r 0.10 soil-soil, mu_s 0.51 soil-steel, JKR 5.5 J/m^2.
 name: stacking_box
@@ -24,6 +24,12 @@ time:
     max_time_s: 15.0
 
 domain: {lo: [-0.05, -0.45, -0.02], hi: [1.0, 0.8, 1.1]}
+
+# A rigid clod of the paper's soft soil (G = 1.2 MPa) weighs up to 1.3 kg on 10 mm spheres: a fine caught
+# between it and the plate carries the clod's weight on one contact (Hertz: 0.6 r at rest, more in the
+# landing), and a clod landing on another at 1 m/s gives a single contact more than the sphere's radius. The
+# default blow-up limit (half the smaller radius) is for free spheres; the kinetic-energy jump check stays.
+checks: {max_overlap_fraction: 2.0}
 
 contact_law: {normal: hertz, damping: hertz_restitution, tangential: mindlin_no_slip, rolling: cdt, cohesion: jkr}
 
@@ -57,7 +63,7 @@ particles:
         - {size_class: "110-150", clod: {shape: sphere, diameter_m: 0.13}}
       bin_m: [0.4, 0.35, 0.3]
       bed_solid_fraction: 0.5
-      loose_solid_fraction: 0.3
+      loose_solid_fraction: 0.35       # the densest loose arrangement: the lowest fall
       sphere_diameter_m: 0.010
       clod_kind: rigid          # the paper's stacking test: rigid multi-sphere clods
       templates_per_class: 2
