@@ -1,7 +1,8 @@
 # The paper's stacking (repose) test (../shared/seed/, section 2.3): a steel box 400 x 350 x 400 mm filled with
 # the soil's clods as rigid multi-sphere bodies (Table 1 sizes: 50/90/130 mm clods of 10 mm spheres, fines
 # loose), a baffle plate 440 x 400 mm forming its +x side lifted at 0.05 m/s, the clods running out onto the
-# base plate (1000 x 1200 mm: the floor here is an unbounded plane and the domain is the plate's size). The
+# base plate (1000 x 1200 mm: the floor here is an unbounded plane, and the domain leaves room for a clod
+# that rolls off it). The
 # run stops when the pile is at rest (kinetic-energy criterion), then measures the angle as the paper does:
 # the side view's boundary points, a least-squares line, atan of its slope (measure.stacking_angle).
 #   ./build/rollsim run scenes/stacking_box.yaml
@@ -23,7 +24,7 @@ time:
     min_time_s: 9.5           # the baffle starts at 1.5 s and clears the 0.3 m fill by 7.5 s; no stop before 9.5 s
     max_time_s: 15.0
 
-domain: {lo: [-0.05, -0.45, -0.02], hi: [1.0, 0.8, 1.1]}
+domain: {lo: [-0.05, -1.0, -0.02], hi: [2.0, 1.35, 1.1]}   # the base plate and room for a clod rolling off it
 
 # A rigid clod of the paper's soft soil (G = 1.2 MPa) weighs up to 1.3 kg on 10 mm spheres: a fine caught
 # between it and the plate carries the clod's weight on one contact (Hertz: 0.6 r at rest, more in the
