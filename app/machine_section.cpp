@@ -7,11 +7,6 @@ namespace rollsim::app {
 
 namespace {
 
-void expect_keys(const YamlSection& section, std::initializer_list<std::string_view> keys) {
-  for (const std::string_view key : keys) section.has(key);
-  section.reject_unknown_keys();
-}
-
 // [x, y, z] with z a number or "auto".
 void read_pivot(const YamlSection& machine, MachineSectionSpec& out) {
   const auto items = machine.required<std::vector<std::string>>("pivot_m");

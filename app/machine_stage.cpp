@@ -3,12 +3,11 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
-#include <fstream>
-#include <numbers>
 #include <iostream>
 
 #include "app/particle_snapshot_output.h"
 #include "app/progress_bar.h"
+#include "calibration/atomic_file.h"
 #include "lab/lab_plots.h"
 
 namespace rollsim::app {
@@ -68,11 +67,14 @@ json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSetting
   r.write_csv(output_dir / "machine");
   for (std::size_t l = 0; l < r.before.size(); ++l) {
     const auto file = output_dir / "machine" / ("profile_" + settings.profiles[l].name + ".svg");
-    std::ofstream f(file);
-    f << lab::surface_profile_svg(r.before[l].distance_m, r.before[l].height_m, r.after[l].height_m,
-                                  fmt::format("{}: S_d {:.1f} mm before, {:.1f} mm after", settings.profiles[l].name,
-                                              1e3 * r.flatness_before_m[l], 1e3 * r.flatness_after_m[l]));
-    if (!f) throw dem::io::OutputError(file, "cannot write");
+    try {  // written whole or not at all, as every plot and table of a run
+      calibration::write_file_atomically(
+          file, lab::surface_profile_svg(r.before[l].distance_m, r.before[l].height_m, r.after[l].height_m,
+                                         fmt::format("{}: S_d {:.1f} mm before, {:.1f} mm after", settings.profiles[l].name,
+                                                     1e3 * r.flatness_before_m[l], 1e3 * r.flatness_after_m[l])));
+    } catch (const std::exception& e) {
+      throw dem::io::OutputError(file, e.what());
+    }
   }
 
   json out;

@@ -4,11 +4,6 @@ namespace rollsim::app {
 
 namespace {
 
-void expect_keys(const YamlSection& section, std::initializer_list<std::string_view> keys) {
-  for (const std::string_view key : keys) section.has(key);
-  section.reject_unknown_keys();
-}
-
 // measure.penetrometer: where and how the needle goes into the bed (lab/penetrometer.h).
 lab::PenetrometerSettings read_penetrometer(const YamlSection& probe) {
   expect_keys(probe, {"at_m", "material", "needle_radius_m", "cone_half_angle_deg", "speed_m_s", "depth_m",

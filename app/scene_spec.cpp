@@ -37,13 +37,6 @@ namespace {
 using dem::Vec3;
 using Keys = std::initializer_list<std::string_view>;
 
-// Declares the keys a map may hold and refuses any other before the values are read, so that a
-// misspelt key is reported as such ("did you mean ...?") rather than as a required key missing.
-void expect_keys(const YamlSection& section, Keys keys) {
-  for (const std::string_view key : keys) section.has(key);
-  section.reject_unknown_keys();
-}
-
 // Exactly one of several keys; returns it.
 std::string_view exactly_one(const YamlSection& section, Keys keys) {
   std::vector<std::string_view> present;

@@ -438,6 +438,11 @@ std::vector<std::string> YamlSection::keys() const {
   return out;
 }
 
+void expect_keys(const YamlSection& section, std::initializer_list<std::string_view> keys) {
+  for (const std::string_view key : keys) section.has(key);
+  section.reject_unknown_keys();
+}
+
 std::string YamlSection::value_text(std::string_view key) const {
   const auto value = lookup(*document_, path_, *node_, key);
   if (!value) fail(key, "required key missing");

@@ -160,6 +160,10 @@ class YamlSection {
   std::shared_ptr<YAML::Node> node_;
 };
 
+// Declares the keys a map may hold and refuses any other before the values are read, so that a misspelt
+// key is reported as such ("did you mean ...?") rather than as a required key missing.
+void expect_keys(const YamlSection& section, std::initializer_list<std::string_view> keys);
+
 class YamlDocument {
  public:
   // Reads and parses; a syntax error or an empty or non-map document is a SceneError.
