@@ -32,7 +32,7 @@ struct ComparisonRow {
 
 // Every row of the paper's data: Table 2 (5 depths x 3 sizes; the 50 mm clod's 0 at 50 mm depth means the
 // needle went through it and is kept as printed), Table 12, Table 13 and the stacking angle. paper_dir
-// holds the CSVs (../shared/data/paper/). Throws std::runtime_error naming the file for a missing file or
+// holds the CSVs (data/paper/, the study's tables as the repository carries them). Throws std::runtime_error naming the file for a missing file or
 // column.
 std::vector<ComparisonRow> paper_rows(const std::filesystem::path& paper_dir);
 

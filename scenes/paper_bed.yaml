@@ -55,7 +55,7 @@ walls:   # the bin [0, 0.6] x [0, 0.4], floor at z = 0
 
 particles:
   - soil_bed:
-      size_table: ../../shared/data/paper/table1_clod_size_distribution.csv
+      size_table: ../data/paper/table1_clod_size_distribution.csv
       classes:
         - {size_class: "<=10", fines: true}
         - {size_class: "10-29", fines: true}

@@ -61,7 +61,7 @@ particles:
 
 measure:
   penetrometer: {at_m: highest, material: steel, speed_m_s: 0.01, depth_m: 0.06}   # the clod's top
-  measured_firmness: {file: ../../shared/data/paper/table2_firmness_vs_depth.csv, column: block_90mm_kPa}
+  measured_firmness: {file: ../data/paper/table2_firmness_vs_depth.csv, column: block_90mm_kPa}
   block_diameter_mm: 90      # the clod size, for rollsim compare (Table 2's column)
 
 output:

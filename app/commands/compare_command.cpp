@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 struct CompareOptions {
-  std::string paper_data = "../shared/data/paper";
+  std::string paper_data = "data/paper";  // the repository's copy, from the repository root
   std::string stacking;
   std::vector<std::string> penetration;
   std::string seedbed;

@@ -22,7 +22,7 @@ TEST(CompareCommand, RunValuesLandInThePapersRows) {
   write_text(dir / "bed" / "summary.json",
              R"({"machine": {"profiles": {"centre": {"flatness_before_m": 0.25, "flatness_after_m": 0.016}}},
                  "lab": {"firmness_50mm_kPa": 200.0}})");
-  const std::string paper = std::string(ROLLSIM_SOURCE_DIR) + "/../shared/data/paper";
+  const std::string paper = std::string(ROLLSIM_SOURCE_DIR) + "/data/paper";
   const CliResult r = run_rollsim({"compare", "--paper-data", paper, "--stacking", "stack", "--penetration", "pen90",
                                    "--seedbed", "bed", "--csv", "compare.csv"},
                                   dir.path());
@@ -45,7 +45,7 @@ TEST(CompareCommand, AMissingKeyNamesTheFileAndTheKey) {
   ScratchDir dir;
   std::filesystem::create_directories(dir / "stack");
   write_text(dir / "stack" / "summary.json", R"({"lab": {}})");
-  const std::string paper = std::string(ROLLSIM_SOURCE_DIR) + "/../shared/data/paper";
+  const std::string paper = std::string(ROLLSIM_SOURCE_DIR) + "/data/paper";
   const CliResult r = run_rollsim({"compare", "--paper-data", paper, "--stacking", "stack"}, dir.path());
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("stack/summary.json: key 'lab/stacking_angle_deg' missing"), std::string::npos) << r.output;

@@ -1,5 +1,5 @@
 #pragma once
-// Access to the paper's tables in ../shared/data/paper/ and the comparison "equal to the printed
+// Access to the paper's tables in data/paper/ (copied from the study) and the comparison "equal to the printed
 // precision" used by the reproduction tests.
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 namespace rollsim::calibration::paper {
 
 inline std::string paper_csv(const std::string& file) {
-  return std::string(ROLLSIM_SOURCE_DIR) + "/../shared/data/paper/" + file;
+  return std::string(ROLLSIM_SOURCE_DIR) + "/data/paper/" + file;
 }
 
 // Decimal places of a printed number such as "55.99", "37 272.82" or "0.5667".

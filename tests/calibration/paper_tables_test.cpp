@@ -1,4 +1,4 @@
-// Reproduces the paper's regression results from its own data (../shared/data/paper/): Eq. (1) and
+// Reproduces the paper's regression results from its own data (data/paper/, the study's tables as the repository carries them): Eq. (1) and
 // Table 6 from Table 5, Table 8 from Table 7, Eq. (3) and Table 11 from Table 10, each figure to the
 // precision printed. Where the print disagrees with its data the data wins; those cells are asserted to
 // disagree (so the list in docs/calibration.md stays true) and to equal the value the data imply.

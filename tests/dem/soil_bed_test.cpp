@@ -20,7 +20,7 @@ using namespace rollsim::dem;
 namespace {
 
 const std::filesystem::path kTable1 =
-    std::filesystem::path(ROLLSIM_SOURCE_DIR) / ".." / "shared" / "data" / "paper" / "table1_clod_size_distribution.csv";
+    std::filesystem::path(ROLLSIM_SOURCE_DIR) / "data" / "paper" / "table1_clod_size_distribution.csv";
 
 }  // namespace
 

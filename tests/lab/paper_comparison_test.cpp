@@ -9,7 +9,7 @@
 namespace rollsim::lab {
 namespace {
 
-const std::filesystem::path kPaper = std::filesystem::path(ROLLSIM_SOURCE_DIR) / "../shared/data/paper";
+const std::filesystem::path kPaper = std::filesystem::path(ROLLSIM_SOURCE_DIR) / "data/paper";
 
 TEST(PaperComparison, EveryRowOfTheTablesIsThere) {
   const auto rows = paper_rows(kPaper);
