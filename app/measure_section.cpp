@@ -29,6 +29,30 @@ lab::PenetrometerSettings read_penetrometer(const YamlSection& probe) {
   p.sample_interval_s = probe.optional<double>("sample_interval_s", p.sample_interval_s, Range::positive());
   return p;
 }
+// measure.compression: an unconfined compression test of the bed (lab/compression_test.h).
+lab::CompressionSettings read_compression(const YamlSection& test) {
+  expect_keys(test, {"material", "speed_m_s", "max_strain", "unload", "start_above_m", "rest_s", "sample_interval_s",
+                     "report_strains_pct", "average_strain_window_pct"});
+  lab::CompressionSettings c;
+  c.platen_material = test.required<std::string>("material");
+  c.speed_m_s = test.optional<double>("speed_m_s", c.speed_m_s, Range::positive());
+  c.max_strain = test.optional<double>("max_strain", c.max_strain, Range::open(0, 1));
+  c.unload = test.optional<bool>("unload", c.unload);
+  c.start_above_m = test.optional<double>("start_above_m", c.start_above_m, Range::non_negative());
+  c.rest_s = test.optional<double>("rest_s", c.rest_s, Range::non_negative());
+  c.sample_interval_s = test.optional<double>("sample_interval_s", c.sample_interval_s, Range::positive());
+  if (test.has("report_strains_pct")) {
+    c.report_strains.clear();
+    for (double pct : test.required<std::vector<double>>("report_strains_pct")) {
+      if (!(pct > 0 && pct < 100)) test.fail("report_strains_pct", "each strain must be in (0, 100) %");
+      c.report_strains.push_back(pct / 100);
+    }
+  }
+  c.average_strain_window = test.optional<double>("average_strain_window_pct", 100 * c.average_strain_window,
+                                                  Range::open(0, 100)) / 100;
+  return c;
+}
+
 lab::PileAngleOptions read_stacking_angle(const YamlSection& pile) {
   expect_keys(pile, {"column_width_m", "base_z_m", "low_fraction", "high_fraction", "x_min_m", "x_max_m", "max_empty_columns",
                      "min_column_height_m"});
@@ -51,11 +75,12 @@ lab::PileAngleOptions read_stacking_angle(const YamlSection& pile) {
 std::optional<MeasureSectionSpec> read_measure_section(const YamlSection& root) {
   const auto measure = root.optional_section("measure");
   if (!measure) return std::nullopt;
-  expect_keys(*measure, {"stacking_angle", "penetrometer", "measured_firmness", "block_diameter_mm"});
+  expect_keys(*measure, {"stacking_angle", "penetrometer", "compression", "measured_firmness", "block_diameter_mm"});
   MeasureSectionSpec m;
   m.at = *measure;
   if (const auto pile = measure->optional_section("stacking_angle")) m.stacking_angle = read_stacking_angle(*pile);
   if (const auto probe = measure->optional_section("penetrometer")) m.penetrometer = read_penetrometer(*probe);
+  if (const auto test = measure->optional_section("compression")) m.compression = read_compression(*test);
   if (const auto measured = measure->optional_section("measured_firmness")) {
     expect_keys(*measured, {"file", "column"});
     if (!m.penetrometer) measure->fail("measured_firmness", "needs a penetrometer to compare with");
@@ -66,7 +91,8 @@ std::optional<MeasureSectionSpec> read_measure_section(const YamlSection& root) 
     if (!m.penetrometer) measure->fail("block_diameter_mm", "labels a penetration run: needs a penetrometer");
     m.block_diameter_mm = measure->required<double>("block_diameter_mm", Range::positive());
   }
-  if (!m.stacking_angle && !m.penetrometer) root.fail("measure", "asks for nothing: give stacking_angle or penetrometer");
+  if (!m.stacking_angle && !m.penetrometer && !m.compression)
+    root.fail("measure", "asks for nothing: give stacking_angle, penetrometer or compression");
   return m;
 }
 

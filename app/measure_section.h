@@ -1,13 +1,15 @@
 #pragma once
 // A scene's `measure:` section: the source paper's measurements made on the bed at the end of the run
 // (after the machine's pass when there is one): the stacking angle of a pile (lab/pile_angle.h) and a
-// virtual cone penetrometer (lab/penetrometer.h). Their figures go to summary.json under `lab`, their
+// virtual cone penetrometer (lab/penetrometer.h) and an unconfined compression test
+// (lab/compression_test.h). Their figures go to summary.json under `lab`, their
 // points and curves to DIR/lab/*.csv and their plots to DIR/lab/*.svg.
 #include <filesystem>
 #include <optional>
 #include <string>
 
 #include "app/yaml_document.h"
+#include "lab/compression_test.h"
 #include "lab/penetrometer.h"
 #include "lab/pile_angle.h"
 
@@ -16,6 +18,7 @@ namespace rollsim::app {
 struct MeasureSectionSpec {
   std::optional<lab::PileAngleOptions> stacking_angle;
   std::optional<lab::PenetrometerSettings> penetrometer;
+  std::optional<lab::CompressionSettings> compression;
   // measured firmness drawn against the curve: a CSV with depth_mm and this column (Table 2's block_90mm_kPa)
   std::optional<std::filesystem::path> measured_file;
   std::string measured_column;

@@ -108,6 +108,47 @@ json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, co
   return out;
 }
 
+json compression_stage(const lab::CompressionSettings& s, const dem::Model& model, const dem::Particles& bed, const fs::path& dir) {
+  spdlog::info("compression test: platen at {} m/s to {:.3g} % strain{}", s.speed_m_s, 100 * s.max_strain,
+               s.unload ? ", then back up" : "");
+  dem::State state;
+  state.particles = bed;
+  ProgressBar bar(std::cerr, 0, 1000, 1.0, progress_options_for_stderr());
+  const lab::CompressionResult r = lab::run_compression_test(model, state, s, [&](double f) {
+    bar.update(static_cast<std::int64_t>(f * 1000), f);
+  });
+  bar.finish(1000, 1.0);
+  std::string csv = "time_s,platen_z_m,force_N,strain,stress_kPa,loading\n";
+  for (std::size_t k = 0; k < r.force_N.size(); ++k)
+    csv += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{}\n", r.time_s[k], r.platen_z_m[k], r.force_N[k], r.strain[k],
+                       r.force_N[k] / r.area_m2 / 1e3, int(r.loading[k]));
+  write_text(dir / "compression.csv", csv);
+  write_text(dir / "stress_strain.svg", lab::stress_strain_svg(r, "unconfined compression: stress against strain"));
+  json at_strain = json::object();
+  for (const auto& [strain, stress] : r.stress_at_strain_Pa) at_strain[fmt::format("{:g}", 100 * strain)] = stress / 1e3;
+  json c = {{"peak_stress_kPa", r.peak_stress_Pa / 1e3},
+            {"strain_at_peak", r.strain_at_peak},
+            {"stress_kPa_at_strain_pct", at_strain},
+            {"broken_bond_fraction", r.broken_bond_fraction()},
+            {"bonds_formed", r.bonds_formed},
+            {"bonds_broken", r.bonds_broken},
+            {"height_m", r.height_m},
+            {"diameter_m", r.diameter_m},
+            {"contact_z_m", r.contact_z_m},
+            {"particles", r.particles},
+            {"steps", r.steps},
+            {"wall_time_s", r.wall_s},
+            {"files", {"lab/compression.csv", "lab/stress_strain.svg"}}};
+  if (r.permanent_strain) {
+    c["permanent_strain"] = *r.permanent_strain;
+    c["recovered_strain"] = r.strain_max() - *r.permanent_strain;
+  }
+  spdlog::info("compression test: strength {:.4g} kPa at {:.3g} % strain, {} of {} bonds broken{}", r.peak_stress_Pa / 1e3,
+               100 * r.strain_at_peak, r.bonds_broken, r.bonds_formed,
+               r.permanent_strain ? fmt::format(", permanent strain {:.3g} %", 100 * *r.permanent_strain) : "");
+  return json{{"compression", c}};
+}
+
 }  // namespace
 
 json run_measure_stage(const MeasureSectionSpec& m, const dem::Model& model, const dem::Particles& bed, const fs::path& output_dir) {
@@ -118,6 +159,7 @@ json run_measure_stage(const MeasureSectionSpec& m, const dem::Model& model, con
   json out = json::object();
   if (m.stacking_angle) out.update(stacking_stage(*m.stacking_angle, bed, dir));
   if (m.penetrometer) out.update(penetrometer_stage(m, model, bed, dir));
+  if (m.compression) out.update(compression_stage(*m.compression, model, bed, dir));
   return out;
 }
 

@@ -139,6 +139,8 @@ class ParticleBuilder {
       row->clod_diameter_m = 0.0;
       row->clod_shape = c.clod;
     }
+    // one bed per scene (the first source), so its cache folder is the scene's
+    if (!bed.template_cache_dir.empty()) templates_ = dem::ClodTemplateCache(bed.template_cache_dir);
     dem::SoilBedPlan plan;
     dem::State loose;
     double height_m = 0.0;
@@ -161,6 +163,9 @@ class ParticleBuilder {
     }
     spdlog::info("soil bed: {} spheres, {} clods, loose {:.3f} m tall; {}", loose.particles.size(), clods, height_m,
                  classes);
+    if (!bed.template_cache_dir.empty())
+      spdlog::info("clod templates: {} packed, {} read from {}", templates_.packed(), templates_.loaded(),
+                   bed.template_cache_dir.string());
     start_from(std::move(loose), bed.loose_at);
   }
 

@@ -405,7 +405,8 @@ dem::ClodShape read_clod_shape(const YamlSection& clod) {
 
 SoilBedSourceSpec read_soil_bed(const YamlSection& bed, std::uint64_t default_seed) {
   expect_keys(bed, {"size_table", "classes", "bin_m", "material", "seed", "bed_solid_fraction",
-                    "loose_solid_fraction", "clod_kind", "templates_per_class", "sphere_diameter_m", "template_seed"});
+                    "loose_solid_fraction", "clod_kind", "templates_per_class", "sphere_diameter_m", "template_seed",
+                    "template_cache_dir"});
   SoilBedSourceSpec spec;
   dem::SoilBedRequest& q = spec.request;
   spec.size_table = bed.required_file("size_table");
@@ -451,6 +452,7 @@ SoilBedSourceSpec read_soil_bed(const YamlSection& bed, std::uint64_t default_se
       bed.optional<std::int64_t>("seed", static_cast<std::int64_t>(default_seed), Range::non_negative()));
   spec.material = bed.required<std::string>("material");
   spec.material_at = SceneKey(bed, "material");
+  spec.template_cache_dir = bed.optional_folder("template_cache_dir");
   return spec;
 }
 

@@ -105,6 +105,9 @@ struct SoilBedSourceSpec {
   std::filesystem::path size_table;  // absolute; exists (read by compile())
   std::vector<SoilBedClassSpec> classes;
   std::string material;
+  // template_cache_dir: packed clod templates are kept here (dem::ClodTemplateCache) and read back bit for
+  // bit by later runs, so a sweep of many runs packs each clod once; empty: packed in memory every run.
+  std::filesystem::path template_cache_dir;
   SceneKey table_at, classes_at, bin_at, kind_at, loose_at, material_at;
 };
 

@@ -433,6 +433,18 @@ std::filesystem::path YamlSection::required_file(std::string_view key) const {
   return std::filesystem::weakly_canonical(resolved, ec);
 }
 
+std::filesystem::path YamlSection::optional_folder(std::string_view key) const {
+  const auto value = lookup(*document_, path_, *node_, key);
+  if (!value) return {};
+  const std::filesystem::path named = Converter<std::string>::get(*document_, *value, Range::any());
+  if (named.empty()) fail_at(*document_, *value, "a folder name must not be empty");
+  const std::filesystem::path resolved = named.is_absolute() ? named : document_->directory / named;
+  std::error_code ec;
+  if (std::filesystem::exists(resolved, ec) && !std::filesystem::is_directory(resolved, ec))
+    fail_at(*document_, *value, "not a folder: '" + named.string() + "' (" + resolved.string() + " is a file)");
+  return std::filesystem::weakly_canonical(resolved, ec);
+}
+
 std::vector<std::string> YamlSection::keys() const {
   std::vector<std::string> out;
   for (auto it = node_->begin(); it != node_->end(); ++it) out.push_back(it->first.Scalar());

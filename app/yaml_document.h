@@ -126,6 +126,9 @@ class YamlSection {
 
   // A file named relative to the scene file's folder, which must exist; returned as an absolute path.
   std::filesystem::path required_file(std::string_view key) const;
+  // A folder named relative to the scene file's folder, which need not exist yet (a cache the run fills);
+  // empty when the key is absent.
+  std::filesystem::path optional_folder(std::string_view key) const;
 
   // Keys of this map in file order (asks for none of them).
   std::vector<std::string> keys() const;

@@ -1,6 +1,8 @@
 #include "dem/clod_templates.h"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -351,19 +353,32 @@ const ClodTemplate& ClodTemplateCache::get(const ClodShape& shape, const ClodPac
   if (!directory_.empty()) {
     const auto file = file_for(key);
     if (std::filesystem::exists(file)) {
-      ClodTemplate t = read_clod_template(file);
-      t.shape = shape;
-      if (t.key == key) {
-        ++loaded_;
-        return templates_.emplace(key, std::move(t)).first->second;
+      // A file that does not read (another program's, a disk that filled) is packed again and replaced.
+      try {
+        ClodTemplate t = read_clod_template(file);
+        t.shape = shape;
+        if (t.key == key) {
+          ++loaded_;
+          return templates_.emplace(key, std::move(t)).first->second;
+        }
+      } catch (const std::exception& e) {
+        spdlog::warn("clod template {} does not read ({}); packing it again", file.string(), e.what());
+      } catch (...) {  // the HDF5 C++ API's exceptions are not std::exception
+        spdlog::warn("clod template {} does not read (HDF5 error); packing it again", file.string());
       }
     }
   }
   ClodTemplate t = pack_clod_template(shape, options);
   ++packed_;
   if (!directory_.empty()) {
+    // Written under a name of this process and renamed: runs of a sweep share the folder, and a reader
+    // never sees a half-written template (rename is atomic within a folder; the last writer wins, and
+    // every writer writes the same bits).
     std::filesystem::create_directories(directory_);
-    write_clod_template(file_for(key), t);
+    const auto file = file_for(key);
+    const auto part = std::filesystem::path(file).concat(fmt::format(".part{}", ::getpid()));
+    write_clod_template(part, t);
+    std::filesystem::rename(part, file);
   }
   return templates_.emplace(key, std::move(t)).first->second;
 }

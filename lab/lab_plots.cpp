@@ -56,6 +56,22 @@ std::string firmness_curve_svg(const FirmnessCurve& curve, const std::vector<std
   return xy_plot_svg(p);
 }
 
+std::string stress_strain_svg(const CompressionResult& r, const std::string& title) {
+  XyPlot p;
+  p.title = title;
+  p.x_label = "strain (%)";
+  p.y_label = "stress (kPa)";
+  XySeries load{"loading", {}, {}, "#1f77b4"}, unload{"unloading", {}, {}, "#d62728"};
+  for (std::size_t k = 0; k < r.force_N.size(); ++k) {
+    XySeries& s = r.loading[k] ? load : unload;
+    s.x.push_back(100 * r.strain[k]);
+    s.y.push_back(r.force_N[k] / r.area_m2 / 1e3);
+  }
+  p.series.push_back(load);
+  if (!unload.x.empty()) p.series.push_back(unload);
+  return xy_plot_svg(p);
+}
+
 std::string surface_profile_svg(const std::vector<double>& distance_m, const std::vector<double>& before_m,
                                 const std::vector<double>& after_m, const std::string& title) {
   XyPlot p;

@@ -1,13 +1,15 @@
 #pragma once
 // The plots of the virtual lab that a person would rather look at than read (SVG, next to the run file):
 // the pile's side view with its boundary points and fitted flank lines; firmness against depth with the
-// paper's measured points; a surface profile before and after the machine's pass.
+// paper's measured points; stress against strain of a compression test; a surface profile before and after
+// the machine's pass.
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "dem/types.h"
+#include "lab/compression_test.h"
 #include "lab/firmness_curve.h"
 #include "lab/pile_angle.h"
 
@@ -18,6 +20,9 @@ std::string pile_side_view_svg(const PileAngle& pile, std::span<const Vec3> posi
 // measured: (depth mm, kPa) points to draw against the curve (Table 2's column for the clod size), may be empty.
 std::string firmness_curve_svg(const FirmnessCurve& curve, const std::vector<std::pair<double, double>>& measured,
                                const std::string& title);
+
+// Stress (kPa) against strain (%) of a compression test: loading and unloading as two lines.
+std::string stress_strain_svg(const CompressionResult& r, const std::string& title);
 
 std::string surface_profile_svg(const std::vector<double>& distance_m, const std::vector<double>& before_m,
                                 const std::vector<double>& after_m, const std::string& title);

@@ -1,6 +1,7 @@
 #pragma once
 // Access to the paper's tables in data/paper/ (copied from the study) and the comparison "equal to the printed
 // precision" used by the reproduction tests.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -35,7 +36,9 @@ inline bool matches_printed(double value, const std::string& printed) {
   std::erase(digits, '*');
   if (digits.rfind("<", 0) == 0) return value < std::stod(digits.substr(1));
   const double half_unit = 0.5 * std::pow(10.0, -printed_decimals(digits));
-  return std::abs(value - std::stod(digits)) <= half_unit * (1.0 + 1e-9) + 1e-12;
+  // A value on a rounding tie (28882.985 printed as 28 882.98) may come out a few ulps either side of it
+  // depending on the order of the sums (a build without FMA): the slack scales with the value.
+  return std::abs(value - std::stod(digits)) <= half_unit * (1.0 + 1e-9) + 1e-12 * std::max(1.0, std::abs(value));
 }
 
 inline FitReport fit_paper_table(const std::string& file, const std::string& response,

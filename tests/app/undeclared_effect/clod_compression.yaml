@@ -1,0 +1,33 @@
+# The baseline model of the undeclared-effect tests with bonds: an unconfined compression test (platen at
+# speed_m_s to 20 % strain and back) of a settled weak bonded clod (clod_settle.yaml's state file). Its bonds
+# form afresh when the test starts, at 3 kPa: weaker than the 5 kPa that kept the clod whole when it was
+# dropped onto the plate, so that a good part of them breaks within 20 % strain. The
+# candidate effects' keys are all present and off: moisture at its reference water content with slope 0, a
+# rate gain of 0, a confinement of 0 (the bond records its overburden at formation all the same).
+name: clod_compression
+seed: 1
+time: {step_s: auto, safety_fraction: 0.2, duration_s: 0.001}
+domain: {lo: [-0.1, -0.1, -0.02], hi: [0.2, 0.2, 0.2]}
+contact_law: {normal: hertz, damping: hertz_restitution, tangential: mindlin_no_slip, rolling: cdt,
+              bond: parallel_bond, bond_formation_time_s: 0.0, bond_contact_radius_factor: 1.2}
+materials:
+  soil:  {density_kg_m3: 2680, shear_modulus_Pa: 1.2e6, poisson_ratio: 0.38}
+  steel: {density_kg_m3: 7850, shear_modulus_Pa: 7.0e10, poisson_ratio: 0.3}
+interactions:
+  - pair: [soil, soil]
+    restitution: 0.45
+    friction_static: 0.32
+    friction_rolling: 0.10
+    bond: {normal_stiffness_N_m3: 2.1e6, shear_stiffness_N_m3: 2.2e6, normal_strength_Pa: 3.0e3,
+           shear_strength_Pa: 3.0e3, disc_radius_m: 0.004,
+           rate: {gain_per_decade: 0, reference_strain_rate_1_s: 0.1},
+           confinement: {strength_per_overburden_stress: 0, bulk_density_kg_m3: 1300}}
+    moisture: {water_content: 0.256, reference_water_content: 0.256, bond_strength_slope_per_pct: 0}
+  - {pair: [soil, steel], restitution: 0.40, friction_static: 0.51, friction_rolling: 0.15}
+walls:
+  - {name: plate, material: steel, shape: {type: plane, normal: [0, 0, 1]}}
+particles:
+  - state_file: {file: clod50/bed.h5, material: soil}
+measure:
+  compression: {material: steel, speed_m_s: 0.05, max_strain: 0.2, report_strains_pct: [8, 12, 16]}
+output: {series_interval_s: 0.1, fields: [position, radius, id]}
