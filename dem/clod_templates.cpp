@@ -214,8 +214,12 @@ bool inside_closed_mesh(const geometry::TriangleMesh& mesh, const Vec3& x) {
   });
 }
 
+// Bumped whenever the packing itself changes (its steps, the DEM it settles with), so that templates a cache
+// folder kept from an older build are packed again rather than read.
+constexpr int kPackingVersion = 1;
+
 std::string clod_template_key(const ClodShape& shape, const ClodPackingOptions& o) {
-  std::string key = shape.describe();
+  std::string key = fmt::format("packing {}: {}", kPackingVersion, shape.describe());
   if (shape.kind == ClodShape::Kind::Mesh) {
     std::ifstream in(shape.mesh_file, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

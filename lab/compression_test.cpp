@@ -114,6 +114,8 @@ CompressionResult run_compression_test(const dem::Model& bed_model, const dem::S
     if (touched && out.strain.back() >= s.max_strain) break;
   }
   if (!touched) throw std::invalid_argument("compression test: the platen never met the specimen");
+  // strains from first contact: the samples before it are negative, so no stress window takes them in
+  for (std::size_t n = 0; n < out.strain.size(); ++n) out.strain[n] = (out.contact_z_m - out.platen_z_m[n]) / out.height_m;
   const dem::BondList& bonds = sim.state().bonds;
   out.bonds_broken = bonds.broken_total;
   out.bonds_formed = static_cast<std::int64_t>(bonds.size()) + bonds.broken_total;

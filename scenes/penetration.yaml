@@ -57,6 +57,7 @@ particles:
       sphere_diameter_m: 0.010
       clod_kind: bonded
       templates_per_class: 1
+      template_cache_dir: ../out/clod_templates   # packed once per clod size, read back by later runs
       material: soil
 
 measure:

@@ -12,6 +12,9 @@
 # Why clang for TSan: GCC's libgomp is not built with TSan, so TSan cannot see its barriers and reports every
 # OpenMP loop as a race. LLVM's libomp with OMP_TOOL_LIBRARIES=libarcher.so tells TSan about the runtime's
 # synchronisation (Debian: libomp-14-dev ships libarcher.so), so what is left is in our code.
+# ignore_noninstrumented_modules=1, as Archer asks: Debian's libomp.so itself is not built with TSan, and
+# without it TSan reports the runtime's own mutex set-up (pthread_mutex_init in a worker against
+# pthread_mutex_lock in the main thread, both inside libomp); our code is instrumented and still checked.
 # A report fails the run (halt_on_error); exit status non-zero then.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -49,10 +52,21 @@ case "$mode" in
       -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DROLLSIM_SANITIZE=thread "${launcher[@]}" \
       > build-tsan/configure.log 2>&1 || { cat build-tsan/configure.log; exit 1; }
     cmake --build build-tsan -j "$jobs" --target dem_thread_tests
+    export OMP_NUM_THREADS=4 OMP_TOOL_LIBRARIES=$archer
+    export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1
+    # the canary first (tests/sanitize/omp_race_canary.cpp): the set-up must see a deliberate race
+    canary=tests/sanitize/omp_race_canary.cpp
+    clang++-14 -O1 -g -fopenmp -fsanitize=thread "$canary" -o build-tsan/omp_race_canary
+    clang++-14 -O1 -g -fopenmp -fsanitize=thread -DROLLSIM_CANARY_REDUCTION "$canary" -o build-tsan/omp_reduction_canary
+    if build-tsan/omp_race_canary > build-tsan/omp_race_canary.log 2>&1; then
+      echo "sanitize tsan: the canary's deliberate race went unreported: this set-up cannot check anything"; exit 1
+    fi
+    build-tsan/omp_reduction_canary > /dev/null ||
+      { echo "sanitize tsan: the canary's correct reduction was reported: the set-up gives false reports"; exit 1; }
+    echo "sanitize tsan: canary ok (the deliberate race is reported, the reduction is not)"
     echo "sanitize tsan: dem_thread_tests --gtest_filter=$filter on 4 threads"
     status=0
-    OMP_NUM_THREADS=4 OMP_TOOL_LIBRARIES=$archer TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
-      build-tsan/tests/dem/dem_thread_tests --gtest_filter="$filter" || status=1
+    build-tsan/tests/dem/dem_thread_tests --gtest_filter="$filter" || status=1
     ;;
   *)
     echo "usage: tools/sanitize.sh asan|asan-all|tsan [GTEST_FILTER]"; exit 2 ;;

@@ -110,3 +110,29 @@ TEST(Conservation, ResultIsIndependentOfThreadCount) {
   EXPECT_EQ(one, two);
   EXPECT_EQ(one, three);
 }
+
+// The same with the candidate effects' contact law: EEPA (plastic loading and unloading branches, a constant
+// pull-off and an adhesive branch, whose contacts stay active beyond touching) and elastic-plastic rolling.
+TEST(Conservation, ResultIsIndependentOfThreadCountWithPlasticAdhesiveContacts) {
+  auto run = [](int threads, double plasticity_ratio) {
+    omp_set_num_threads(threads);
+    ContactLaw law = fixtures::law(DampingPart::HertzRestitution, TangentialPart::MindlinNoSlip,
+                                   RollingPart::ElasticPlasticSpringDashpot);
+    law.normal = NormalPart::Eepa;
+    PairProperties props{0.45, 0.32, 0.1};
+    props.eepa.plasticity_ratio = plasticity_ratio;
+    props.eepa.pull_off_force_N = 0.005;
+    props.eepa.adhesive_stiffness_N_m_x = 2.0e4;
+    auto sim = box_of_spheres(props, law, 3000, 1e-4, 22, 0.2, 0.2);
+    sim.advance(600);
+    return state_hash(sim.state());
+  };
+  const auto one = run(1, 0.5);
+  const auto two = run(2, 0.5);
+  const auto three = run(3, 0.5);
+  const auto elastic = run(1, 0.0);
+  omp_set_num_threads(2);
+  EXPECT_EQ(one, two);
+  EXPECT_EQ(one, three);
+  EXPECT_NE(one, elastic);  // the plastic branches did act in these 600 steps
+}

@@ -47,12 +47,19 @@ TEST(SoilBed, VolumeFractionsFollowTable1) {
   const SoilBedPlan plan = plan_soil_bed(q, cache);
   double height = 0;
   const State loose = place_soil_bed(q, plan, cache, &height);
-  // tolerance: a class gets whole clods, so its share can miss by half a clod (plus the renormalisation)
+  // tolerance: a class gets whole clods, so its own share can miss by half a clod; and every class's
+  // rounding changes the total the shares are of, which moves each share by up to its fraction times the
+  // sum of all the classes' half clods (the 11 clods of 70 mm are 2.9 % of the bed each)
+  auto half_clod_of = [&](const auto& c) {
+    return c.clods > 0 ? 0.5 * c.solid_volume_m3 / static_cast<double>(c.clods) / plan.solid_volume_m3
+                       : 0.5 * 4.0 / 3.0 * std::numbers::pi * 1.25e-7 / plan.solid_volume_m3;
+  };
+  double all_half_clods = 0;
+  for (const auto& c : plan.classes) all_half_clods += half_clod_of(c);
   double spheres = 0;
   for (const auto& c : plan.classes) {
-    const double half_clod = c.clods > 0 ? 0.5 * c.solid_volume_m3 / static_cast<double>(c.clods) / plan.solid_volume_m3
-                                         : 0.5 * 4.0 / 3.0 * std::numbers::pi * 1.25e-7 / plan.solid_volume_m3;
-    const double tolerance = half_clod + 0.01 * c.size_class.volume_fraction;
+    const double half_clod = half_clod_of(c);
+    const double tolerance = half_clod + c.size_class.volume_fraction * all_half_clods;
     std::printf("class %-7s: %3lld clods, %5lld spheres, volume fraction %.4f (Table 1: %.4f, tolerance %.4f)\n",
                 c.size_class.label.c_str(), static_cast<long long>(c.clods), static_cast<long long>(c.spheres),
                 c.achieved_fraction, c.size_class.volume_fraction, tolerance);
