@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <numbers>
+#include <utility>
 
 #include "app/progress_bar.h"
 #include "calibration/atomic_file.h"
@@ -114,7 +115,7 @@ json compression_stage(const lab::CompressionSettings& s, const dem::Model& mode
   dem::State state;
   state.particles = bed;
   ProgressBar bar(std::cerr, 0, 1000, 1.0, progress_options_for_stderr());
-  const lab::CompressionResult r = lab::run_compression_test(model, state, s, [&](double f) {
+  const lab::CompressionResult r = lab::run_compression_test(model, std::move(state), s, [&](double f) {
     bar.update(static_cast<std::int64_t>(f * 1000), f);
   });
   bar.finish(1000, 1.0);
@@ -141,7 +142,7 @@ json compression_stage(const lab::CompressionSettings& s, const dem::Model& mode
             {"files", {"lab/compression.csv", "lab/stress_strain.svg"}}};
   if (r.permanent_strain) {
     c["permanent_strain"] = *r.permanent_strain;
-    c["recovered_strain"] = r.strain_max() - *r.permanent_strain;
+    c["recovered_strain"] = r.max_strain_reached - *r.permanent_strain;
   }
   spdlog::info("compression test: strength {:.4g} kPa at {:.3g} % strain, {} of {} bonds broken{}", r.peak_stress_Pa / 1e3,
                100 * r.strain_at_peak, r.bonds_broken, r.bonds_formed,

@@ -8,7 +8,7 @@ const std::vector<ContactPartInfo>& part_table() {
   static const std::vector<ContactPartInfo> table = {
       {ContactSlot::Normal, "hertz", static_cast<int>(NormalPart::Hertz), "",
        "Hertz: F_n = 4/3 E* sqrt(R*) delta^1.5"},
-      {ContactSlot::Normal, "eepa", static_cast<int>(NormalPart::Eepa), "plastic overlap delta_p (scalar0)",
+      {ContactSlot::Normal, "eepa", static_cast<int>(NormalPart::Eepa), "plastic overlap delta_p^n (scalar0)",
        "EEPA elasto-plastic adhesion (Thakur et al. 2014): loading k1 delta^n, unloading k2 (delta^n - delta_p^n), "
        "adhesive f0 - k_adh delta^x"},
       {ContactSlot::Damping, "none", static_cast<int>(DampingPart::None), "", "no normal or tangential damping"},

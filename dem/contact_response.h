@@ -119,8 +119,8 @@ template <class Law>
       fn_elastic = 4.0 / 3.0 * c.E_star * contact_radius * g.overlap;
     }
   } else if constexpr (Law::normal == NormalPart::Eepa) {
-    // EEPA (dem/eepa.h): the plastic overlap delta_p lives in ContactHistory::scalar0 (m) and starts at 0 when
-    // the contact is made; damping and the tangential spring use the Hertz contact radius sqrt(R* delta)
+    // EEPA (dem/eepa.h): the plastic overlap lives in ContactHistory::scalar0 as delta_p^n (m^n) and starts at 0
+    // when the contact is made; damping and the tangential spring use the Hertz contact radius sqrt(R* delta)
     contact_radius = std::sqrt(g.R_star * g.overlap);
     const EepaProperties& e = c.eepa;
     kernels::EepaParameters q;
@@ -131,7 +131,7 @@ template <class Law>
     q.k_adh = e.adhesive_stiffness_N_m_x;
     q.x = e.adhesive_exponent;
     const kernels::EepaForce f = kernels::eepa_normal_force(q, g.overlap, was_touching ? h.scalar0 : 0.0);
-    h.scalar0 = f.plastic_overlap_m;
+    h.scalar0 = f.plastic_overlap_n;
     fn_elastic = f.force_N;
     // as for JKR: friction and rolling limits count the force above the adhesive floor, so an adhesive contact
     // resists sliding at zero and tensile load; without adhesion the floor is 0 and this is the plain force

@@ -1,7 +1,8 @@
 #pragma once
 // Edinburgh Elasto-Plastic Adhesion normal law (EEPA; Thakur, Morrissey, Sun, Chen & Ooi 2014, Granular Matter
 // 16:383-400, after Morrissey 2013), as small stateless functions. With the overlap delta > 0 and the plastic
-// overlap delta_p kept by the contact (ContactHistory::scalar0), the normal force (positive: repulsive) is
+// overlap delta_p kept by the contact (as delta_p^n, in ContactHistory::scalar0), the normal force (positive:
+// repulsive) is
 //   f = f0 + k1 delta^n                 loading,            while k2 (delta^n - delta_p^n) >= k1 delta^n
 //   f = f0 + k2 (delta^n - delta_p^n)   unloading/reloading, while it lies between the other two branches
 //   f = f0 - k_adh delta^x              adhesive,           while -k_adh delta^x >= k2 (delta^n - delta_p^n)
@@ -36,25 +37,26 @@ struct EepaParameters {
 };
 
 struct EepaForce {
-  double force_N;           // f, positive repulsive
-  double plastic_overlap_m; // delta_p after this evaluation
-  double adhesive_floor_N;  // f0 - k_adh delta^x: the lowest force the contact can carry at this overlap (<= 0)
+  double force_N;            // f, positive repulsive
+  double plastic_overlap_n;  // delta_p^n after this evaluation, m^n
+  double adhesive_floor_N;   // f0 - k_adh delta^x: the lowest force the contact can carry at this overlap (<= 0)
 };
 
-// The force at overlap delta > 0 for the plastic overlap delta_p carried from the previous step.
-inline EepaForce eepa_normal_force(const EepaParameters& q, double delta, double delta_p) {
+// The force at overlap delta > 0 for delta_p^n carried from the previous step. The contact keeps delta_p^n, not
+// delta_p: every branch uses the power, so the step needs no root of it (a pow per loading contact and step).
+inline EepaForce eepa_normal_force(const EepaParameters& q, double delta, double plastic_overlap_n) {
   const double dn = eepa_power(delta, q.n);
   const double f_load = q.k1 * dn;
-  const double f_unload = q.k2 * (dn - eepa_power(delta_p, q.n));
+  const double f_unload = q.k2 * (dn - plastic_overlap_n);
   const double f_adh = q.k_adh > 0.0 ? -q.k_adh * (q.x == q.n ? dn : eepa_power(delta, q.x)) : 0.0;
   if (f_unload >= f_load) {
     // the unloading branch through this point: k2 (delta^n - delta_p^n) = k1 delta^n
     const double dpn = dn * (1.0 - q.k1 / q.k2);
-    return {q.f0 + f_load, dpn > 0.0 ? std::pow(dpn, 1.0 / q.n) : 0.0, q.f0 + f_adh};
+    return {q.f0 + f_load, dpn > 0.0 ? dpn : 0.0, q.f0 + f_adh};
   }
-  if (f_unload > f_adh) return {q.f0 + f_unload, delta_p, q.f0 + f_adh};
+  if (f_unload > f_adh) return {q.f0 + f_unload, plastic_overlap_n, q.f0 + f_adh};
   // the reloading branch through this point: k2 (delta^n - delta_p^n) = -k_adh delta^x
-  return {q.f0 + f_adh, std::pow(dn - f_adh / q.k2, 1.0 / q.n), q.f0 + f_adh};
+  return {q.f0 + f_adh, dn - f_adh / q.k2, q.f0 + f_adh};
 }
 
 // Closed forms of one quasi-static cycle (load 0 -> delta_max, unload), without adhesion (f0 = k_adh = 0); the

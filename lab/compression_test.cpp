@@ -21,7 +21,7 @@ constexpr double kReleaseFractionOfPeak = 0.01;
 
 }  // namespace
 
-CompressionResult run_compression_test(const dem::Model& bed_model, const dem::State& bed, const CompressionSettings& s,
+CompressionResult run_compression_test(const dem::Model& bed_model, dem::State specimen, const CompressionSettings& s,
                                        const std::function<void(double)>& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
   if (!(s.speed_m_s > 0 && s.max_strain > 0 && s.max_strain < 1 && s.sample_interval_s > 0 && s.start_above_m >= 0 &&
@@ -29,7 +29,7 @@ CompressionResult run_compression_test(const dem::Model& bed_model, const dem::S
     throw std::invalid_argument("compression test: speed, sample interval and strain window must be > 0, max strain in (0, 1)");
   const int platen_material = bed_model.material_index(s.platen_material);
   if (platen_material < 0) throw std::invalid_argument("compression test: no material '" + s.platen_material + "' in the model");
-  const dem::Particles& p = bed.particles;
+  const dem::Particles& p = specimen.particles;
   if (p.size() == 0) throw std::invalid_argument("compression test: no specimen (the bed has no particles)");
 
   CompressionResult out;
@@ -42,7 +42,6 @@ CompressionResult run_compression_test(const dem::Model& bed_model, const dem::S
   out.area_m2 = 0.25 * std::numbers::pi * out.diameter_m * out.diameter_m;
   out.particles = p.size();
 
-  dem::State specimen = bed;
   specimen.time_s = 0.0;
   specimen.step = 0;
   specimen.bonds = {};  // formed afresh at the formation time of this run
@@ -90,32 +89,31 @@ CompressionResult run_compression_test(const dem::Model& bed_model, const dem::S
     out.time_s.push_back(sim.state().time_s);
     out.platen_z_m.push_back(w.position.z());
     out.force_N.push_back(w.force.z());
-    out.strain.push_back(out.height_m > 0 ? (out.contact_z_m - w.position.z()) / out.height_m : 0.0);
     out.loading.push_back(loading ? 1 : 0);
   };
+  auto strain_at = [&](double platen_z) { return (out.contact_z_m - platen_z) / out.height_m; };
   const double height_estimate = hi.z() - lo.z();
   const double most_travel = s.start_above_m + height_estimate * (s.max_strain + 0.5);
+  const double sample_travel = s.speed_m_s * dt * static_cast<double>(steps_per_sample);
   double peak_force = 0.0;
   bool touched = false;
   // loading
-  for (double travel = 0.0; travel < most_travel;) {
+  for (double travel = 0.0; travel < most_travel; travel += sample_travel) {
     move(-s.speed_m_s, steps_per_sample);
-    travel += s.speed_m_s * dt * static_cast<double>(steps_per_sample);
     const double f = sim.state().walls[k].force.z();
     if (!touched && f > kContactThreshold_N) {
       touched = true;
       // the sample before is the last without contact: the specimen's top lies between the two
-      out.contact_z_m = z + s.speed_m_s * dt * static_cast<double>(steps_per_sample);
+      out.contact_z_m = z + sample_travel;
       out.height_m = out.contact_z_m - lo.z();
     }
     record(true);
     peak_force = std::max(peak_force, f);
     if (progress) progress(std::min(0.5, 0.5 * travel / (s.start_above_m + height_estimate * s.max_strain)));
-    if (touched && out.strain.back() >= s.max_strain) break;
+    if (touched && strain_at(z) >= s.max_strain) break;
   }
   if (!touched) throw std::invalid_argument("compression test: the platen never met the specimen");
-  // strains from first contact: the samples before it are negative, so no stress window takes them in
-  for (std::size_t n = 0; n < out.strain.size(); ++n) out.strain[n] = (out.contact_z_m - out.platen_z_m[n]) / out.height_m;
+  out.max_strain_reached = strain_at(z);
   const dem::BondList& bonds = sim.state().bonds;
   out.bonds_broken = bonds.broken_total;
   out.bonds_formed = static_cast<std::int64_t>(bonds.size()) + bonds.broken_total;
@@ -125,15 +123,17 @@ CompressionResult run_compression_test(const dem::Model& bed_model, const dem::S
     const double back = out.contact_z_m - z;
     for (double travel = 0.0; travel < back;) {
       move(s.speed_m_s, steps_per_sample);
-      travel += s.speed_m_s * dt * static_cast<double>(steps_per_sample);
+      travel += sample_travel;
       record(false);
       if (progress) progress(0.5 + 0.5 * std::min(1.0, travel / back));
       if (out.force_N.back() <= release_N) {
-        out.permanent_strain = std::max(0.0, out.strain.back());
+        out.permanent_strain = std::max(0.0, strain_at(z));
         break;
       }
     }
   }
+  // strains from first contact (the samples before it negative, so no stress window takes them in)
+  for (const double platen_z : out.platen_z_m) out.strain.push_back(strain_at(platen_z));
   // strength and the loading curve
   for (std::size_t n = 0; n < out.force_N.size(); ++n)
     if (out.loading[n] && out.force_N[n] / out.area_m2 > out.peak_stress_Pa) {
@@ -145,7 +145,7 @@ CompressionResult run_compression_test(const dem::Model& bed_model, const dem::S
     int count = 0;
     for (std::size_t n = 0; n < out.force_N.size(); ++n)
       if (out.loading[n] && std::abs(out.strain[n] - at) <= 0.5 * s.average_strain_window) sum += out.force_N[n], ++count;
-    if (count > 0 && at <= out.strain_max() + 0.5 * s.average_strain_window)
+    if (count > 0 && at <= out.max_strain_reached + 0.5 * s.average_strain_window)
       out.stress_at_strain_Pa.emplace_back(at, sum / count / out.area_m2);
   }
   out.steps = sim.state().step;

@@ -9,7 +9,6 @@
 // (floor to top); stress is the platen's force over the specimen's initial cross-section pi D^2 / 4, D its
 // larger horizontal extent. Bonds form afresh at the contact law's formation time of this run (as in the
 // penetrometer), so a bonded clod's bonds carry the state of the bed the run left, not its history.
-#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -43,27 +42,23 @@ struct CompressionResult {
   double area_m2 = 0.0;             // pi D^2 / 4
   double peak_stress_Pa = 0.0;      // unconfined compressive strength within max_strain
   double strain_at_peak = 0.0;
+  double max_strain_reached = 0.0;  // the strain where loading ended (max_strain, to within one sample)
   std::vector<std::pair<double, double>> stress_at_strain_Pa;  // (strain, mean stress) for each report strain reached
-  std::optional<double> permanent_strain;  // unloading: the strain where the force first falls to the contact
-                                           // threshold; nullopt without unloading or if it never does
+  std::optional<double> permanent_strain;  // unloading: the strain where the force first falls to 1 % of the
+                                           // peak (or 1 mN); nullopt without unloading or if it never does
   std::int64_t bonds_formed = 0;
   std::int64_t bonds_broken = 0;    // by the end of loading
   std::size_t particles = 0;
   std::int64_t steps = 0;
   double wall_s = 0.0;
 
-  double strain_max() const {  // the largest strain of loading
-    double m = 0.0;
-    for (std::size_t n = 0; n < strain.size(); ++n)
-      if (loading[n]) m = std::max(m, strain[n]);
-    return m;
-  }
   double broken_bond_fraction() const { return bonds_formed > 0 ? double(bonds_broken) / double(bonds_formed) : 0.0; }
 };
 
 // progress(fraction in [0, 1]). Throws std::invalid_argument for a platen material that is not in the model,
 // an empty specimen, non-positive settings, or a platen that never meets the specimen.
-CompressionResult run_compression_test(const dem::Model& bed_model, const dem::State& bed, const CompressionSettings& settings,
+// The specimen is taken by value: the test runs on it (a caller done with its bed moves it in).
+CompressionResult run_compression_test(const dem::Model& bed_model, dem::State specimen, const CompressionSettings& settings,
                                        const std::function<void(double)>& progress = {});
 
 }  // namespace rollsim::lab

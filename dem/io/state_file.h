@@ -15,7 +15,7 @@
 //                            velocity_{x,y,z}_m_s, angular_momentum_{x,y,z}, force_{x,y,z}, torque_{x,y,z}, body,
 //                            first_member, member_count; members in /series/state_clump_members (id, offset_{x,y,z})
 //   /series/state_pairs      id_i, id_j, tangential_{x,y,z}, rolling_torque_{x,y,z}, scalar0 (pairs in touch;
-//                            scalar0 is the EEPA plastic overlap, m)
+//                            scalar0 is the EEPA plastic overlap as delta_p^n, m^n)
 //   /series/state_wall_contacts  id, wall, feature, tangential_{x,y,z}, rolling_torque_{x,y,z}, scalar0
 //   /series/state_walls      position_{x,y,z}, orientation_{w,x,y,z}, velocity_{x,y,z}, angular_velocity_{x,y,z},
 //                            torque_reference_{x,y,z}

@@ -79,10 +79,10 @@ TEST(CompressionTest, OneSphereFollowsHertzAtBothContacts) {
     EXPECT_NEAR(stress / theory, 1.0, 0.005) << "strain " << strain;
   }
   // loading goes on to the asked strain, the peak at its end (Hertz only hardens)
-  EXPECT_NEAR(r.strain_max(), 0.2, 0.002);
-  EXPECT_NEAR(r.strain_at_peak, r.strain_max(), 1e-9);
+  EXPECT_NEAR(r.max_strain_reached, 0.2, 0.002);
+  EXPECT_NEAR(r.strain_at_peak, r.max_strain_reached, 1e-9);
   ASSERT_TRUE(r.permanent_strain.has_value());
-  EXPECT_NEAR(*r.permanent_strain, r.strain_max() * std::pow(0.01, 2.0 / 3.0), 0.001);
+  EXPECT_NEAR(*r.permanent_strain, r.max_strain_reached * std::pow(0.01, 2.0 / 3.0), 0.001);
   EXPECT_EQ(r.bonds_formed, 0);
   EXPECT_EQ(r.broken_bond_fraction(), 0.0);
 }
@@ -92,7 +92,7 @@ TEST(CompressionTest, APlasticSphereKeepsItsPermanentStrain) {
     const OneSphere s = one_sphere(lambda);
     const CompressionResult r = run_compression_test(s.model, s.state, slow_platen());
     ASSERT_TRUE(r.permanent_strain.has_value());
-    const double theory = r.strain_max() * std::pow(lambda + 0.01 * (1 - lambda), 2.0 / 3.0);
+    const double theory = r.max_strain_reached * std::pow(lambda + 0.01 * (1 - lambda), 2.0 / 3.0);
     std::printf("lambda_p %.1f: permanent strain %.4f, EEPA %.4f\n", lambda, *r.permanent_strain, theory);
     EXPECT_NEAR(*r.permanent_strain / theory, 1.0, 0.01);
     // the loading branch is Hertz's
