@@ -1,11 +1,16 @@
 #include "dem/contact_forces.h"
 #include "dem/parallel.h"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <atomic>
 #include <limits>
 
 #include "dem/bonds.h"
 #include "dem/contact_response.h"
+#include "dem/hertz_mindlin_batch.h"
+#include "dem/thread_blocks.h"
 #include "dem/integrator.h"
 
 namespace rollsim::dem {
@@ -21,83 +26,288 @@ inline double contact_surface_energy(const Model& model, const Particles& p, siz
   return model.pair(p.material[i], p.material[j]).surface_energy_J_m2;
 }
 
-// Stage 1: every pair of the half list, in parallel over rows; results go to the pair's own slots.
+// One pair of the half list at the current positions: updates its touching flag and history and, when the
+// pair is in contact, fills r and returns true.
 template <class Law>
-void pair_contacts(const Model& model, State& s) {
-  Particles& p = s.particles;
-  PairList& pl = s.pairs;
-  const double dt = model.time_step_s;
-  const std::int64_t n = static_cast<std::int64_t>(p.size());
+[[gnu::always_inline]] inline bool evaluate_pair(const Model& model, const Particles& p, PairList& pl, size_t i,
+                                                 size_t kk, ContactResult& r) {
   const size_t nm = model.materials.size();
-#pragma omp parallel for schedule(static) if (n >= kParallelMinItems)
-  for (std::int64_t ii = 0; ii < n; ++ii) {
-    const size_t i = static_cast<size_t>(ii);
-    const Vec3 xi = p.position[i];
-    const double ri = p.radius[i];
-    const size_t mat_i = static_cast<size_t>(p.material[i]) * nm;
+  const size_t j = static_cast<size_t>(pl.partner[kk]);
+  const Vec3 d = p.position[i] - p.position[j];
+  const double dist2 = d.squaredNorm();
+  const double ri = p.radius[i], rj = p.radius[j];
+  const double rsum = ri + rj;
+  const bool was_touching = pl.touching[kk] != 0;
+  const size_t pair_ij = static_cast<size_t>(p.material[i]) * nm + static_cast<size_t>(p.material[j]);
+  [[maybe_unused]] double gamma = 0.0;  // JKR: surface energy of this contact
+  if (dist2 >= rsum * rsum) {
+    bool holds = false;  // a JKR contact, once made, holds down to the negative overlap delta_c
+    if constexpr (Law::cohesion == CohesionPart::Jkr) {
+      if (was_touching) {
+        gamma = contact_surface_energy(model, p, i, j);
+        const PairConstants& c = model.pair_constants[pair_ij];
+        holds = gamma > 0.0 &&
+                rsum - std::sqrt(dist2) > kernels::jkr_critical_overlap(c.E_star, pl.r_star[kk], gamma);
+      }
+    }
+    if (!holds) {
+      if (was_touching) {  // contact broken: its history goes with it
+        pl.touching[kk] = 0;
+        pl.history[kk] = ContactHistory{};
+      }
+      return false;
+    }
+  } else {
+    if constexpr (Law::cohesion == CohesionPart::Jkr) gamma = contact_surface_energy(model, p, i, j);
+  }
+  const double dist = std::sqrt(dist2);
+  const Vec3 nrm = d * (1.0 / dist);
+  const double overlap = rsum - dist;
+  ContactGeometry g;
+  g.surface_energy_J_m2 = gamma;
+  g.normal = nrm;
+  g.overlap = overlap;
+  g.R_star = pl.r_star[kk];
+  g.m_star = pl.m_star[kk];
+  g.arm_i = ri - 0.5 * overlap;
+  g.arm_j = rj - 0.5 * overlap;
+  g.radius_i = ri;
+  g.radius_j = rj;
+  g.inv_inertia_i = p.inv_inertia[i];
+  g.inv_inertia_j = p.inv_inertia[j];
+  if constexpr (Law::rolling == RollingPart::ElasticPlasticSpringDashpot) {
+    const double Ii = 1.0 / p.inv_inertia[i] + p.mass[i] * ri * ri;
+    const double Ij = 1.0 / p.inv_inertia[j] + p.mass[j] * rj * rj;
+    g.rolling_inertia = 1.0 / (1.0 / Ii + 1.0 / Ij);
+  } else {
+    g.rolling_inertia = 0.0;
+  }
+  ContactKinematics kin;
+  // a named vector: the cross product of the sum expression was not inlined (a call per contact)
+  const Vec3 surface_spin = g.arm_i * p.angular_velocity[i] + g.arm_j * p.angular_velocity[j];
+  kin.relative_velocity = p.velocity[i] - p.velocity[j] - surface_spin.cross(nrm);
+  kin.relative_angular_velocity = p.angular_velocity[i] - p.angular_velocity[j];
+  r = evaluate_contact<Law>(model.law, model.pair_constants[pair_ij], g, kin, pl.history[kk], was_touching,
+                            model.time_step_s);
+  pl.touching[kk] = 1;
+  return true;
+}
+
+// The force loop is split over threads by blocks of rows (particles in cell order), and each block scatters
+// its pairs' forces straight onto both particles, as a serial code does. The sum on particle j is therefore
+// always made in one order, whatever the number of threads:
+//   m g, then the pairs (i, j) with i < j in increasing i, then j's own row in increasing partner,
+// which is exactly the order of a serial scatter over the rows. A pair whose partner lies in a later block
+// (a "cross" pair, a few per cent near each block boundary) is evaluated before a barrier and kept in the
+// pair list's force slots; the partner's block adds it first, the row's block in its place in the row.
+// (A per-pair store and a separate gather, as before, cost a third of the step in memory traffic.)
+struct RowBlock {
+  size_t begin = 0, end = 0;  // rows [begin, end)
+};
+
+// A particle's wall contacts, summed, kept until its pairs are in.
+struct WallWrench {
+  size_t particle;
+  Vec3 force, torque;
+};
+
+// Spin-wait hint (the wait for an earlier block is short: a few per cent of a step).
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+inline RowBlock to_row_block(std::pair<size_t, size_t> rows) { return {rows.first, rows.second}; }
+
+// Rows split into nt blocks of about equal pair counts.
+inline RowBlock row_block(const PairList& pl, size_t n, int nt, int t) {
+  const auto pairs = static_cast<std::int64_t>(pl.row_start[n]);
+  auto first_row = [&](int q) -> size_t {
+    if (q <= 0) return 0;
+    if (q >= nt) return n;
+    const auto target = static_cast<std::int32_t>(pairs * q / nt);
+    return static_cast<size_t>(std::lower_bound(pl.row_start.begin(), pl.row_start.begin() + static_cast<std::ptrdiff_t>(n), target) -
+                               pl.row_start.begin());
+  };
+  return {first_row(t), first_row(t + 1)};
+}
+
+// The laws the batch kernel evaluates (dem/hertz_mindlin_batch.h): Hertz-Mindlin with restitution damping and
+// constant directional torque rolling or none, without cohesion. Every other mix takes evaluate_pair.
+template <class Law>
+inline constexpr bool kBatched = Law::normal == NormalPart::Hertz && Law::cohesion == CohesionPart::None &&
+                                 Law::damping == DampingPart::HertzRestitution &&
+                                 Law::tangential == TangentialPart::MindlinNoSlip &&
+                                 (Law::rolling == RollingPart::None ||
+                                  Law::rolling == RollingPart::ConstantDirectionalTorque);
+
+// Puts pair kk of row i in the batch if it touches; a pair that stopped touching loses its history here.
+inline void add_to_batch(const Model& model, const Particles& p, PairList& pl, size_t i, size_t kk,
+                         HertzMindlinBatch& b) {
+  const size_t j = static_cast<size_t>(pl.partner[kk]);
+  const Vec3 d = p.position[i] - p.position[j];
+  const double ri = p.radius[i], rj = p.radius[j];
+  const double rsum = ri + rj;
+  if (d.squaredNorm() >= rsum * rsum) {
+    if (pl.touching[kk]) {  // contact broken: its history goes with it
+      pl.touching[kk] = 0;
+      pl.history[kk] = ContactHistory{};
+    }
+    return;
+  }
+  const int l = b.size++;
+  const PairConstants& c =
+      model.pair_constants[static_cast<size_t>(p.material[i]) * model.materials.size() + static_cast<size_t>(p.material[j])];
+  b.dx[l] = d.x(), b.dy[l] = d.y(), b.dz[l] = d.z();
+  b.radius_i[l] = ri, b.radius_j[l] = rj;
+  const Vec3 v = p.velocity[i] - p.velocity[j];
+  b.vx[l] = v.x(), b.vy[l] = v.y(), b.vz[l] = v.z();
+  const Vec3& wi = p.angular_velocity[i];
+  const Vec3& wj = p.angular_velocity[j];
+  b.wix[l] = wi.x(), b.wiy[l] = wi.y(), b.wiz[l] = wi.z();
+  b.wjx[l] = wj.x(), b.wjy[l] = wj.y(), b.wjz[l] = wj.z();
+  b.R_star[l] = pl.r_star[kk], b.m_star[l] = pl.m_star[kk];
+  b.inv_inertia_i[l] = p.inv_inertia[i], b.inv_inertia_j[l] = p.inv_inertia[j];
+  b.E_star[l] = c.E_star, b.G_star[l] = c.G_star;
+  b.damping_factor[l] = c.damping_factor, b.tangential_damping_ratio[l] = c.tangential_damping_ratio;
+  b.friction_static[l] = c.friction_static, b.friction_rolling[l] = c.friction_rolling;
+  b.was_touching[l] = pl.touching[kk] ? 1.0 : 0.0;
+  const Vec3& s = pl.history[kk].tangential_displacement;
+  b.sx[l] = s.x(), b.sy[l] = s.y(), b.sz[l] = s.z();
+  b.pair[l] = static_cast<std::int32_t>(kk);
+  b.i[l] = static_cast<std::int32_t>(i);
+  b.j[l] = static_cast<std::int32_t>(j);
+}
+
+// Evaluates the batch and keeps each lane's history; then hands lane l's force, torque on i and torque on j to
+// use(l, f, ti, tj) in lane order, and empties the batch.
+template <class Law, class Use>
+inline void flush_batch(const Model& model, PairList& pl, HertzMindlinBatch& b, Use&& use) {
+  if (b.size == 0) return;
+  evaluate_hertz_mindlin_batch<Law::rolling>(b, model.time_step_s);
+  for (int l = 0; l < b.size; ++l) {
+    const size_t kk = static_cast<size_t>(b.pair[l]);
+    pl.touching[kk] = 1;
+    pl.history[kk].tangential_displacement = Vec3(b.sx[l], b.sy[l], b.sz[l]);
+    use(l, Vec3(b.fx[l], b.fy[l], b.fz[l]), Vec3(b.tix[l], b.tiy[l], b.tiz[l]), Vec3(b.tjx[l], b.tjy[l], b.tjz[l]));
+  }
+  b.size = 0;
+}
+
+// Phase 1: the block's cross pairs, results kept per pair.
+template <class Law>
+[[gnu::flatten]] void cross_pairs_of_block(const Model& model, const Particles& p, PairList& pl, RowBlock b,
+                                           HertzMindlinBatch& batch) {
+  if constexpr (kBatched<Law>) {
+    auto keep = [&](int l, const Vec3& f, const Vec3& ti, const Vec3& tj) {
+      const size_t kk = static_cast<size_t>(batch.pair[l]);
+      pl.force_on_i[kk] = f;
+      pl.torque_on_i[kk] = ti;
+      pl.torque_on_j[kk] = tj;
+    };
+    for (size_t i = b.begin; i < b.end; ++i) {
+      const std::int32_t row_end = pl.row_start[i + 1];
+      if (row_end == pl.row_start[i] || static_cast<size_t>(pl.partner[static_cast<size_t>(row_end - 1)]) < b.end)
+        continue;
+      for (std::int32_t k = pl.row_start[i]; k < row_end; ++k) {
+        if (static_cast<size_t>(pl.partner[static_cast<size_t>(k)]) < b.end) continue;
+        add_to_batch(model, p, pl, i, static_cast<size_t>(k), batch);
+        if (batch.full()) flush_batch<Law>(model, pl, batch, keep);
+      }
+    }
+    flush_batch<Law>(model, pl, batch, keep);
+    return;
+  }
+  for (size_t i = b.begin; i < b.end; ++i) {
     const std::int32_t row_end = pl.row_start[i + 1];
+    if (row_end == pl.row_start[i] || static_cast<size_t>(pl.partner[static_cast<size_t>(row_end - 1)]) < b.end)
+      continue;
     for (std::int32_t k = pl.row_start[i]; k < row_end; ++k) {
       const size_t kk = static_cast<size_t>(k);
-      const size_t j = static_cast<size_t>(pl.partner[kk]);
-      const Vec3 d = xi - p.position[j];
-      const double dist2 = d.squaredNorm();
-      const double rj = p.radius[j];
-      const double rsum = ri + rj;
-      const bool was_touching = pl.touching[kk] != 0;
-      [[maybe_unused]] double gamma = 0.0;  // JKR: surface energy of this contact
-      if (dist2 >= rsum * rsum) {
-        bool holds = false;  // a JKR contact, once made, holds down to the negative overlap delta_c
-        if constexpr (Law::cohesion == CohesionPart::Jkr) {
-          if (was_touching) {
-            gamma = contact_surface_energy(model, p, i, j);
-            const PairConstants& c = model.pair_constants[mat_i + static_cast<size_t>(p.material[j])];
-            holds = gamma > 0.0 &&
-                    rsum - std::sqrt(dist2) > kernels::jkr_critical_overlap(c.E_star, pl.r_star[kk], gamma);
-          }
-        }
-        if (!holds) {
-          if (was_touching) {  // contact broken: its history goes with it
-            pl.touching[kk] = 0;
-            pl.history[kk] = ContactHistory{};
-          }
-          continue;
-        }
-      } else {
-        if constexpr (Law::cohesion == CohesionPart::Jkr) gamma = contact_surface_energy(model, p, i, j);
-      }
-      const double dist = std::sqrt(dist2);
-      const Vec3 nrm = d * (1.0 / dist);
-      const double overlap = rsum - dist;
-      ContactGeometry g;
-      g.surface_energy_J_m2 = gamma;
-      g.normal = nrm;
-      g.overlap = overlap;
-      g.R_star = pl.r_star[kk];
-      g.m_star = pl.m_star[kk];
-      g.arm_i = ri - 0.5 * overlap;
-      g.arm_j = rj - 0.5 * overlap;
-      g.radius_i = ri;
-      g.radius_j = rj;
-      g.inv_inertia_i = p.inv_inertia[i];
-      g.inv_inertia_j = p.inv_inertia[j];
-      if constexpr (Law::rolling == RollingPart::ElasticPlasticSpringDashpot) {
-        const double Ii = 1.0 / p.inv_inertia[i] + p.mass[i] * ri * ri;
-        const double Ij = 1.0 / p.inv_inertia[j] + p.mass[j] * rj * rj;
-        g.rolling_inertia = 1.0 / (1.0 / Ii + 1.0 / Ij);
-      } else {
-        g.rolling_inertia = 0.0;
-      }
-      ContactKinematics kin;
-      kin.relative_velocity = p.velocity[i] - p.velocity[j] -
-                              (g.arm_i * p.angular_velocity[i] + g.arm_j * p.angular_velocity[j]).cross(nrm);
-      kin.relative_angular_velocity = p.angular_velocity[i] - p.angular_velocity[j];
-      const PairConstants& c = model.pair_constants[mat_i + static_cast<size_t>(p.material[j])];
-      const ContactResult r = evaluate_contact<Law>(model.law, c, g, kin, pl.history[kk], was_touching, dt);
-      pl.touching[kk] = 1;
+      if (static_cast<size_t>(pl.partner[kk]) < b.end) continue;
+      ContactResult r;
+      if (!evaluate_pair<Law>(model, p, pl, i, kk, r)) continue;
       pl.force_on_i[kk] = r.force_on_i;
       pl.torque_on_i[kk] = r.torque_on_i;
       pl.torque_on_j[kk] = r.torque_on_j;
     }
+  }
+}
+
+// Phase 2: body force and the earlier blocks' cross pairs on each particle of the block, then the block's
+// rows, scattered.
+template <class Law>
+[[gnu::flatten]] void pairs_of_block(const Model& model, Particles& p, PairList& pl, RowBlock b,
+                                     HertzMindlinBatch& batch) {
+  const std::int32_t first_pair = pl.row_start[b.begin];
+  for (size_t j = b.begin; j < b.end; ++j) {
+    double fx = p.mass[j] * model.gravity.x(), fy = p.mass[j] * model.gravity.y(), fz = p.mass[j] * model.gravity.z();
+    double tx = 0, ty = 0, tz = 0;
+    for (std::int32_t c = pl.col_start[j]; c < pl.col_start[j + 1]; ++c) {
+      const std::int32_t k = pl.col_pair[static_cast<size_t>(c)];
+      if (k >= first_pair) break;  // increasing pair index: the rest are this block's
+      const size_t kk = static_cast<size_t>(k);
+      if (!pl.touching[kk]) continue;
+      const Vec3& f = pl.force_on_i[kk];
+      const Vec3& t = pl.torque_on_j[kk];
+      fx -= f.x(), fy -= f.y(), fz -= f.z();
+      tx += t.x(), ty += t.y(), tz += t.z();
+    }
+    p.force[j] = Vec3(fx, fy, fz);
+    p.torque[j] = Vec3(tx, ty, tz);
+  }
+  if constexpr (kBatched<Law>) {
+    auto scatter = [&](int l, const Vec3& f, const Vec3& ti, const Vec3& tj) {
+      const size_t i = static_cast<size_t>(batch.i[l]), j = static_cast<size_t>(batch.j[l]);
+      p.force[i] += f;
+      p.torque[i] += ti;
+      p.force[j] -= f;
+      p.torque[j] += tj;
+    };
+    for (size_t i = b.begin; i < b.end; ++i) {
+      const std::int32_t row_end = pl.row_start[i + 1];
+      for (std::int32_t k = pl.row_start[i]; k < row_end; ++k) {
+        const size_t kk = static_cast<size_t>(k);
+        if (static_cast<size_t>(pl.partner[kk]) >= b.end) {  // a cross pair, evaluated in phase 1: in its place
+          if (!pl.touching[kk]) continue;
+          flush_batch<Law>(model, pl, batch, scatter);
+          p.force[i] += pl.force_on_i[kk];
+          p.torque[i] += pl.torque_on_i[kk];
+          continue;
+        }
+        add_to_batch(model, p, pl, i, kk, batch);
+        if (batch.full()) flush_batch<Law>(model, pl, batch, scatter);
+      }
+    }
+    flush_batch<Law>(model, pl, batch, scatter);
+    return;
+  }
+  for (size_t i = b.begin; i < b.end; ++i) {
+    // plain scalars: the compiler keeps them in registers (Eigen temporaries here stayed on the stack)
+    double fx = p.force[i].x(), fy = p.force[i].y(), fz = p.force[i].z();
+    double tx = p.torque[i].x(), ty = p.torque[i].y(), tz = p.torque[i].z();
+    const std::int32_t row_end = pl.row_start[i + 1];
+    for (std::int32_t k = pl.row_start[i]; k < row_end; ++k) {
+      const size_t kk = static_cast<size_t>(k);
+      const size_t j = static_cast<size_t>(pl.partner[kk]);
+      if (j >= b.end) {  // a cross pair, evaluated in phase 1
+        if (!pl.touching[kk]) continue;
+        const Vec3& f = pl.force_on_i[kk];
+        const Vec3& t = pl.torque_on_i[kk];
+        fx += f.x(), fy += f.y(), fz += f.z();
+        tx += t.x(), ty += t.y(), tz += t.z();
+        continue;
+      }
+      ContactResult r;
+      if (!evaluate_pair<Law>(model, p, pl, i, kk, r)) continue;
+      fx += r.force_on_i.x(), fy += r.force_on_i.y(), fz += r.force_on_i.z();
+      tx += r.torque_on_i.x(), ty += r.torque_on_i.y(), tz += r.torque_on_i.z();
+      p.force[j] -= r.force_on_i;
+      p.torque[j] += r.torque_on_j;
+    }
+    p.force[i] = Vec3(fx, fy, fz);
+    p.torque[i] = Vec3(tx, ty, tz);
   }
 }
 
@@ -190,62 +400,62 @@ void wall_contacts_of(const Model& model, State& s, size_t i, std::vector<geomet
 
 template <class Law>
 void compute_forces_with(const Model& model, State& s, double kick_dt) {
-  pair_contacts<Law>(model, s);
-
-  // Stage 2: per particle, gather its pair forces in a fixed order, add wall contacts and gravity.
   Particles& p = s.particles;
-  const PairList& pl = s.pairs;
+  PairList& pl = s.pairs;
   WallContactList& wc = s.wall_contacts;
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   std::fill(wc.force_on_wall.begin(), wc.force_on_wall.end(), Vec3::Zero());
   std::fill(wc.couple_on_wall.begin(), wc.couple_on_wall.end(), Vec3::Zero());
   const double half = 0.5 * kick_dt;
-#pragma omp parallel if (n >= kParallelMinItems)
+  const int team = n >= kParallelMinItems ? omp_get_max_threads() : 1;
+  ThreadBlocks& blocks = s.force_loop_blocks;
+  blocks.prepare(team);
+  // cross_done[t]: thread t's cross pairs are evaluated (a block needs the earlier blocks' before its rows)
+  std::vector<std::atomic<int>> cross_done(static_cast<size_t>(team));
+#pragma omp parallel num_threads(team)
   {
+    const double t_start = omp_get_wtime();
+    const int t = omp_get_thread_num();
+    const bool tuned = omp_get_num_threads() == team;  // else (a smaller team): equal pair counts
+    const RowBlock block = tuned ? to_row_block(blocks.rows(pl.row_start, static_cast<size_t>(n), t))
+                                 : row_block(pl, static_cast<size_t>(n), omp_get_num_threads(), t);
+    HertzMindlinBatch batch;  // 20 kB on the thread's stack
+    cross_pairs_of_block<Law>(model, p, pl, block, batch);
+    if (tuned) cross_done[static_cast<size_t>(t)].store(1, std::memory_order_release);
+    // the block's wall contacts while the earlier blocks finish their cross pairs; kept, and added after the
+    // pairs (the fixed order: pairs, then walls)
     std::vector<geometry::SurfacePoint> points;
     std::vector<std::uint8_t> touched_now;
-#pragma omp for schedule(static)
-    for (std::int64_t ii = 0; ii < n; ++ii) {
-      const size_t i = static_cast<size_t>(ii);
-      // plain scalars: the compiler keeps them in registers (Eigen temporaries here stayed on the stack)
-      double fx = p.mass[i] * model.gravity.x(), fy = p.mass[i] * model.gravity.y(),
-             fz = p.mass[i] * model.gravity.z();
-      double tx = 0, ty = 0, tz = 0;
-      const std::uint8_t* touching = pl.touching.data();
-      // the pairs' Vec3s as flat doubles (Eigen's fixed Vec3 is three packed doubles); null for no pairs, where
-      // data()->data() would read through a null pointer (UBSan)
-      const double* f_pair = pl.force_on_i.empty() ? nullptr : pl.force_on_i.front().data();
-      const double* ti_pair = pl.torque_on_i.empty() ? nullptr : pl.torque_on_i.front().data();
-      const double* tj_pair = pl.torque_on_j.empty() ? nullptr : pl.torque_on_j.front().data();
-      for (std::int32_t k = pl.row_start[i]; k < pl.row_start[i + 1]; ++k) {
-        if (!touching[k]) continue;
-        const size_t o = 3 * static_cast<size_t>(k);
-        fx += f_pair[o], fy += f_pair[o + 1], fz += f_pair[o + 2];
-        tx += ti_pair[o], ty += ti_pair[o + 1], tz += ti_pair[o + 2];
-      }
-      for (std::int32_t c = pl.col_start[i]; c < pl.col_start[i + 1]; ++c) {
-        const std::int32_t k = pl.col_pair[static_cast<size_t>(c)];
-        if (!touching[k]) continue;
-        const size_t o = 3 * static_cast<size_t>(k);
-        fx -= f_pair[o], fy -= f_pair[o + 1], fz -= f_pair[o + 2];
-        tx += tj_pair[o], ty += tj_pair[o + 1], tz += tj_pair[o + 2];
-      }
-      Vec3 f(fx, fy, fz), t(tx, ty, tz);
-      if (wc.row_start[i] != wc.row_start[i + 1]) {
-        // separate accumulators: passing f and t by reference would keep them in memory for the loops above
-        Vec3 fw = Vec3::Zero(), tw = Vec3::Zero();
-        wall_contacts_of<Law>(model, s, i, points, touched_now, fw, tw);
-        f += fw;
-        t += tw;
-      }
-      p.force[i] = f;
-      p.torque[i] = t;
-      if (kick_dt > 0.0) {
-        p.velocity[i] += (half * p.inv_mass[i]) * f;
-        p.angular_velocity[i] += (half * p.inv_inertia[i]) * t;
-      }
+    std::vector<WallWrench> walls;
+    for (size_t i = block.begin; i < block.end; ++i) {
+      if (wc.row_start[i] == wc.row_start[i + 1]) continue;
+      WallWrench w{i, Vec3::Zero(), Vec3::Zero()};
+      wall_contacts_of<Law>(model, s, i, points, touched_now, w.force, w.torque);
+      walls.push_back(w);
     }
+    double waited = 0.0;
+    if (tuned) {
+      const double w0 = omp_get_wtime();
+      for (int q = 0; q < t; ++q)
+        while (cross_done[static_cast<size_t>(q)].load(std::memory_order_acquire) == 0) cpu_relax();
+      waited = omp_get_wtime() - w0;
+    } else {
+#pragma omp barrier
+    }
+    pairs_of_block<Law>(model, p, pl, block, batch);
+    // the block's particles are complete (only earlier rows reach them): walls, then the closing half kick
+    for (const WallWrench& w : walls) {
+      p.force[w.particle] += w.force;
+      p.torque[w.particle] += w.torque;
+    }
+    if (kick_dt > 0.0)
+      for (size_t i = block.begin; i < block.end; ++i) {
+        p.velocity[i] += (half * p.inv_mass[i]) * p.force[i];
+        p.angular_velocity[i] += (half * p.inv_inertia[i]) * p.torque[i];
+      }
+    if (tuned) blocks.record(t, omp_get_wtime() - t_start - waited);
   }
+  blocks.rebalance();
 
   // Stage 3: wall wrenches, summed serially in entry order (deterministic).
   for (auto& ws : s.walls) {

@@ -1,7 +1,8 @@
 #pragma once
-// The half neighbour list (each pair once, i < j) in compressed rows, with each pair's contact history
-// and the forces computed for it this step. Forces are written per pair and gathered per particle in a
-// fixed order afterwards, so the OpenMP force loop has no write conflicts and the result does not
+// The half neighbour list (each pair once, i < j) in compressed rows, with each pair's contact history.
+// The force loop (dem/contact_forces.cpp) scatters each pair's force onto both particles in row order, in
+// blocks of rows per thread; the force slots hold the results of the pairs that reach into a later block,
+// which that block adds first. The sum on every particle is made in one fixed order, so the result does not
 // depend on the number of threads.
 #include <numeric>
 #include <vector>
@@ -22,7 +23,7 @@ struct PairList {
   // state carried across steps
   std::vector<ContactHistory> history;
   std::vector<std::uint8_t> touching;  // 1: in contact at the last force evaluation
-  // per-step results
+  // per-step results, written for the pairs that cross a thread block boundary only
   std::vector<Vec3> force_on_i;   // N, on i; j receives the opposite
   std::vector<Vec3> torque_on_i;  // N m
   std::vector<Vec3> torque_on_j;  // N m

@@ -7,6 +7,7 @@
 #include "dem/clumps.h"
 #include "dem/pair_list.h"
 #include "dem/particles.h"
+#include "dem/thread_blocks.h"
 #include "dem/wall.h"
 #include "dem/wall_contact_list.h"
 
@@ -26,6 +27,9 @@ struct State {
   // on exactly as the saved run would have (forces depend on the half-step velocities velocity Verlet had then).
   // Simulation clears it.
   bool forces_from_last_step = false;
+  // Scratch, not saved: how the force loop splits its rows among threads, tuned to their measured times. The
+  // results do not depend on it (dem/thread_blocks.h).
+  ThreadBlocks force_loop_blocks;
 };
 
 }  // namespace rollsim::dem

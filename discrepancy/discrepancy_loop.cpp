@@ -1,5 +1,8 @@
 #include "discrepancy/discrepancy_loop.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -194,7 +197,16 @@ LoopResult run_discrepancy_loop(const LoopSpec& spec, const MeasuredData& data, 
     const SimulatedValues at_best = run(cr.sets, out / c.name / "best");
     cr.simulated = at_best.mean;
     cr.verified = error_figures(data, at_best.mean, result.held_out, relative);
-    cr.score = cr.verified.rmse_held_out * (1.0 + spec.penalty_per_parameter * static_cast<double>(c.parameters.size()));
+    // Ranked by the RMSE over all observations, gated (below) by the held-out cut. A held-out part of a handful of
+    // rows has a sampling error as large as the gaps between good candidates: two effects that both pass the gate
+    // were ranked by noise when the held-out RMSE alone decided, while the training rows, used by both fits alike,
+    // tell them apart.
+    const double n_held_out = static_cast<double>(std::count(result.held_out.begin(), result.held_out.end(), true));
+    const double n_train = static_cast<double>(data.size()) - n_held_out;
+    const double rmse_all = std::sqrt((n_train * cr.verified.rmse_train * cr.verified.rmse_train +
+                                       n_held_out * cr.verified.rmse_held_out * cr.verified.rmse_held_out) /
+                                      std::max(1.0, n_train + n_held_out));
+    cr.score = rmse_all * (1.0 + spec.penalty_per_parameter * static_cast<double>(c.parameters.size()));
     cr.meaningful = cr.verified.rmse_held_out <= (1.0 - spec.min_improvement) * result.baseline.rmse_held_out;
     spdlog::info("discrepancy: {} at {}: rmse {:.4g} / {:.4g} (training / held out), score {:.4g}", c.name,
                  fmt::join(cr.sets, ", "), cr.verified.rmse_train, cr.verified.rmse_held_out, cr.score);

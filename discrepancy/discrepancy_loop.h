@@ -38,7 +38,7 @@ struct CandidateResult {
   ErrorFigures surrogate;                    // predicted at best by the surrogate
   ErrorFigures verified;                     // from the runs at best
   std::vector<double> simulated;             // at best, per observation
-  double score = 0.0;                        // verified held-out rmse x (1 + penalty x parameters)
+  double score = 0.0;                        // verified rmse over all observations x (1 + penalty x parameters)
   bool meaningful = false;                   // cuts the baseline's held-out rmse by min_improvement
   std::vector<std::string> sets;             // the extended model's key=value settings
 };

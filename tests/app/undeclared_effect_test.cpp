@@ -105,8 +105,13 @@ class UndeclaredEffect : public ::testing::Test {
     }
     experiment_ = experiment;
     write_text(case_dir_ / "study.yaml", study);
-    // a seeded third of the rows, so that every strain and condition is in both parts
-    write_text(case_dir_ / "loop.yaml", "study: study.yaml\nhold_out: {fraction: 0.33, seed: 1}\n" + read_text(kSource / "candidates.yaml"));
+    // Held out so that every condition is in both parts and the held-out part carries the effects. Bonded: every
+    // third row, i.e. each condition's 16 % strain. The bond effects (moisture, rate, confinement) act through bond
+    // failure, which comes past 12 % strain; a held-out part without post-failure rows of the conditions an effect
+    // acts on measures the noise only, which no model halves. A seeded random third, as here before, did that for
+    // the moisture case once the force sums' round-off changed. Loose: every other strain.
+    const std::string hold_out = experiment == "bonded" ? "{every: 3}" : "{every: 2}";
+    write_text(case_dir_ / "loop.yaml", "study: study.yaml\nhold_out: " + hold_out + "\n" + read_text(kSource / "candidates.yaml"));
   }
 
   // data.csv: the conditions and the measured column, with its stated sd.

@@ -1,0 +1,177 @@
+// The batched Hertz-Mindlin kernel against the reference law (evaluate_contact) on random contacts in every
+// regime: new and continuing contacts, sticking and sliding springs, rolling with and without the stop cap,
+// no rotation, no rolling friction. And the property the force loop's thread independence rests on: a
+// contact's result does not depend on its lane or on the batch it is in.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "dem/contact_response.h"
+#include "dem/hertz_mindlin_batch.h"
+#include "dem/model.h"
+
+namespace rollsim::dem {
+namespace {
+
+struct RandomContact {
+  Vec3 d, v, wi, wj, s;
+  double ri, rj, mi, mj, Ii, Ij;
+  bool was_touching;
+  int pair;  // material pair index
+};
+
+// Soil on soil and soil on a stiffer, rougher material: two pair constants.
+Model two_material_model() {
+  Model m;
+  m.materials = {Material{"soil", 2680.0, 1.2e6, 0.38}, Material{"steel", 7850.0, 7.0e10, 0.3}};
+  m.interactions = InteractionTable(2);
+  m.interactions.set(0, 0, PairProperties{0.45, 0.32, 0.10, 0.0});
+  m.interactions.set(0, 1, PairProperties{0.40, 0.51, 0.15, 0.0});
+  m.interactions.set(1, 1, PairProperties{0.60, 0.20, 0.0, 0.0});  // no rolling friction
+  m.time_step_s = 1e-5;
+  m.finalize();
+  return m;
+}
+
+std::vector<RandomContact> random_contacts(int count, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
+  auto vec = [&](double scale) -> Vec3 { return Vec3(u(rng), u(rng), u(rng)) * scale; };
+  std::vector<RandomContact> out;
+  for (int c = 0; c < count; ++c) {
+    RandomContact k;
+    k.ri = 0.004 + 0.004 * pos(rng);
+    k.rj = 0.004 + 0.004 * pos(rng);
+    const double overlap = (0.0005 + 0.05 * pos(rng)) * std::min(k.ri, k.rj);
+    k.d = vec(1.0).normalized() * (k.ri + k.rj - overlap);
+    k.v = vec(c % 5 == 0 ? 1.0 : 0.05);
+    k.wi = c % 7 == 0 ? Vec3(Vec3::Zero()) : vec(c % 3 == 0 ? 50.0 : 0.01);  // fast, slow (capped), or none
+    k.wj = c % 7 == 0 ? Vec3(k.wi) : vec(c % 3 == 0 ? 50.0 : 0.01);
+    // stretches from nothing to well beyond the Coulomb limit (sliding)
+    k.s = vec(c % 4 == 0 ? 1e-3 : 1e-6);
+    k.was_touching = c % 6 != 0;
+    k.mi = 2680.0 * 4.18879 * k.ri * k.ri * k.ri;
+    k.mj = 2680.0 * 4.18879 * k.rj * k.rj * k.rj;
+    k.Ii = 0.4 * k.mi * k.ri * k.ri;
+    k.Ij = 0.4 * k.mj * k.rj * k.rj;
+    k.pair = c % 3 == 0 ? 1 : c % 3 == 1 ? 0 : 3;
+    out.push_back(k);
+  }
+  return out;
+}
+
+void put(HertzMindlinBatch& b, const RandomContact& k, const Model& m) {
+  const int l = b.size++;
+  const PairConstants& c = m.pair_constants[static_cast<size_t>(k.pair)];
+  b.dx[l] = k.d.x(), b.dy[l] = k.d.y(), b.dz[l] = k.d.z();
+  b.radius_i[l] = k.ri, b.radius_j[l] = k.rj;
+  b.vx[l] = k.v.x(), b.vy[l] = k.v.y(), b.vz[l] = k.v.z();
+  b.wix[l] = k.wi.x(), b.wiy[l] = k.wi.y(), b.wiz[l] = k.wi.z();
+  b.wjx[l] = k.wj.x(), b.wjy[l] = k.wj.y(), b.wjz[l] = k.wj.z();
+  b.R_star[l] = k.ri * k.rj / (k.ri + k.rj), b.m_star[l] = k.mi * k.mj / (k.mi + k.mj);
+  b.inv_inertia_i[l] = 1.0 / k.Ii, b.inv_inertia_j[l] = 1.0 / k.Ij;
+  b.E_star[l] = c.E_star, b.G_star[l] = c.G_star;
+  b.damping_factor[l] = c.damping_factor, b.tangential_damping_ratio[l] = c.tangential_damping_ratio;
+  b.friction_static[l] = c.friction_static, b.friction_rolling[l] = c.friction_rolling;
+  b.was_touching[l] = k.was_touching ? 1.0 : 0.0;
+  b.sx[l] = k.s.x(), b.sy[l] = k.s.y(), b.sz[l] = k.s.z();
+}
+
+template <RollingPart R>
+ContactResult reference(const RandomContact& k, const Model& m, ContactHistory& h) {
+  using Law = StaticLaw<DampingPart::HertzRestitution, TangentialPart::MindlinNoSlip, R>;
+  const double dist = k.d.norm();
+  const Vec3 n = k.d / dist;
+  const double overlap = k.ri + k.rj - dist;
+  ContactGeometry g;
+  g.normal = n;
+  g.overlap = overlap;
+  g.R_star = k.ri * k.rj / (k.ri + k.rj);
+  g.m_star = k.mi * k.mj / (k.mi + k.mj);
+  g.arm_i = k.ri - 0.5 * overlap;
+  g.arm_j = k.rj - 0.5 * overlap;
+  g.radius_i = k.ri;
+  g.radius_j = k.rj;
+  g.inv_inertia_i = 1.0 / k.Ii;
+  g.inv_inertia_j = 1.0 / k.Ij;
+  g.rolling_inertia = 0.0;
+  g.surface_energy_J_m2 = 0.0;
+  ContactKinematics kin;
+  kin.relative_velocity = k.v - (g.arm_i * k.wi + g.arm_j * k.wj).cross(n);
+  kin.relative_angular_velocity = k.wi - k.wj;
+  h.tangential_displacement = k.s;
+  return evaluate_contact<Law>(m.law, m.pair_constants[static_cast<size_t>(k.pair)], g, kin, h, k.was_touching,
+                               m.time_step_s);
+}
+
+// |a - b| within rel of the larger magnitude (round-off: a few ulps of the terms summed)
+void expect_close(const Vec3& a, const Vec3& b, double scale, const char* what, int c) {
+  for (int e = 0; e < 3; ++e) EXPECT_NEAR(a[e], b[e], 1e-12 * scale) << what << " component " << e << " contact " << c;
+}
+
+template <RollingPart Rolling>
+void check_against_reference(unsigned seed) {
+  const Model m = two_material_model();
+  const auto contacts = random_contacts(200, seed);
+  int sliding = 0, capped = 0;
+  for (size_t first = 0; first < contacts.size(); first += HertzMindlinBatch::kLanes) {
+    HertzMindlinBatch b;
+    for (size_t c = first; c < std::min(contacts.size(), first + HertzMindlinBatch::kLanes); ++c) put(b, contacts[c], m);
+    evaluate_hertz_mindlin_batch<Rolling>(b, m.time_step_s);
+    for (int l = 0; l < b.size; ++l) {
+      const int c = static_cast<int>(first) + l;
+      ContactHistory h;
+      const ContactResult r = reference<Rolling>(contacts[static_cast<size_t>(c)], m, h);
+      const double fscale = r.force_on_i.norm() + 1e-30;
+      const double tscale = r.torque_on_i.norm() + r.torque_on_j.norm() + 1e-30;
+      expect_close(Vec3(b.fx[l], b.fy[l], b.fz[l]), r.force_on_i, fscale, "force", c);
+      expect_close(Vec3(b.tix[l], b.tiy[l], b.tiz[l]), r.torque_on_i, tscale, "torque on i", c);
+      expect_close(Vec3(b.tjx[l], b.tjy[l], b.tjz[l]), r.torque_on_j, tscale, "torque on j", c);
+      expect_close(Vec3(b.sx[l], b.sy[l], b.sz[l]), h.tangential_displacement,
+                   h.tangential_displacement.norm() + 1e-30, "spring", c);
+      // regimes reached: the spring at the Coulomb limit, the rolling torque capped
+      const RandomContact& k = contacts[static_cast<size_t>(c)];
+      if ((h.tangential_displacement - k.s).norm() > 0.5 * k.s.norm() && k.was_touching && k.s.norm() > 1e-4) ++sliding;
+      const PairConstants& pc = m.pair_constants[static_cast<size_t>(k.pair)];
+      const double overlap = k.ri + k.rj - k.d.norm(), Rs = k.ri * k.rj / (k.ri + k.rj);
+      const double fn_el = 4.0 / 3.0 * pc.E_star * std::sqrt(Rs * overlap) * overlap;
+      const double stop_rate = pc.friction_rolling * fn_el * (k.ri / k.Ii + k.rj / k.Ij) * m.time_step_s;
+      if (Rolling == RollingPart::ConstantDirectionalTorque && pc.friction_rolling > 0 && k.wi != k.wj &&
+          stop_rate > (k.wi - k.wj).norm())
+        ++capped;
+    }
+  }
+  EXPECT_GT(sliding, 10);
+  if (Rolling == RollingPart::ConstantDirectionalTorque) {
+    EXPECT_GT(capped, 10);
+  }
+}
+
+TEST(HertzMindlinBatch, MatchesTheReferenceLawWithConstantTorqueRolling) {
+  check_against_reference<RollingPart::ConstantDirectionalTorque>(7);
+}
+
+TEST(HertzMindlinBatch, MatchesTheReferenceLawWithoutRolling) { check_against_reference<RollingPart::None>(8); }
+
+TEST(HertzMindlinBatch, ResultDoesNotDependOnTheLaneOrTheBatch) {
+  const Model m = two_material_model();
+  const auto contacts = random_contacts(50, 9);
+  HertzMindlinBatch all;
+  for (const auto& k : contacts) put(all, k, m);
+  evaluate_hertz_mindlin_batch<RollingPart::ConstantDirectionalTorque>(all, m.time_step_s);
+  for (int c : {0, 1, 7, 37, 49}) {
+    HertzMindlinBatch one;
+    for (int pad = 0; pad < c % 5; ++pad) put(one, contacts[static_cast<size_t>((c + 11) % 50)], m);  // other lanes
+    const int l = one.size;
+    put(one, contacts[static_cast<size_t>(c)], m);
+    evaluate_hertz_mindlin_batch<RollingPart::ConstantDirectionalTorque>(one, m.time_step_s);
+    const double got[] = {one.fx[l], one.fy[l], one.fz[l], one.tix[l], one.tjz[l], one.sx[l], one.sy[l], one.sz[l]};
+    const double want[] = {all.fx[c], all.fy[c], all.fz[c], all.tix[c], all.tjz[c], all.sx[c], all.sy[c], all.sz[c]};
+    EXPECT_EQ(std::memcmp(got, want, sizeof got), 0) << "contact " << c << " in lane " << l;
+  }
+}
+
+}  // namespace
+}  // namespace rollsim::dem
