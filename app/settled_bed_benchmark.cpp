@@ -75,6 +75,15 @@ BenchmarkResult run_settled_bed_benchmark(const BenchmarkOptions& o) {
   BenchmarkResult r;
   r.particles = static_cast<std::int64_t>(data.size());
   r.threads = omp_get_max_threads();
+  // Pinned threads keep their blocks' particles in their own core's cache (OMP_PROC_BIND=close OMP_PLACES=cores;
+  // Open MPI binds LIGGGHTS' ranks to cores by default): printed, since it moves the two-thread figure.
+  switch (omp_get_proc_bind()) {
+    case omp_proc_bind_false: r.thread_binding = "false"; break;
+    case omp_proc_bind_true: r.thread_binding = "true"; break;
+    case omp_proc_bind_close: r.thread_binding = "close"; break;
+    case omp_proc_bind_spread: r.thread_binding = "spread"; break;
+    default: r.thread_binding = "primary"; break;  // omp_proc_bind_primary (master before OpenMP 5.1)
+  }
 
   Simulation sim(model, std::move(state));
   auto t0 = std::chrono::steady_clock::now();
@@ -115,6 +124,7 @@ std::string format_benchmark(const BenchmarkResult& r) {
       "particle_steps_per_s: {:.4g}\n"
       "particle_steps_per_s_per_thread: {:.4g}\n"
       "threads: {}\n"
+      "thread_binding: {}\n"
       "particles: {}\n"
       "contacts_per_particle: {:.3f}\n"
       "timed_wall_s: {:.3f}\n"
@@ -124,7 +134,7 @@ std::string format_benchmark(const BenchmarkResult& r) {
       "neighbor_rebuilds_timed: {}\n"
       "bed_height_m: {:.4f}\n"
       "peak_memory_MB: {:.1f}\n",
-      r.particle_steps_per_s, r.particle_steps_per_s / r.threads, r.threads, r.particles, r.contacts_per_particle,
+      r.particle_steps_per_s, r.particle_steps_per_s / r.threads, r.threads, r.thread_binding, r.particles, r.contacts_per_particle,
       r.timed_wall_s, r.timed_cpu_s,
       static_cast<double>(r.particles) * static_cast<double>(r.timed_steps) / r.timed_cpu_s, r.settle_wall_s, r.neighbor_rebuilds, r.bed_height_m, r.peak_memory_MB);
 }

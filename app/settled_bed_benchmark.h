@@ -20,6 +20,7 @@ struct BenchmarkOptions {
 struct BenchmarkResult {
   std::int64_t particles = 0;
   int threads = 0;
+  std::string thread_binding;  // OpenMP's proc_bind policy (OMP_PROC_BIND): "false", "close", "spread", ...
   double settle_wall_s = 0;
   double timed_wall_s = 0;
   double timed_cpu_s = 0;            // CPU time of all threads in the timed part (robust to a busy machine)
