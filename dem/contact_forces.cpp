@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <limits>
+#include <thread>
 
 #include "dem/bonds.h"
 #include "dem/contact_response.h"
@@ -98,8 +99,9 @@ template <class Law>
 // always made in one order, whatever the number of threads:
 //   m g, then the pairs (i, j) with i < j in increasing i, then j's own row in increasing partner,
 // which is exactly the order of a serial scatter over the rows. A pair whose partner lies in a later block
-// (a "cross" pair, a few per cent near each block boundary) is evaluated before a barrier and kept in the
-// pair list's force slots; the partner's block adds it first, the row's block in its place in the row.
+// (a "cross" pair, a few per cent near each block boundary) is evaluated first and kept in the pair list's force
+// slots; the block then raises its flag, and a later block, which waits for the flags of all earlier ones (filling
+// the wait with its wall contacts), adds it first; the row's block adds it in its place in the row.
 // (A per-pair store and a separate gather, as before, cost a third of the step in memory traffic.)
 struct RowBlock {
   size_t begin = 0, end = 0;  // rows [begin, end)
@@ -111,11 +113,19 @@ struct WallWrench {
   Vec3 force, torque;
 };
 
-// Spin-wait hint (the wait for an earlier block is short: a few per cent of a step).
-inline void cpu_relax() {
+// Waits until an earlier block has raised its flag. The wait is short (a few per cent of a step), so it spins;
+// after a while it yields, so that on an oversubscribed machine (parallel sweep jobs, each with its threads) it
+// does not burn the time slice of the very thread it waits for.
+inline void wait_for(const std::atomic<int>& flag) {
+  for (int spins = 0; flag.load(std::memory_order_acquire) == 0; ++spins) {
+    if (spins < 4096) {
 #if defined(__x86_64__) || defined(__i386__)
-  __builtin_ia32_pause();
+      __builtin_ia32_pause();
 #endif
+    } else {
+      std::this_thread::yield();
+    }
+  }
 }
 
 inline RowBlock to_row_block(std::pair<size_t, size_t> rows) { return {rows.first, rows.second}; }
@@ -436,8 +446,7 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
     double waited = 0.0;
     if (tuned) {
       const double w0 = omp_get_wtime();
-      for (int q = 0; q < t; ++q)
-        while (cross_done[static_cast<size_t>(q)].load(std::memory_order_acquire) == 0) cpu_relax();
+      for (int q = 0; q < t; ++q) wait_for(cross_done[static_cast<size_t>(q)]);
       waited = omp_get_wtime() - w0;
     } else {
 #pragma omp barrier
