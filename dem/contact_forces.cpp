@@ -29,8 +29,13 @@ inline double contact_surface_energy(const Model& model, const Particles& p, siz
 
 // One pair of the half list at the current positions: updates its touching flag and history and, when the
 // pair is in contact, fills r and returns true.
+//
+// Never inlined, on purpose: a pair is evaluated in phase 1 when it crosses a block boundary and in phase 2
+// otherwise, and which one depends on the split. Inlined into both, the compiler may contract a different set of
+// multiply-adds into FMAs in each copy, and the same contact would then give different bits in the two phases,
+// that is, depending on the number of threads. One compiled copy gives one result.
 template <class Law>
-[[gnu::always_inline]] inline bool evaluate_pair(const Model& model, const Particles& p, PairList& pl, size_t i,
+[[gnu::noinline]] bool evaluate_pair(const Model& model, const Particles& p, PairList& pl, size_t i,
                                                  size_t kk, ContactResult& r) {
   const size_t nm = model.materials.size();
   const size_t j = static_cast<size_t>(pl.partner[kk]);
@@ -128,19 +133,17 @@ inline void wait_for(const std::atomic<int>& flag) {
   }
 }
 
-inline RowBlock to_row_block(std::pair<size_t, size_t> rows) { return {rows.first, rows.second}; }
-
-// Rows split into nt blocks of about equal pair counts.
-inline RowBlock row_block(const PairList& pl, size_t n, int nt, int t) {
-  const auto pairs = static_cast<std::int64_t>(pl.row_start[n]);
-  auto first_row = [&](int q) -> size_t {
-    if (q <= 0) return 0;
-    if (q >= nt) return n;
-    const auto target = static_cast<std::int32_t>(pairs * q / nt);
-    return static_cast<size_t>(std::lower_bound(pl.row_start.begin(), pl.row_start.begin() + static_cast<std::ptrdiff_t>(n), target) -
-                               pl.row_start.begin());
-  };
-  return {first_row(t), first_row(t + 1)};
+// Calls visit(i, k) for every cross pair of block b: pair k of row i whose partner lies beyond the block.
+template <class Visit>
+inline void for_each_cross_pair(const PairList& pl, RowBlock b, Visit&& visit) {
+  for (size_t i = b.begin; i < b.end; ++i) {
+    const std::int32_t row_end = pl.row_start[i + 1];
+    // partners increase within a row: a row whose last partner is inside the block has none
+    if (row_end == pl.row_start[i] || static_cast<size_t>(pl.partner[static_cast<size_t>(row_end - 1)]) < b.end)
+      continue;
+    for (std::int32_t k = pl.row_start[i]; k < row_end; ++k)
+      if (static_cast<size_t>(pl.partner[static_cast<size_t>(k)]) >= b.end) visit(i, static_cast<size_t>(k));
+  }
 }
 
 // The laws the batch kernel evaluates (dem/hertz_mindlin_batch.h): Hertz-Mindlin with restitution damping and
@@ -216,33 +219,20 @@ template <class Law>
       pl.torque_on_i[kk] = ti;
       pl.torque_on_j[kk] = tj;
     };
-    for (size_t i = b.begin; i < b.end; ++i) {
-      const std::int32_t row_end = pl.row_start[i + 1];
-      if (row_end == pl.row_start[i] || static_cast<size_t>(pl.partner[static_cast<size_t>(row_end - 1)]) < b.end)
-        continue;
-      for (std::int32_t k = pl.row_start[i]; k < row_end; ++k) {
-        if (static_cast<size_t>(pl.partner[static_cast<size_t>(k)]) < b.end) continue;
-        add_to_batch(model, p, pl, i, static_cast<size_t>(k), batch);
-        if (batch.full()) flush_batch<Law>(model, pl, batch, keep);
-      }
-    }
+    for_each_cross_pair(pl, b, [&](size_t i, size_t kk) {
+      add_to_batch(model, p, pl, i, kk, batch);
+      if (batch.full()) flush_batch<Law>(model, pl, batch, keep);
+    });
     flush_batch<Law>(model, pl, batch, keep);
     return;
   }
-  for (size_t i = b.begin; i < b.end; ++i) {
-    const std::int32_t row_end = pl.row_start[i + 1];
-    if (row_end == pl.row_start[i] || static_cast<size_t>(pl.partner[static_cast<size_t>(row_end - 1)]) < b.end)
-      continue;
-    for (std::int32_t k = pl.row_start[i]; k < row_end; ++k) {
-      const size_t kk = static_cast<size_t>(k);
-      if (static_cast<size_t>(pl.partner[kk]) < b.end) continue;
-      ContactResult r;
-      if (!evaluate_pair<Law>(model, p, pl, i, kk, r)) continue;
-      pl.force_on_i[kk] = r.force_on_i;
-      pl.torque_on_i[kk] = r.torque_on_i;
-      pl.torque_on_j[kk] = r.torque_on_j;
-    }
-  }
+  for_each_cross_pair(pl, b, [&](size_t i, size_t kk) {
+    ContactResult r;
+    if (!evaluate_pair<Law>(model, p, pl, i, kk, r)) return;
+    pl.force_on_i[kk] = r.force_on_i;
+    pl.torque_on_i[kk] = r.torque_on_i;
+    pl.torque_on_j[kk] = r.torque_on_j;
+  });
 }
 
 // Phase 2: body force and the earlier blocks' cross pairs on each particle of the block, then the block's
@@ -426,9 +416,11 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
   {
     const double t_start = omp_get_wtime();
     const int t = omp_get_thread_num();
-    const bool tuned = omp_get_num_threads() == team;  // else (a smaller team): equal pair counts
-    const RowBlock block = tuned ? to_row_block(blocks.rows(pl.row_start, static_cast<size_t>(n), t))
-                                 : row_block(pl, static_cast<size_t>(n), omp_get_num_threads(), t);
+    const bool tuned = omp_get_num_threads() == team;
+    ThreadBlocks equal;  // a smaller team than asked for (rare): equal pair counts
+    if (!tuned) equal.prepare(omp_get_num_threads());
+    const auto [row_begin, row_end] = (tuned ? blocks : equal).rows(pl.row_start, static_cast<size_t>(n), t);
+    const RowBlock block{row_begin, row_end};
     HertzMindlinBatch batch;  // 20 kB on the thread's stack
     cross_pairs_of_block<Law>(model, p, pl, block, batch);
     if (tuned) cross_done[static_cast<size_t>(t)].store(1, std::memory_order_release);

@@ -44,8 +44,10 @@ struct HertzMindlinBatch {
 
 // Evaluates lanes [0, b.size) (padded to whole vectors with copies of lane 0's inputs, whose results are not
 // used). The contacts must be touching (|d| < r_i + r_j). dt: s.
+// Never inlined: one compiled copy serves the cross pairs and the rest alike, so that a contact gets the same bits
+// in both (inlined copies may contract multiply-adds into FMAs differently; see evaluate_pair).
 template <RollingPart Rolling>
-void evaluate_hertz_mindlin_batch(HertzMindlinBatch& b, double dt) {
+[[gnu::noinline]] void evaluate_hertz_mindlin_batch(HertzMindlinBatch& b, double dt) {
   static_assert(Rolling == RollingPart::None || Rolling == RollingPart::ConstantDirectionalTorque);
   constexpr int kPad = 16;
   const int used = b.size;

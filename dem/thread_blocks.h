@@ -9,6 +9,7 @@
 // count left one thread waiting 10 to 15 % of the step.
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace rollsim::dem {
@@ -25,8 +26,7 @@ class ThreadBlocks {
   double share(int t) const { return share_[static_cast<size_t>(t)]; }
 
   // Rows [begin, end) of thread t, for a pair list with row starts row_start (n + 1 entries).
-  template <class RowStarts>
-  std::pair<size_t, size_t> rows(const RowStarts& row_start, size_t n, int t) const {
+  std::pair<size_t, size_t> rows(const std::vector<std::int32_t>& row_start, size_t n, int t) const {
     return {first_row(row_start, n, t), first_row(row_start, n, t + 1)};
   }
 
@@ -59,19 +59,16 @@ class ThreadBlocks {
   static constexpr double kMinShare = 0.02;
 
  private:
-  template <class RowStarts>
-  size_t first_row(const RowStarts& row_start, size_t n, int q) const {
+  // The first row whose pairs start at or beyond the share of the threads before q.
+  size_t first_row(const std::vector<std::int32_t>& row_start, size_t n, int q) const {
     if (q <= 0) return 0;
     if (q >= threads()) return n;
     double cumulative = 0.0;
     for (int s = 0; s < q; ++s) cumulative += share_[static_cast<size_t>(s)];
-    const auto target = static_cast<std::int64_t>(cumulative * static_cast<double>(row_start[n]));
-    size_t lo = 0, hi = n;  // the first row whose start reaches the target
-    while (lo < hi) {
-      const size_t mid = (lo + hi) / 2;
-      if (static_cast<std::int64_t>(row_start[mid]) < target) lo = mid + 1; else hi = mid;
-    }
-    return lo;
+    const auto target = static_cast<std::int32_t>(cumulative * static_cast<double>(row_start[n]));
+    return static_cast<size_t>(
+        std::lower_bound(row_start.begin(), row_start.begin() + static_cast<std::ptrdiff_t>(n), target) -
+        row_start.begin());
   }
 
   std::vector<double> share_;    // fraction of the pair list per thread, summing to 1
