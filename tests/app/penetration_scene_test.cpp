@@ -1,11 +1,15 @@
 // The penetration test at reduced scale through the real executable: one bonded 50 mm clod of 10 mm spheres
 // settles on a steel plate and the 6 mm needle goes 20 mm into it from its top; the firmness grows with depth
-// and with the bonds' stiffness.
+// and with the bonds' stiffness. One clod is a handful of spheres under the needle: where the tip meets the
+// top sphere decides a single curve (seen over 6 packings: 31 to 131 kPa over 0-20 mm for one stiffness, and
+// the firmness falling with depth in 3 of the 12 curves), so the claims are made on the mean over distinct
+// packings, as the lab averages repeated penetrations.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "calibration/csv_table.h"
@@ -15,7 +19,7 @@
 namespace rollsim::test {
 namespace {
 
-std::string one_clod_scene(double bond_stiffness_N_m3) {
+std::string one_clod_scene(double bond_stiffness_N_m3, int template_seed) {
   return fmt::format(R"(name: penetration_reduced
 time: {{step_s: auto, safety_fraction: 0.1, duration_s: 0.15}}
 domain: {{lo: [-0.02, -0.02, -0.02], hi: [0.1, 0.1, 0.3]}}
@@ -42,12 +46,13 @@ particles:
       bin_m: [0.08, 0.08, 0.03]
       bed_solid_fraction: 0.1
       templates_per_class: 1
+      template_seed: {1}
       material: soil
 measure:
   penetrometer: {{at_m: highest, material: steel, speed_m_s: 0.05, depth_m: 0.02}}
   block_diameter_mm: 50
 )",
-                     bond_stiffness_N_m3);
+                     bond_stiffness_N_m3, template_seed);
 }
 
 struct Curve {
@@ -61,8 +66,8 @@ struct Curve {
   }
 };
 
-Curve run_clod(const ScratchDir& dir, const std::string& name, double stiffness) {
-  write_text(dir / (name + ".yaml"), one_clod_scene(stiffness));
+Curve run_clod(const ScratchDir& dir, const std::string& name, double stiffness, int template_seed) {
+  write_text(dir / (name + ".yaml"), one_clod_scene(stiffness, template_seed));
   const CliResult r = run_rollsim({"run", name + ".yaml", "-o", name}, dir.path());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const auto summary = nlohmann::json::parse(read_text(dir / name / "summary.json"));
@@ -74,17 +79,30 @@ Curve run_clod(const ScratchDir& dir, const std::string& name, double stiffness)
       c.depth_m.push_back(t.number(row, t.column("depth_m")));
       c.firmness_kPa.push_back(t.number(row, t.column("firmness_kPa")));
     }
-  std::printf("S_n = S_t = %.2g N/m^3: mean firmness 0-10 mm %.1f kPa, 10-20 mm %.1f kPa\n", stiffness,
-              c.mean_between(0, 0.01), c.mean_between(0.01, 0.02));
+  std::printf("S_n = S_t = %.2g N/m^3, packing %d: mean firmness 0-10 mm %.1f kPa, 10-20 mm %.1f kPa\n", stiffness,
+              template_seed, c.mean_between(0, 0.01), c.mean_between(0.01, 0.02));
   return c;
+}
+
+// Mean firmness over [a, b) m of depth, averaged over the clods of one stiffness.
+double ensemble_mean(const std::vector<Curve>& clods, double a, double b) {
+  double sum = 0;
+  for (const Curve& c : clods) sum += c.mean_between(a, b);
+  return sum / static_cast<double>(clods.size());
 }
 
 TEST(PenetrationScene, FirmnessGrowsWithDepthAndWithBondStiffness) {
   ScratchDir dir;
   write_text(dir / "one_clod.csv", "size_class_mm,volume_fraction_pct\n50,100\n");
-  const Curve soft = run_clod(dir, "soft", 1.0e6), stiff = run_clod(dir, "stiff", 8.0e6);
-  EXPECT_GT(soft.mean_between(0.01, 0.02), soft.mean_between(0.0, 0.01));
-  EXPECT_GT(stiff.mean_between(0.0, 0.02), soft.mean_between(0.0, 0.02));
+  constexpr int kPackings = 4;  // template seeds 1 to 4: four distinct 50 mm clods
+  std::vector<Curve> soft, stiff;
+  for (int seed = 1; seed <= kPackings; ++seed) {
+    soft.push_back(run_clod(dir, fmt::format("soft{}", seed), 1.0e6, seed));
+    stiff.push_back(run_clod(dir, fmt::format("stiff{}", seed), 8.0e6, seed));
+  }
+  EXPECT_GT(ensemble_mean(soft, 0.01, 0.02), ensemble_mean(soft, 0.0, 0.01));
+  EXPECT_GT(ensemble_mean(stiff, 0.01, 0.02), ensemble_mean(stiff, 0.0, 0.01));
+  EXPECT_GT(ensemble_mean(stiff, 0.0, 0.02), ensemble_mean(soft, 0.0, 0.02));
 }
 
 }  // namespace
