@@ -170,8 +170,6 @@ inline void add_to_batch(const Model& model, const Particles& p, PairList& pl, s
     return;
   }
   const int l = b.size++;
-  const PairConstants& c =
-      model.pair_constants[static_cast<size_t>(p.material[i]) * model.materials.size() + static_cast<size_t>(p.material[j])];
   b.dx[l] = d.x(), b.dy[l] = d.y(), b.dz[l] = d.z();
   b.radius_i[l] = ri, b.radius_j[l] = rj;
   const Vec3 v = p.velocity[i] - p.velocity[j];
@@ -182,9 +180,13 @@ inline void add_to_batch(const Model& model, const Particles& p, PairList& pl, s
   b.wjx[l] = wj.x(), b.wjy[l] = wj.y(), b.wjz[l] = wj.z();
   b.R_star[l] = pl.r_star[kk], b.m_star[l] = pl.m_star[kk];
   b.inv_inertia_i[l] = p.inv_inertia[i], b.inv_inertia_j[l] = p.inv_inertia[j];
-  b.E_star[l] = c.E_star, b.G_star[l] = c.G_star;
-  b.damping_factor[l] = c.damping_factor, b.tangential_damping_ratio[l] = c.tangential_damping_ratio;
-  b.friction_static[l] = c.friction_static, b.friction_rolling[l] = c.friction_rolling;
+  if (b.shared == nullptr) {  // particles of several materials: this pair's constants
+    const PairConstants& c = model.pair_constants[static_cast<size_t>(p.material[i]) * model.materials.size() +
+                                                  static_cast<size_t>(p.material[j])];
+    b.E_star[l] = c.E_star, b.G_star[l] = c.G_star;
+    b.damping_factor[l] = c.damping_factor, b.tangential_damping_ratio[l] = c.tangential_damping_ratio;
+    b.friction_static[l] = c.friction_static, b.friction_rolling[l] = c.friction_rolling;
+  }
   b.was_touching[l] = pl.touching[kk] ? 1.0 : 0.0;
   const Vec3& s = pl.history[kk].tangential_displacement;
   b.sx[l] = s.x(), b.sy[l] = s.y(), b.sz[l] = s.z();
@@ -410,6 +412,14 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
   const int team = n >= kParallelMinItems ? omp_get_max_threads() : 1;
   ThreadBlocks& blocks = s.force_loop_blocks;
   blocks.prepare(team);
+  // one material for every particle (a soil bed): the batches take its constants once (dem/hertz_mindlin_batch.h)
+  const PairConstants* shared_constants = nullptr;
+  if constexpr (kBatched<Law>) {
+    const std::int32_t first = n > 0 ? p.material[0] : 0;
+    bool one_material = true;
+    for (const std::int32_t m : p.material) one_material &= m == first;  // no early exit: it vectorises
+    if (n > 0 && one_material) shared_constants = &model.pair(first, first);
+  }
   // cross_done[t]: thread t's cross pairs are evaluated (a block needs the earlier blocks' before its rows)
   std::vector<std::atomic<int>> cross_done(static_cast<size_t>(team));
 #pragma omp parallel num_threads(team)
@@ -422,6 +432,7 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
     const auto [row_begin, row_end] = (tuned ? blocks : equal).rows(pl.row_start, static_cast<size_t>(n), t);
     const RowBlock block{row_begin, row_end};
     HertzMindlinBatch batch;  // 20 kB on the thread's stack
+    batch.shared = shared_constants;
     cross_pairs_of_block<Law>(model, p, pl, block, batch);
     if (tuned) cross_done[static_cast<size_t>(t)].store(1, std::memory_order_release);
     // the block's wall contacts while the earlier blocks finish their cross pairs; kept, and added after the

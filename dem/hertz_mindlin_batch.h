@@ -9,6 +9,11 @@
 // Every contact goes through the same lane code whichever lane it lands in and however full the batch is (the
 // batch is padded to whole vectors), so a contact's result does not depend on its neighbours in the batch. The
 // force loop relies on that for results independent of the number of threads.
+//
+// The pair constants (E*, G*, damping, friction) come per lane, or, when every particle is of one material (a
+// soil bed, the benchmark deck), once for the batch (`shared`): then the lanes' constant arrays are neither filled
+// nor read, which saves 12 of the gather's memory operations per contact (6 % of the benchmark's step). Which of
+// the two a step uses depends on the particles' materials only, never on the thread count.
 #include <cmath>
 #include <cstdint>
 
@@ -35,6 +40,8 @@ struct HertzMindlinBatch {
   // outputs: force on i (j receives the opposite), torques about i's and j's centres
   alignas(64) double fx[kLanes], fy[kLanes], fz[kLanes];
   alignas(64) double tix[kLanes], tiy[kLanes], tiz[kLanes], tjx[kLanes], tjy[kLanes], tjz[kLanes];
+  // when set, the constants of every lane, and E_star to friction_rolling above are not used
+  const PairConstants* shared = nullptr;
   // bookkeeping of the caller: which pair each lane is
   std::int32_t pair[kLanes];
   std::int32_t i[kLanes], j[kLanes];
@@ -42,12 +49,11 @@ struct HertzMindlinBatch {
   bool full() const { return size == kLanes; }
 };
 
-// Evaluates lanes [0, b.size) (padded to whole vectors with copies of lane 0's inputs, whose results are not
-// used). The contacts must be touching (|d| < r_i + r_j). dt: s.
+// The lane loop for per-lane constants (kShared false) or the batch's shared ones (kShared true).
 // Never inlined: one compiled copy serves the cross pairs and the rest alike, so that a contact gets the same bits
 // in both (inlined copies may contract multiply-adds into FMAs differently; see evaluate_pair).
-template <RollingPart Rolling>
-[[gnu::noinline]] void evaluate_hertz_mindlin_batch(HertzMindlinBatch& b, double dt) {
+template <RollingPart Rolling, bool kShared>
+[[gnu::noinline]] void evaluate_hertz_mindlin_lanes(HertzMindlinBatch& b, double dt) {
   static_assert(Rolling == RollingPart::None || Rolling == RollingPart::ConstantDirectionalTorque);
   constexpr int kPad = 16;
   const int used = b.size;
@@ -61,14 +67,27 @@ template <RollingPart Rolling>
     b.wjx[l] = b.wjx[0], b.wjy[l] = b.wjy[0], b.wjz[l] = b.wjz[0];
     b.R_star[l] = b.R_star[0], b.m_star[l] = b.m_star[0];
     b.inv_inertia_i[l] = b.inv_inertia_i[0], b.inv_inertia_j[l] = b.inv_inertia_j[0];
-    b.E_star[l] = b.E_star[0], b.G_star[l] = b.G_star[0];
-    b.damping_factor[l] = b.damping_factor[0], b.tangential_damping_ratio[l] = b.tangential_damping_ratio[0];
-    b.friction_static[l] = b.friction_static[0], b.friction_rolling[l] = b.friction_rolling[0];
+    if constexpr (!kShared) {
+      b.E_star[l] = b.E_star[0], b.G_star[l] = b.G_star[0];
+      b.damping_factor[l] = b.damping_factor[0], b.tangential_damping_ratio[l] = b.tangential_damping_ratio[0];
+      b.friction_static[l] = b.friction_static[0], b.friction_rolling[l] = b.friction_rolling[0];
+    }
     b.was_touching[l] = b.was_touching[0];
     b.sx[l] = b.sx[0], b.sy[l] = b.sy[0], b.sz[l] = b.sz[0];
   }
+  // the shared constants in locals: read once, not once per lane through a pointer the stores might alias
+  const PairConstants* sc = b.shared;
+  const double E_shared = kShared ? sc->E_star : 0.0, G_shared = kShared ? sc->G_star : 0.0;
+  const double damping_shared = kShared ? sc->damping_factor : 0.0;
+  const double tdr_shared = kShared ? sc->tangential_damping_ratio : 0.0;
+  const double mu_shared = kShared ? sc->friction_static : 0.0, mu_r_shared = kShared ? sc->friction_rolling : 0.0;
 #pragma omp simd
   for (int l = 0; l < n; ++l) {
+    const double E_star = kShared ? E_shared : b.E_star[l], G_star = kShared ? G_shared : b.G_star[l];
+    const double damping_factor = kShared ? damping_shared : b.damping_factor[l];
+    const double tangential_damping_ratio = kShared ? tdr_shared : b.tangential_damping_ratio[l];
+    const double friction_static = kShared ? mu_shared : b.friction_static[l];
+    const double friction_rolling = kShared ? mu_r_shared : b.friction_rolling[l];
     // geometry: unit normal from j to i, overlap, lever arms to the contact point
     const double dist = std::sqrt(b.dx[l] * b.dx[l] + b.dy[l] * b.dy[l] + b.dz[l] * b.dz[l]);
     const double inv_dist = 1.0 / dist;
@@ -85,9 +104,9 @@ template <RollingPart Rolling>
 
     // normal: Hertz F = 4/3 E* a delta with a = sqrt(R* delta); damping c_n = -2 sqrt(5/6) beta sqrt(2 E* a m*)
     const double a = std::sqrt(b.R_star[l] * overlap);
-    const double fn_elastic = 4.0 / 3.0 * b.E_star[l] * a * overlap;
+    const double fn_elastic = 4.0 / 3.0 * E_star * a * overlap;
     const double vn = vx * nx + vy * ny + vz * nz;
-    const double damping_n = b.damping_factor[l] * std::sqrt(2.0 * b.E_star[l] * a * b.m_star[l]);
+    const double damping_n = damping_factor * std::sqrt(2.0 * E_star * a * b.m_star[l]);
     const double fn = fn_elastic - damping_n * vn;
 
     // tangential: the spring turned into the current tangent plane with its length kept, stretched by v_t dt
@@ -100,9 +119,9 @@ template <RollingPart Rolling>
     const double new2 = sx * sx + sy * sy + sz * sz;
     const double keep = new2 > 0.0 && new2 != len2 ? std::sqrt(len2 / (new2 > 0.0 ? new2 : 1.0)) : 1.0;
     sx = sx * keep + vtx * dt, sy = sy * keep + vty * dt, sz = sz * keep + vtz * dt;
-    const double St = 8.0 * b.G_star[l] * a;
+    const double St = 8.0 * G_star * a;
     double ftx = -St * sx, fty = -St * sy, ftz = -St * sz;
-    const double limit = b.friction_static[l] * std::abs(fn);
+    const double limit = friction_static * std::abs(fn);
     const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
     if (ft2 > limit * limit) {
       // sliding: the spring sits at the Coulomb limit, no damping
@@ -111,7 +130,7 @@ template <RollingPart Rolling>
       const double inv_St = 1.0 / St;
       sx = -ftx * inv_St, sy = -fty * inv_St, sz = -ftz * inv_St;
     } else {
-      const double ct = damping_n * b.tangential_damping_ratio[l];
+      const double ct = damping_n * tangential_damping_ratio;
       ftx -= ct * vtx, fty -= ct * vty, ftz -= ct * vtz;
     }
     b.sx[l] = sx, b.sy[l] = sy, b.sz[l] = sz;
@@ -125,7 +144,7 @@ template <RollingPart Rolling>
       // a torque mu_r F_n^el r against the relative rotation, capped at what stops it within the step
       const double wrx = b.wix[l] - b.wjx[l], wry = b.wiy[l] - b.wjy[l], wrz = b.wiz[l] - b.wjz[l];
       const double w2 = wrx * wrx + wry * wry + wrz * wrz;
-      const double mu_r = b.friction_rolling[l];
+      const double mu_r = friction_rolling;
       if (mu_r > 0.0 && w2 > 0.0) {
         const double wmag = std::sqrt(w2 > 0.0 ? w2 : 1.0);
         double Ti = mu_r * fn_elastic * b.radius_i[l];
@@ -144,6 +163,16 @@ template <RollingPart Rolling>
     b.tix[l] = tix, b.tiy[l] = tiy, b.tiz[l] = tiz;
     b.tjx[l] = tjx, b.tjy[l] = tjy, b.tjz[l] = tjz;
   }
+}
+
+// Evaluates lanes [0, b.size) (padded to whole vectors with copies of lane 0's inputs, whose results are not
+// used). The contacts must be touching (|d| < r_i + r_j). dt: s.
+template <RollingPart Rolling>
+inline void evaluate_hertz_mindlin_batch(HertzMindlinBatch& b, double dt) {
+  if (b.shared != nullptr)
+    evaluate_hertz_mindlin_lanes<Rolling, true>(b, dt);
+  else
+    evaluate_hertz_mindlin_lanes<Rolling, false>(b, dt);
 }
 
 }  // namespace rollsim::dem

@@ -2,9 +2,14 @@
 # Side-by-side settled-bed benchmark: rollsim and LIGGGHTS 3.8 (and optionally LAMMPS) on the same deck
 # (../shared/bench/settled-bed.md), the same initial packing and the same machine, in one run.
 #   tools/bench_peers.sh [N=20k|100k] [REPEATS=3]
-# Prints particle-steps per second for 1 and 2 threads/ranks and the ratios, each the median of REPEATS timed runs
-# taken in turn (rollsim 1, rollsim 2, LIGGGHTS 1, LIGGGHTS 2, then again), so that a slow spell of a shared
-# machine falls on every code alike. Needs tools/setup.sh --peers.
+# Prints particle-steps per second for 1 thread/rank on each of the first two CPUs of the affinity mask and for
+# 2 threads/ranks on both, with the ratios; each figure is the median of REPEATS timed runs taken in turn (every
+# code and placement once per round), so that a slow spell of a shared machine falls on every code alike.
+# Why each core alone: the two vCPUs of a cloud machine need not be equal (seen here: a stream over an L2-sized
+# array 0.56 s on one and 0.89 s on the other, alone), and a 1-thread run left to the scheduler lands on either, so
+# a speed-up "from 1 to 2 threads" depends on which core the 1-thread run got. Pinning every 1-thread run to a
+# named core makes the comparison the same for both codes, and the sum of the two cores' 1-thread rates is the
+# most any code can reach on 2 threads. Needs tools/setup.sh --peers.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 size=${1:-20k}
@@ -31,32 +36,45 @@ lig_rate() { awk -v n=$n '/^Loop time/ {t=$4; s=$9} END {printf "%.4g", n * s / 
   --write-settled "$work/settled_$size.data" > /dev/null
 (cd "$work" && liggghts -in settle.lig -var N $size -var NSET $settle > settle.log 2>&1)
 
-# threads pinned to cores, as Open MPI pins LIGGGHTS' ranks by default (the figure without: about 5 % lower on 2)
-rollsim_rate() {
-  OMP_PROC_BIND=close OMP_PLACES=cores ./build/rollsim bench settled-bed --init "$work/settled_$size.data" --settle-steps 0 --steps 3000 --threads "$1" | rate
+# the first two CPUs this process may run on: the 1-thread runs are pinned to each, the 2-thread runs to both
+read -r cpu_a cpu_b < <(python3 -c 'import os; c = sorted(os.sched_getaffinity(0)); print(c[0], c[1] if len(c) > 1 else c[0])')
+both=$cpu_a,$cpu_b
+# rollsim's two threads are pinned one per core (OMP_PLACES=cores), as Open MPI pins LIGGGHTS' ranks by default
+rollsim_rate() {  # CPUS THREADS
+  taskset -c "$1" env OMP_PROC_BIND=close OMP_PLACES=cores ./build/rollsim bench settled-bed \
+    --init "$work/settled_$size.data" --settle-steps 0 --steps 3000 --threads "$2" | rate
 }
-liggghts_rate() {
-  if [[ $1 == 1 ]]; then
-    (cd "$work" && liggghts -in bench.lig -var N $size -var NSTEP 3000 2>&1 | tail -n 40 | lig_rate)
+liggghts_rate() {  # CPUS RANKS
+  if [[ $2 == 1 ]]; then
+    (cd "$work" && taskset -c "$1" liggghts -in bench.lig -var N $size -var NSTEP 3000 2>&1 | tail -n 40 | lig_rate)
   else
-    (cd "$work" && mpirun --allow-run-as-root --oversubscribe -np "$1" liggghts -in bench.lig -var N $size -var NSTEP 3000 2>&1 |
-      tail -n 40 | lig_rate)
+    (cd "$work" && taskset -c "$1" mpirun --allow-run-as-root --oversubscribe -np "$2" liggghts -in bench.lig \
+      -var N $size -var NSTEP 3000 2>&1 | tail -n 40 | lig_rate)
   fi
 }
 median() { printf '%s\n' "$@" | sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1])}'; }
-R1=() R2=() L1=() L2=()
+calc() { awk "BEGIN {print $1}"; }
+RA=() RB=() R2=() LA=() LB=() L2=()
 for ((k = 1; k <= repeats; ++k)); do
-  R1+=("$(rollsim_rate 1)") R2+=("$(rollsim_rate 2)") L1+=("$(liggghts_rate 1)") L2+=("$(liggghts_rate 2)")
-  echo "run $k of $repeats: rollsim ${R1[-1]} / ${R2[-1]}, LIGGGHTS ${L1[-1]} / ${L2[-1]} (1 / 2 threads or ranks)" >&2
+  RA+=("$(rollsim_rate $cpu_a 1)") RB+=("$(rollsim_rate $cpu_b 1)") R2+=("$(rollsim_rate $both 2)")
+  LA+=("$(liggghts_rate $cpu_a 1)") LB+=("$(liggghts_rate $cpu_b 1)") L2+=("$(liggghts_rate $both 2)")
+  echo "run $k of $repeats: rollsim ${RA[-1]} (cpu $cpu_a) ${RB[-1]} (cpu $cpu_b) ${R2[-1]} (2 threads)," \
+    "LIGGGHTS ${LA[-1]} (cpu $cpu_a) ${LB[-1]} (cpu $cpu_b) ${L2[-1]} (2 ranks)" >&2
 done
-r1=$(median "${R1[@]}") r2=$(median "${R2[@]}") l1=$(median "${L1[@]}") l2=$(median "${L2[@]}")
+ra=$(median "${RA[@]}") rb=$(median "${RB[@]}") r2=$(median "${R2[@]}")
+la=$(median "${LA[@]}") lb=$(median "${LB[@]}") l2=$(median "${L2[@]}")
 
-printf '| code | N | threads/ranks | particle-steps/s | per core |\n|---|---|---|---|---|\n'
-printf '| rollsim | %s | 1 | %.3g | %.3g |\n' $size $r1 $r1
-printf '| rollsim | %s | 2 | %.3g | %.3g |\n' $size $r2 "$(awk -v a=$r2 'BEGIN {print a / 2}')"
-printf '| LIGGGHTS 3.8 | %s | 1 | %.3g | %.3g |\n' $size $l1 $l1
-printf '| LIGGGHTS 3.8 | %s | 2 | %.3g | %.3g |\n' $size $l2 "$(awk -v a=$l2 'BEGIN {print a / 2}')"
-printf 'rollsim / LIGGGHTS per core, 1 thread: %.2f\n' "$(awk -v a=$r1 -v b=$l1 'BEGIN {print a / b}')"
-printf 'rollsim 2-thread speed-up: %.2f (LIGGGHTS 2-rank: %.2f)\n' "$(awk -v a=$r2 -v b=$r1 'BEGIN {print a / b}')" \
-  "$(awk -v a=$l2 -v b=$l1 'BEGIN {print a / b}')"
+printf '| code | N | threads/ranks (CPUs) | particle-steps/s | per core |\n|---|---|---|---|---|\n'
+printf '| rollsim | %s | 1 (cpu %s) | %.3g | %.3g |\n' $size $cpu_a $ra $ra
+printf '| rollsim | %s | 1 (cpu %s) | %.3g | %.3g |\n' $size $cpu_b $rb $rb
+printf '| rollsim | %s | 2 (cpus %s) | %.3g | %.3g |\n' $size $both $r2 "$(calc "$r2 / 2")"
+printf '| LIGGGHTS 3.8 | %s | 1 (cpu %s) | %.3g | %.3g |\n' $size $cpu_a $la $la
+printf '| LIGGGHTS 3.8 | %s | 1 (cpu %s) | %.3g | %.3g |\n' $size $cpu_b $lb $lb
+printf '| LIGGGHTS 3.8 | %s | 2 (cpus %s) | %.3g | %.3g |\n' $size $both $l2 "$(calc "$l2 / 2")"
+printf 'rollsim / LIGGGHTS per core, 1 thread: %.2f on cpu %s, %.2f on cpu %s; 2 threads: %.2f\n' \
+  "$(calc "$ra / $la")" $cpu_a "$(calc "$rb / $lb")" $cpu_b "$(calc "$r2 / $l2")"
+printf 'cpu %s / cpu %s, 1 thread: rollsim %.2f, LIGGGHTS %.2f\n' $cpu_b $cpu_a "$(calc "$rb / $ra")" "$(calc "$lb / $la")"
+printf 'speed-up from 1 thread on cpu %s to 2: rollsim %.2f, LIGGGHTS %.2f\n' $cpu_a "$(calc "$r2 / $ra")" "$(calc "$l2 / $la")"
+printf 'speed-up over the mean of the two 1-thread rates (2 = the sum of the cores): rollsim %.2f, LIGGGHTS %.2f\n' \
+  "$(calc "2 * $r2 / ($ra + $rb)")" "$(calc "2 * $l2 / ($la + $lb)")"
 printf 'medians of %d runs each\n' "$repeats"

@@ -1,7 +1,8 @@
 // The batched Hertz-Mindlin kernel against the reference law (evaluate_contact) on random contacts in every
 // regime: new and continuing contacts, sticking and sliding springs, rolling with and without the stop cap,
-// no rotation, no rolling friction. And the property the force loop's thread independence rests on: a
-// contact's result does not depend on its lane or on the batch it is in.
+// no rotation, no rolling friction; with the constants per lane (several materials) and shared by the batch (one
+// material). And the property the force loop's thread independence rests on: a contact's result does not
+// depend on its lane or on the batch it is in.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -35,7 +36,8 @@ Model two_material_model() {
   return m;
 }
 
-std::vector<RandomContact> random_contacts(int count, unsigned seed) {
+// one_pair >= 0: every contact of that material pair (a batch with shared constants)
+std::vector<RandomContact> random_contacts(int count, unsigned seed, int one_pair = -1) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
   auto vec = [&](double scale) -> Vec3 { return Vec3(u(rng), u(rng), u(rng)) * scale; };
@@ -56,7 +58,7 @@ std::vector<RandomContact> random_contacts(int count, unsigned seed) {
     k.mj = 2680.0 * 4.18879 * k.rj * k.rj * k.rj;
     k.Ii = 0.4 * k.mi * k.ri * k.ri;
     k.Ij = 0.4 * k.mj * k.rj * k.rj;
-    k.pair = c % 3 == 0 ? 1 : c % 3 == 1 ? 0 : 3;
+    k.pair = one_pair >= 0 ? one_pair : c % 3 == 0 ? 1 : c % 3 == 1 ? 0 : 3;
     out.push_back(k);
   }
   return out;
@@ -72,9 +74,13 @@ void put(HertzMindlinBatch& b, const RandomContact& k, const Model& m) {
   b.wjx[l] = k.wj.x(), b.wjy[l] = k.wj.y(), b.wjz[l] = k.wj.z();
   b.R_star[l] = k.ri * k.rj / (k.ri + k.rj), b.m_star[l] = k.mi * k.mj / (k.mi + k.mj);
   b.inv_inertia_i[l] = 1.0 / k.Ii, b.inv_inertia_j[l] = 1.0 / k.Ij;
-  b.E_star[l] = c.E_star, b.G_star[l] = c.G_star;
-  b.damping_factor[l] = c.damping_factor, b.tangential_damping_ratio[l] = c.tangential_damping_ratio;
-  b.friction_static[l] = c.friction_static, b.friction_rolling[l] = c.friction_rolling;
+  if (b.shared == nullptr) {
+    b.E_star[l] = c.E_star, b.G_star[l] = c.G_star;
+    b.damping_factor[l] = c.damping_factor, b.tangential_damping_ratio[l] = c.tangential_damping_ratio;
+    b.friction_static[l] = c.friction_static, b.friction_rolling[l] = c.friction_rolling;
+  } else {
+    EXPECT_EQ(b.shared, &c) << "a batch with shared constants holds contacts of one material pair only";
+  }
   b.was_touching[l] = k.was_touching ? 1.0 : 0.0;
   b.sx[l] = k.s.x(), b.sy[l] = k.s.y(), b.sz[l] = k.s.z();
 }
@@ -111,13 +117,15 @@ void expect_close(const Vec3& a, const Vec3& b, double scale, const char* what, 
   for (int e = 0; e < 3; ++e) EXPECT_NEAR(a[e], b[e], 1e-12 * scale) << what << " component " << e << " contact " << c;
 }
 
+// shared_pair >= 0: all contacts of that pair, its constants shared by the batch
 template <RollingPart Rolling>
-void check_against_reference(unsigned seed) {
+void check_against_reference(unsigned seed, int shared_pair = -1) {
   const Model m = two_material_model();
-  const auto contacts = random_contacts(200, seed);
+  const auto contacts = random_contacts(200, seed, shared_pair);
   int sliding = 0, capped = 0;
   for (size_t first = 0; first < contacts.size(); first += HertzMindlinBatch::kLanes) {
     HertzMindlinBatch b;
+    if (shared_pair >= 0) b.shared = &m.pair_constants[static_cast<size_t>(shared_pair)];
     for (size_t c = first; c < std::min(contacts.size(), first + HertzMindlinBatch::kLanes); ++c) put(b, contacts[c], m);
     evaluate_hertz_mindlin_batch<Rolling>(b, m.time_step_s);
     for (int l = 0; l < b.size; ++l) {
@@ -155,21 +163,32 @@ TEST(HertzMindlinBatch, MatchesTheReferenceLawWithConstantTorqueRolling) {
 
 TEST(HertzMindlinBatch, MatchesTheReferenceLawWithoutRolling) { check_against_reference<RollingPart::None>(8); }
 
+TEST(HertzMindlinBatch, MatchesTheReferenceLawWithConstantsSharedByTheBatch) {
+  check_against_reference<RollingPart::ConstantDirectionalTorque>(10, 0);  // soil on soil: rolling friction 0.10
+  check_against_reference<RollingPart::None>(11, 3);                       // steel on steel
+}
+
 TEST(HertzMindlinBatch, ResultDoesNotDependOnTheLaneOrTheBatch) {
   const Model m = two_material_model();
-  const auto contacts = random_contacts(50, 9);
-  HertzMindlinBatch all;
-  for (const auto& k : contacts) put(all, k, m);
-  evaluate_hertz_mindlin_batch<RollingPart::ConstantDirectionalTorque>(all, m.time_step_s);
-  for (int c : {0, 1, 7, 37, 49}) {
-    HertzMindlinBatch one;
-    for (int pad = 0; pad < c % 5; ++pad) put(one, contacts[static_cast<size_t>((c + 11) % 50)], m);  // other lanes
-    const int l = one.size;
-    put(one, contacts[static_cast<size_t>(c)], m);
-    evaluate_hertz_mindlin_batch<RollingPart::ConstantDirectionalTorque>(one, m.time_step_s);
-    const double got[] = {one.fx[l], one.fy[l], one.fz[l], one.tix[l], one.tjz[l], one.sx[l], one.sy[l], one.sz[l]};
-    const double want[] = {all.fx[c], all.fy[c], all.fz[c], all.tix[c], all.tjz[c], all.sx[c], all.sy[c], all.sz[c]};
-    EXPECT_EQ(std::memcmp(got, want, sizeof got), 0) << "contact " << c << " in lane " << l;
+  for (const int shared_pair : {-1, 0}) {  // constants per lane, then shared
+    const auto contacts = random_contacts(50, 9, shared_pair);
+    const PairConstants* shared = shared_pair >= 0 ? &m.pair_constants[static_cast<size_t>(shared_pair)] : nullptr;
+    HertzMindlinBatch all;
+    all.shared = shared;
+    for (const auto& k : contacts) put(all, k, m);
+    evaluate_hertz_mindlin_batch<RollingPart::ConstantDirectionalTorque>(all, m.time_step_s);
+    for (int c : {0, 1, 7, 37, 49}) {
+      HertzMindlinBatch one;
+      one.shared = shared;
+      for (int pad = 0; pad < c % 5; ++pad) put(one, contacts[static_cast<size_t>((c + 11) % 50)], m);  // other lanes
+      const int l = one.size;
+      put(one, contacts[static_cast<size_t>(c)], m);
+      evaluate_hertz_mindlin_batch<RollingPart::ConstantDirectionalTorque>(one, m.time_step_s);
+      const double got[] = {one.fx[l], one.fy[l], one.fz[l], one.tix[l], one.tjz[l], one.sx[l], one.sy[l], one.sz[l]};
+      const double want[] = {all.fx[c], all.fy[c], all.fz[c], all.tix[c], all.tjz[c], all.sx[c], all.sy[c], all.sz[c]};
+      EXPECT_EQ(std::memcmp(got, want, sizeof got), 0)
+          << "contact " << c << " in lane " << l << (shared ? " (shared constants)" : "");
+    }
   }
 }
 
