@@ -196,19 +196,42 @@ inline void add_to_batch(const Model& model, const Particles& p, PairList& pl, s
 }
 
 // Evaluates the batch and keeps each lane's history; then hands lane l's force, torque on i and torque on j to
-// use(l, f, ti, tj) in lane order, and empties the batch.
-template <class Law, class Use>
-inline void flush_batch(const Model& model, PairList& pl, HertzMindlinBatch& b, Use&& use) {
-  if (b.size == 0) return;
+// use(l, f, ti, tj) in lane order, calling before(l) ahead of each lane l and before(b.size) after the last, and
+// empties the batch.
+template <class Law, class Use, class Before>
+inline void flush_batch(const Model& model, PairList& pl, HertzMindlinBatch& b, Use&& use, Before&& before) {
+  if (b.size == 0) {
+    before(0);
+    return;
+  }
   evaluate_hertz_mindlin_batch<Law::rolling>(b, model.time_step_s);
   for (int l = 0; l < b.size; ++l) {
     const size_t kk = static_cast<size_t>(b.pair[l]);
     pl.touching[kk] = 1;
     pl.history[kk].tangential_displacement = Vec3(b.sx[l], b.sy[l], b.sz[l]);
+    before(l);
     use(l, Vec3(b.fx[l], b.fy[l], b.fz[l]), Vec3(b.tix[l], b.tiy[l], b.tiz[l]), Vec3(b.tjx[l], b.tjy[l], b.tjz[l]));
   }
+  before(b.size);
   b.size = 0;
 }
+
+template <class Law, class Use>
+inline void flush_batch(const Model& model, PairList& pl, HertzMindlinBatch& b, Use&& use) {
+  flush_batch<Law>(model, pl, b, use, [](int) {});
+}
+
+// The cross pairs met in phase 2 between the lanes of a batch: each one's kept result is added to its row's
+// particle in its place among the lanes (before lane `before_lane`), so the batch need not be flushed at every
+// cross pair. Flushing there left the last block's predecessor with batches of 18 contacts on average instead of
+// 64 (the block boundary is a layer of the bed, and its rows hold most of the cross pairs), at twice the cost per
+// contact.
+struct CrossPairsInBatch {
+  static constexpr int kCapacity = HertzMindlinBatch::kLanes;
+  int size = 0;
+  std::int32_t before_lane[kCapacity], pair[kCapacity], row[kCapacity];
+  bool full() const { return size == kCapacity; }
+};
 
 // Phase 1: the block's cross pairs, results kept per pair.
 template <class Law>
@@ -267,22 +290,40 @@ template <class Law>
       p.force[j] -= f;
       p.torque[j] += tj;
     };
+    CrossPairsInBatch cross;
+    int next_cross = 0;
+    auto kept_before = [&](int l) {  // the cross pairs that come before lane l, with their kept results
+      for (; next_cross < cross.size && cross.before_lane[next_cross] <= l; ++next_cross) {
+        const size_t i = static_cast<size_t>(cross.row[next_cross]), kk = static_cast<size_t>(cross.pair[next_cross]);
+        p.force[i] += pl.force_on_i[kk];
+        p.torque[i] += pl.torque_on_i[kk];
+      }
+    };
+    auto flush = [&] {
+      if (cross.size == 0)  // the common case, and the only one on one thread: no check per lane
+        flush_batch<Law>(model, pl, batch, scatter);
+      else
+        flush_batch<Law>(model, pl, batch, scatter, kept_before);
+      cross.size = 0;
+      next_cross = 0;
+    };
     for (size_t i = b.begin; i < b.end; ++i) {
       const std::int32_t row_end = pl.row_start[i + 1];
       for (std::int32_t k = pl.row_start[i]; k < row_end; ++k) {
         const size_t kk = static_cast<size_t>(k);
         if (static_cast<size_t>(pl.partner[kk]) >= b.end) {  // a cross pair, evaluated in phase 1: in its place
           if (!pl.touching[kk]) continue;
-          flush_batch<Law>(model, pl, batch, scatter);
-          p.force[i] += pl.force_on_i[kk];
-          p.torque[i] += pl.torque_on_i[kk];
+          const int c = cross.size++;
+          cross.before_lane[c] = batch.size, cross.pair[c] = static_cast<std::int32_t>(kk);
+          cross.row[c] = static_cast<std::int32_t>(i);
+          if (cross.full()) flush();
           continue;
         }
         add_to_batch(model, p, pl, i, kk, batch);
-        if (batch.full()) flush_batch<Law>(model, pl, batch, scatter);
+        if (batch.full()) flush();
       }
     }
-    flush_batch<Law>(model, pl, batch, scatter);
+    flush();
     return;
   }
   for (size_t i = b.begin; i < b.end; ++i) {

@@ -85,7 +85,8 @@ void Simulation::step() {
       state_.time_s >= model_.law.bond_formation_time_s)
     form_bonds(model_, state_.particles, state_.bonds);
   // opening half kick and drift, measuring how far particles moved since the neighbour list was built
-  double max_sq = kick_drift(state_.particles, dt, neighbors_.build_positions());
+  double max_sq = kick_drift(state_.particles, dt, neighbors_.build_positions(), state_.force_loop_blocks,
+                             state_.pairs.row_start);
   // rigid clumps move their members (which the sphere kick above moved too, to be overwritten here)
   if (!state_.clumps.empty())
     max_sq = std::max(max_sq, clump_kick_drift(state_.clumps, state_.particles, dt, neighbors_.build_positions()));
