@@ -46,9 +46,14 @@ struct WallState {
   Vec3 position_at_build = Vec3::Zero();
   Quat orientation_at_build = Quat::Identity();
 
-  Vec3 to_local(const Vec3& x) const { return orientation.conjugate() * (x - position); }
-  Vec3 to_world_direction(const Vec3& d) const { return orientation * d; }
-  Vec3 to_world_point(const Vec3& p) const { return orientation * p + position; }
+  // Exactly the identity (a fixed box wall, a floor): the transforms below skip the rotation, which the force
+  // loop would otherwise do three times per wall contact (rotating by the identity gives the same values).
+  bool unrotated() const {
+    return orientation.w() == 1.0 && orientation.x() == 0.0 && orientation.y() == 0.0 && orientation.z() == 0.0;
+  }
+  Vec3 to_local(const Vec3& x) const { return unrotated() ? Vec3(x - position) : orientation.conjugate() * (x - position); }
+  Vec3 to_world_direction(const Vec3& d) const { return unrotated() ? d : orientation * d; }
+  Vec3 to_world_point(const Vec3& p) const { return unrotated() ? Vec3(p + position) : orientation * p + position; }
   // Velocity of the wall's material point at world position x.
   Vec3 point_velocity(const Vec3& x) const { return velocity + angular_velocity.cross(x - position); }
 };
