@@ -14,8 +14,14 @@ class CellGrid {
   CellGrid() = default;
   CellGrid(const Vec3& lo, const Vec3& hi, double min_cell_size) { reset(lo, hi, min_cell_size); }
 
-  void reset(const Vec3& lo, const Vec3& hi, double min_cell_size) {
+  // slowest_axis: the axis along which cell indices change slowest (z by default). Cell order is particle order
+  // in the neighbour search, and the force loop splits that order into one block per thread: the slowest axis
+  // should be the one the particles spread furthest along, so that the blocks meet across the smallest face.
+  void reset(const Vec3& lo, const Vec3& hi, double min_cell_size, int slowest_axis = 2) {
     lo_ = lo;
+    axis_ = slowest_axis == 0 ? std::array<int, 3>{1, 2, 0}
+            : slowest_axis == 1 ? std::array<int, 3>{0, 2, 1}
+                                : std::array<int, 3>{0, 1, 2};
     for (int a = 0; a < 3; ++a) {
       const double extent = std::max(hi[a] - lo[a], min_cell_size);
       dims_[a] = std::max(1, static_cast<int>(std::floor(extent / min_cell_size)));
@@ -37,12 +43,17 @@ class CellGrid {
     }
     return c;
   }
-  int index(const std::array<int, 3>& c) const { return (c[2] * dims_[1] + c[1]) * dims_[0] + c[0]; }
+  // axes from the fastest to the slowest changing in the cell index
+  const std::array<int, 3>& axes() const { return axis_; }
+  int index(const std::array<int, 3>& c) const {
+    return (c[axis_[2]] * dims_[axis_[1]] + c[axis_[1]]) * dims_[axis_[0]] + c[axis_[0]];
+  }
   int index_of(const Vec3& x) const { return index(coords(x)); }
 
  private:
   Vec3 lo_ = Vec3::Zero();
   std::array<int, 3> dims_{1, 1, 1};
+  std::array<int, 3> axis_{0, 1, 2};  // fastest, middle, slowest
   std::array<double, 3> inv_size_{1, 1, 1};
 };
 

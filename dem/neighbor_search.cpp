@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 
 namespace rollsim::dem {
@@ -60,13 +61,30 @@ const std::vector<ParticleIndex>& NeighborSearch::rebuild(Particles& p, PairList
   const size_t n = p.size();
   double r_max = 0.0;
   for (double r : p.radius) r_max = std::max(r_max, r);
+  // The axis the particles spread furthest along becomes the slowest in cell order (see CellGrid::reset): a
+  // bed 0.5 x 0.25 m wide and 0.16 m deep was split across its depth, at a face 3.2 times the one across its
+  // length, and the pairs across that face are the ones the threads share (+8 % on 2 threads). Only where the
+  // force loop may run on several threads (n >= kParallelMinItems, whatever the thread count, so that the order
+  // never depends on it); a smaller set runs on one thread, where the order need only keep neighbours close,
+  // and keeps z.
+  int slowest_axis = 2;
+  if (static_cast<long>(n) >= kParallelMinItems) {
+    Vec3 x_min = Vec3::Constant(std::numeric_limits<double>::infinity()), x_max = -x_min;
+    for (const Vec3& x : p.position) {
+      x_min = x_min.cwiseMin(x);
+      x_max = x_max.cwiseMax(x);
+    }
+    const Vec3 spread = (x_max - x_min).cwiseMin(hi_ - lo_);  // a particle outside: no further than the domain
+    for (int a = 0; a < 2; ++a)
+      if (spread[a] > spread[slowest_axis]) slowest_axis = a;
+  }
   // Cells at least one interaction range wide; in a large, sparse domain they grow further so the grid
   // stays within a few cells per particle (memory and clearing time O(N), not O(domain volume)).
   const double volume = (hi_ - lo_).prod();
   const double max_cells = std::max(4096.0, 8.0 * static_cast<double>(n));
   const double sparse_size = std::cbrt(volume / max_cells);
   const double reach = skin_ + extra_;  // beyond r_i + r_j
-  grid_.reset(lo_, hi_, std::max({2.0 * r_max + reach, sparse_size, 1e-9}));
+  grid_.reset(lo_, hi_, std::max({2.0 * r_max + reach, sparse_size, 1e-9}), slowest_axis);
 
   // Stage 1: bin the particles (counting sort by cell; stable, so the order is deterministic).
   const int cells = grid_.cell_count();
@@ -140,17 +158,20 @@ void NeighborSearch::build_pairs(const Particles& p, PairList& pairs, const Pair
     const double ri = p.radius[static_cast<size_t>(i)];
     const std::int32_t ci = p.clump[static_cast<size_t>(i)];
     const auto c = grid_.coords(xi);
-    // z, y, x loops in increasing order visit cells in increasing index: partners come out sorted.
-    for (int dz = -1; dz <= 1; ++dz) {
-      const int z = c[2] + dz;
-      if (z < 0 || z >= dims[2]) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int y = c[1] + dy;
-        if (y < 0 || y >= dims[1]) continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int x = c[0] + dx;
-          if (x < 0 || x >= dims[0]) continue;
-          const int cell = grid_.index({x, y, z});
+    const auto& ax = grid_.axes();
+    // loops from the slowest axis to the fastest, each in increasing order, visit cells in increasing index:
+    // partners come out sorted
+    std::array<int, 3> nc{};
+    for (int d2 = -1; d2 <= 1; ++d2) {
+      nc[ax[2]] = c[ax[2]] + d2;
+      if (nc[ax[2]] < 0 || nc[ax[2]] >= dims[ax[2]]) continue;
+      for (int d1 = -1; d1 <= 1; ++d1) {
+        nc[ax[1]] = c[ax[1]] + d1;
+        if (nc[ax[1]] < 0 || nc[ax[1]] >= dims[ax[1]]) continue;
+        for (int d0 = -1; d0 <= 1; ++d0) {
+          nc[ax[0]] = c[ax[0]] + d0;
+          if (nc[ax[0]] < 0 || nc[ax[0]] >= dims[ax[0]]) continue;
+          const int cell = grid_.index(nc);
           const std::int32_t begin = std::max<std::int32_t>(cell_start_[static_cast<size_t>(cell)],
                                                             static_cast<std::int32_t>(i + 1));
           const std::int32_t end = cell_start_[static_cast<size_t>(cell) + 1];

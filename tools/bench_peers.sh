@@ -9,7 +9,9 @@
 # array 0.56 s on one and 0.89 s on the other, alone), and a 1-thread run left to the scheduler lands on either, so
 # a speed-up "from 1 to 2 threads" depends on which core the 1-thread run got. Pinning every 1-thread run to a
 # named core makes the comparison the same for both codes, and the sum of the two cores' 1-thread rates is the
-# most any code can reach on 2 threads. Needs tools/setup.sh --peers.
+# most any code can reach on 2 threads. Besides the medians it prints the fastest run of each (the run least
+# disturbed by the host: a shared machine only ever slows a run down), with the same ratios. Needs
+# tools/setup.sh --peers.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 size=${1:-20k}
@@ -64,17 +66,23 @@ done
 ra=$(median "${RA[@]}") rb=$(median "${RB[@]}") r2=$(median "${R2[@]}")
 la=$(median "${LA[@]}") lb=$(median "${LB[@]}") l2=$(median "${L2[@]}")
 
-printf '| code | N | threads/ranks (CPUs) | particle-steps/s | per core |\n|---|---|---|---|---|\n'
-printf '| rollsim | %s | 1 (cpu %s) | %.3g | %.3g |\n' $size $cpu_a $ra $ra
-printf '| rollsim | %s | 1 (cpu %s) | %.3g | %.3g |\n' $size $cpu_b $rb $rb
-printf '| rollsim | %s | 2 (cpus %s) | %.3g | %.3g |\n' $size $both $r2 "$(calc "$r2 / 2")"
-printf '| LIGGGHTS 3.8 | %s | 1 (cpu %s) | %.3g | %.3g |\n' $size $cpu_a $la $la
-printf '| LIGGGHTS 3.8 | %s | 1 (cpu %s) | %.3g | %.3g |\n' $size $cpu_b $lb $lb
-printf '| LIGGGHTS 3.8 | %s | 2 (cpus %s) | %.3g | %.3g |\n' $size $both $l2 "$(calc "$l2 / 2")"
-printf 'rollsim / LIGGGHTS per core, 1 thread: %.2f on cpu %s, %.2f on cpu %s; 2 threads: %.2f\n' \
-  "$(calc "$ra / $la")" $cpu_a "$(calc "$rb / $lb")" $cpu_b "$(calc "$r2 / $l2")"
-printf 'cpu %s / cpu %s, 1 thread: rollsim %.2f, LIGGGHTS %.2f\n' $cpu_b $cpu_a "$(calc "$rb / $ra")" "$(calc "$lb / $la")"
-printf 'speed-up from 1 thread on cpu %s to 2: rollsim %.2f, LIGGGHTS %.2f\n' $cpu_a "$(calc "$r2 / $ra")" "$(calc "$l2 / $la")"
-printf 'speed-up over the mean of the two 1-thread rates (2 = the sum of the cores): rollsim %.2f, LIGGGHTS %.2f\n' \
-  "$(calc "2 * $r2 / ($ra + $rb)")" "$(calc "2 * $l2 / ($la + $lb)")"
-printf 'medians of %d runs each\n' "$repeats"
+report() {  # TITLE ra rb r2 la lb l2
+  local ra=$2 rb=$3 r2=$4 la=$5 lb=$6 l2=$7
+  printf '%s\n| code | N | threads/ranks (CPUs) | particle-steps/s | per core |\n|---|---|---|---|---|\n' "$1"
+  printf '| rollsim | %s | 1 (cpu %s) | %.3g | %.3g |\n' $size $cpu_a $ra $ra
+  printf '| rollsim | %s | 1 (cpu %s) | %.3g | %.3g |\n' $size $cpu_b $rb $rb
+  printf '| rollsim | %s | 2 (cpus %s) | %.3g | %.3g |\n' $size $both $r2 "$(calc "$r2 / 2")"
+  printf '| LIGGGHTS 3.8 | %s | 1 (cpu %s) | %.3g | %.3g |\n' $size $cpu_a $la $la
+  printf '| LIGGGHTS 3.8 | %s | 1 (cpu %s) | %.3g | %.3g |\n' $size $cpu_b $lb $lb
+  printf '| LIGGGHTS 3.8 | %s | 2 (cpus %s) | %.3g | %.3g |\n' $size $both $l2 "$(calc "$l2 / 2")"
+  printf 'rollsim / LIGGGHTS per core, 1 thread: %.2f on cpu %s, %.2f on cpu %s; 2 threads: %.2f\n' \
+    "$(calc "$ra / $la")" $cpu_a "$(calc "$rb / $lb")" $cpu_b "$(calc "$r2 / $l2")"
+  printf 'cpu %s / cpu %s, 1 thread: rollsim %.2f, LIGGGHTS %.2f\n' $cpu_b $cpu_a "$(calc "$rb / $ra")" "$(calc "$lb / $la")"
+  printf 'speed-up from 1 thread on cpu %s to 2: rollsim %.2f, LIGGGHTS %.2f\n' $cpu_a "$(calc "$r2 / $ra")" "$(calc "$l2 / $la")"
+  printf 'speed-up over the mean of the two 1-thread rates (2 = the sum of the cores): rollsim %.2f, LIGGGHTS %.2f\n\n' \
+    "$(calc "2 * $r2 / ($ra + $rb)")" "$(calc "2 * $l2 / ($la + $lb)")"
+}
+best() { printf '%s\n' "$@" | sort -g | tail -n 1; }
+report "medians of $repeats runs" $ra $rb $r2 $la $lb $l2
+report "fastest of $repeats runs" "$(best "${RA[@]}")" "$(best "${RB[@]}")" "$(best "${R2[@]}")" \
+  "$(best "${LA[@]}")" "$(best "${LB[@]}")" "$(best "${L2[@]}")"

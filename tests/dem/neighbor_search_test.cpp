@@ -1,5 +1,5 @@
-// The Verlet list holds exactly the pairs within r_i + r_j + skin (against brute force), and contact
-// histories survive rebuilds and the particle reordering that comes with them.
+// The Verlet list holds exactly the pairs within r_i + r_j + skin (against brute force), whichever axis the
+// cell order runs along, and contact histories survive rebuilds and the particle reordering that comes with them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +8,7 @@
 #include <set>
 
 #include "dem/neighbor_search.h"
+#include "dem/parallel.h"
 #include "test_models.h"
 
 using namespace rollsim::dem;
@@ -39,6 +40,42 @@ TEST(NeighborSearch, PairListEqualsBruteForce) {
     }
   EXPECT_EQ(listed, brute);
   EXPECT_GT(brute.size(), 100u);
+}
+
+// A bed long along one axis and large enough for the threaded force loop is put in cell order along that axis
+// (the thread blocks then meet across its smallest face); the list is still exact and sorted.
+TEST(NeighborSearch, ALongBedIsOrderedAlongItsLengthAndItsListStaysExact) {
+  for (int axis = 0; axis < 3; ++axis) {
+    Vec3 size = Vec3::Constant(0.06);
+    size[axis] = 0.36;
+    State s = fixtures::random_packing(3000, 0.0025, size.x(), size.y(), size.z(), 5 + static_cast<unsigned>(axis));
+    ASSERT_GE(static_cast<long>(s.particles.size()), kParallelMinItems);
+    NeighborSearch ns(Vec3::Zero(), size, 0.002);
+    std::vector<Wall> walls;
+    std::vector<WallState> ws;
+    ns.rebuild(s.particles, s.pairs, s.wall_contacts, walls, ws, 0);
+    const auto& p = s.particles;
+    // in cell order along the long axis: the first tenth of the particles lies in the first sixth of the bed
+    const size_t tenth = p.size() / 10;
+    for (size_t i = 0; i < tenth; ++i) ASSERT_LT(p.position[i][axis], 0.36 / 6) << "axis " << axis << " particle " << i;
+    std::set<std::pair<ParticleId, ParticleId>> listed, brute;
+    for (size_t i = 0; i < p.size(); ++i)
+      for (auto k = s.pairs.row_start[i]; k < s.pairs.row_start[i + 1]; ++k) {
+        const size_t j = static_cast<size_t>(s.pairs.partner[static_cast<size_t>(k)]);
+        ASSERT_GT(j, i);
+        if (k > s.pairs.row_start[i])
+          ASSERT_GT(s.pairs.partner[static_cast<size_t>(k)], s.pairs.partner[static_cast<size_t>(k) - 1]) << axis;
+        listed.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
+      }
+    for (size_t i = 0; i < p.size(); ++i)
+      for (size_t j = i + 1; j < p.size(); ++j) {
+        const double cut = p.radius[i] + p.radius[j] + 0.002;
+        if ((p.position[i] - p.position[j]).squaredNorm() < cut * cut)
+          brute.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
+      }
+    EXPECT_EQ(listed, brute) << "axis " << axis;
+    EXPECT_GT(brute.size(), 1000u) << "axis " << axis;
+  }
 }
 
 TEST(NeighborSearch, HistoryFollowsPairsThroughReordering) {
