@@ -6,12 +6,41 @@
 #include <numeric>
 #include <random>
 #include <set>
+#include <string>
 
 #include "dem/neighbor_search.h"
 #include "dem/parallel.h"
 #include "test_models.h"
 
 using namespace rollsim::dem;
+
+namespace {
+
+// The list of s holds exactly the pairs within r_i + r_j + skin, each row's partners after i and increasing;
+// returns the number of such pairs.
+size_t expect_exact_sorted_list(const State& s, double skin, const std::string& what) {
+  const auto& p = s.particles;
+  std::set<std::pair<ParticleId, ParticleId>> listed, brute;
+  for (size_t i = 0; i < p.size(); ++i)
+    for (auto k = s.pairs.row_start[i]; k < s.pairs.row_start[i + 1]; ++k) {
+      const size_t j = static_cast<size_t>(s.pairs.partner[static_cast<size_t>(k)]);
+      EXPECT_GT(j, i) << what;
+      if (k > s.pairs.row_start[i]) {
+        EXPECT_GT(s.pairs.partner[static_cast<size_t>(k)], s.pairs.partner[static_cast<size_t>(k) - 1]) << what;
+      }
+      listed.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
+    }
+  for (size_t i = 0; i < p.size(); ++i)
+    for (size_t j = i + 1; j < p.size(); ++j) {
+      const double cut = p.radius[i] + p.radius[j] + skin;
+      if ((p.position[i] - p.position[j]).squaredNorm() < cut * cut)
+        brute.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
+    }
+  EXPECT_EQ(listed, brute) << what;
+  return brute.size();
+}
+
+}  // namespace
 
 TEST(NeighborSearch, PairListEqualsBruteForce) {
   State s = fixtures::random_packing(1500, 0.004, 0.12, 0.12, 0.12, 9);
@@ -23,23 +52,7 @@ TEST(NeighborSearch, PairListEqualsBruteForce) {
   std::vector<Wall> walls;
   std::vector<WallState> ws;
   ns.rebuild(s.particles, s.pairs, s.wall_contacts, walls, ws, 0);
-  const auto& p = s.particles;
-  std::set<std::pair<ParticleId, ParticleId>> listed, brute;
-  for (size_t i = 0; i < p.size(); ++i)
-    for (auto k = s.pairs.row_start[i]; k < s.pairs.row_start[i + 1]; ++k) {
-      const size_t j = static_cast<size_t>(s.pairs.partner[static_cast<size_t>(k)]);
-      ASSERT_GT(j, i);
-      if (k > s.pairs.row_start[i]) ASSERT_GT(s.pairs.partner[static_cast<size_t>(k)], s.pairs.partner[static_cast<size_t>(k) - 1]);
-      listed.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
-    }
-  for (size_t i = 0; i < p.size(); ++i)
-    for (size_t j = i + 1; j < p.size(); ++j) {
-      const double cut = p.radius[i] + p.radius[j] + 0.002;
-      if ((p.position[i] - p.position[j]).squaredNorm() < cut * cut)
-        brute.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
-    }
-  EXPECT_EQ(listed, brute);
-  EXPECT_GT(brute.size(), 100u);
+  EXPECT_GT(expect_exact_sorted_list(s, 0.002, "polydisperse cube"), 100u);
 }
 
 // A bed long along one axis and large enough for the threaded force loop is put in cell order along that axis
@@ -58,23 +71,7 @@ TEST(NeighborSearch, ALongBedIsOrderedAlongItsLengthAndItsListStaysExact) {
     // in cell order along the long axis: the first tenth of the particles lies in the first sixth of the bed
     const size_t tenth = p.size() / 10;
     for (size_t i = 0; i < tenth; ++i) ASSERT_LT(p.position[i][axis], 0.36 / 6) << "axis " << axis << " particle " << i;
-    std::set<std::pair<ParticleId, ParticleId>> listed, brute;
-    for (size_t i = 0; i < p.size(); ++i)
-      for (auto k = s.pairs.row_start[i]; k < s.pairs.row_start[i + 1]; ++k) {
-        const size_t j = static_cast<size_t>(s.pairs.partner[static_cast<size_t>(k)]);
-        ASSERT_GT(j, i);
-        if (k > s.pairs.row_start[i])
-          ASSERT_GT(s.pairs.partner[static_cast<size_t>(k)], s.pairs.partner[static_cast<size_t>(k) - 1]) << axis;
-        listed.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
-      }
-    for (size_t i = 0; i < p.size(); ++i)
-      for (size_t j = i + 1; j < p.size(); ++j) {
-        const double cut = p.radius[i] + p.radius[j] + 0.002;
-        if ((p.position[i] - p.position[j]).squaredNorm() < cut * cut)
-          brute.insert({std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j])});
-      }
-    EXPECT_EQ(listed, brute) << "axis " << axis;
-    EXPECT_GT(brute.size(), 1000u) << "axis " << axis;
+    EXPECT_GT(expect_exact_sorted_list(s, 0.002, "long along axis " + std::to_string(axis)), 1000u);
   }
 }
 
