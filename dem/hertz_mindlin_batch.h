@@ -12,7 +12,7 @@
 //
 // The pair constants (E*, G*, damping, friction) come per lane, or, when every particle is of one material (a
 // soil bed, the benchmark deck), once for the batch (`shared`): then the lanes' constant arrays are neither filled
-// nor read, which saves 12 of the gather's memory operations per contact (6 % of the benchmark's step). Which of
+// nor read, which saves 12 of the gather's memory operations per contact (+4.8 % on the benchmark, 1 thread). Which of
 // the two a step uses depends on the particles' materials only, never on the thread count.
 #include <cmath>
 #include <cstdint>

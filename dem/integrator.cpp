@@ -28,51 +28,31 @@ void drift(Particles& p, double dt) {
   }
 }
 
-namespace {
-
-// kick_drift of particles [begin, end); returns the largest squared distance from the reference (m^2), or 0
-// when there is no reference
-double kick_drift_range(Particles& p, double dt, const std::vector<Vec3>& reference, size_t begin, size_t end) {
-  const double h = 0.5 * dt;
-  const bool track = reference.size() == p.size();
-  double max_sq = 0.0;
-  for (size_t i = begin; i < end; ++i) {
-    p.velocity[i] += (h * p.inv_mass[i]) * p.force[i];
-    p.angular_velocity[i] += (h * p.inv_inertia[i]) * p.torque[i];
-    p.position[i] += dt * p.velocity[i];
-    if (track) max_sq = std::max(max_sq, (p.position[i] - reference[i]).squaredNorm());
-  }
-  return max_sq;
-}
-
-}  // namespace
-
-double kick_drift(Particles& p, double dt, const std::vector<Vec3>& reference) {
-  const std::int64_t n = static_cast<std::int64_t>(p.size());
-  double max_sq = 0.0;
-#pragma omp parallel reduction(max : max_sq) if (n >= kParallelMinItems)
-  {
-    const auto nt = static_cast<std::int64_t>(omp_get_num_threads()), t = static_cast<std::int64_t>(omp_get_thread_num());
-    max_sq = kick_drift_range(p, dt, reference, static_cast<size_t>(n * t / nt), static_cast<size_t>(n * (t + 1) / nt));
-  }
-  return reference.size() == p.size() ? max_sq : std::numeric_limits<double>::infinity();
-}
-
 double kick_drift(Particles& p, double dt, const std::vector<Vec3>& reference, const ThreadBlocks& blocks,
                   const std::vector<std::int32_t>& row_start) {
   const size_t n = p.size();
-  const int team = static_cast<std::int64_t>(n) >= kParallelMinItems ? omp_get_max_threads() : 1;
-  if (team < 2 || blocks.threads() != team || row_start.size() != n + 1) return kick_drift(p, dt, reference);
+  const int team = static_cast<long>(n) >= kParallelMinItems ? omp_get_max_threads() : 1;
+  // the force loop's blocks when they are for this team and this list (not before the first force evaluation,
+  // nor after a rebuild changed the list), else equal shares of the particles
+  const bool by_blocks = blocks.threads() == team && row_start.size() == n + 1;
+  const bool track = reference.size() == n;
+  const double h = 0.5 * dt;
   double max_sq = 0.0;
-#pragma omp parallel num_threads(team) reduction(max : max_sq)
+#pragma omp parallel num_threads(team) reduction(max : max_sq) if (team > 1)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    const auto [begin, end] = nt == team ? blocks.rows(row_start, n, t)
-                                         : std::pair<size_t, size_t>{n * static_cast<size_t>(t) / static_cast<size_t>(nt),
-                                                                     n * static_cast<size_t>(t + 1) / static_cast<size_t>(nt)};
-    max_sq = kick_drift_range(p, dt, reference, begin, end);
+    const auto [begin, end] = by_blocks && nt == team
+                                  ? blocks.rows(row_start, n, t)
+                                  : std::pair<size_t, size_t>{n * static_cast<size_t>(t) / static_cast<size_t>(nt),
+                                                              n * static_cast<size_t>(t + 1) / static_cast<size_t>(nt)};
+    for (size_t i = begin; i < end; ++i) {
+      p.velocity[i] += (h * p.inv_mass[i]) * p.force[i];
+      p.angular_velocity[i] += (h * p.inv_inertia[i]) * p.torque[i];
+      p.position[i] += dt * p.velocity[i];
+      if (track) max_sq = std::max(max_sq, (p.position[i] - reference[i]).squaredNorm());
+    }
   }
-  return reference.size() == p.size() ? max_sq : std::numeric_limits<double>::infinity();
+  return track ? max_sq : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace rollsim::dem

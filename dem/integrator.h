@@ -14,12 +14,11 @@ void half_kick(Particles& p, double dt);
 // x += dt v
 void drift(Particles& p, double dt);
 // v += dt/2 F/m, w += dt/2 T/I, then x += dt v, in one pass; returns the largest squared distance of a
-// particle from its reference position (the neighbour list's build position), m^2.
-double kick_drift(Particles& p, double dt, const std::vector<Vec3>& reference);
-// The same, each thread on the rows the force loop gave it (`blocks` over the pair list's `row_start`): a thread
-// moves the particles whose forces it has just summed, from its own cache, instead of an equal split that hands
-// the particles near the boundary to the other core every step (and back in the force loop). Falls back to the
-// equal split when the blocks are not for this team or this list.
+// particle from its reference position (the neighbour list's build position), m^2, or infinity without one.
+// Each thread takes the rows the force loop gave it (`blocks` over the pair list's `row_start`): it moves the
+// particles whose forces it has just summed, from its own cache, instead of an equal split that hands the
+// particles near the boundary to the other core every step (and back in the force loop). Equal shares of the
+// particles when the blocks are not for this team or this list.
 double kick_drift(Particles& p, double dt, const std::vector<Vec3>& reference, const ThreadBlocks& blocks,
                   const std::vector<std::int32_t>& row_start);
 
