@@ -88,7 +88,8 @@ SceneSpec load_scene(const fs::path& scene_file, std::span<const std::string> ov
   YamlDocument document = YamlDocument::from_file(scene_file);
   document.apply_overrides(overrides);
   SceneSpec spec = read_scene(document);
-  if (!overrides.empty()) spec.scene_text = document.dump();
+  // the scene as run: with overrides or a materials file, the tree that was read (values included)
+  if (!overrides.empty() || !spec.materials_file.empty()) spec.scene_text = document.dump();
   return spec;
 }
 
@@ -139,8 +140,22 @@ class RunLoop {
         checks_(spec.time.stop_when ? std::optional<double>(spec.time.stop_when->check_every_s) : std::nullopt),
         checkpoints_(spec.output.checkpoint_interval_s) {}
 
+  // Whether stop_when's released_by_wall (if any) touches no particle now (a lifted baffle has let go of the soil).
+  bool released(const StopWhenSpec& stop, const dem::State& state) const {
+    if (stop.released_by_wall.empty()) return true;
+    std::int32_t w = -1;
+    for (std::size_t k = 0; k < state.walls.size(); ++k)
+      if (k < wall_names_.size() && wall_names_[k] == stop.released_by_wall) w = static_cast<std::int32_t>(k);
+    const auto& c = state.wall_contacts;
+    for (std::size_t e = 0; e < c.size(); ++e)
+      if (c.wall[e] == w && c.touching[e]) return false;
+    return true;
+  }
+
   void run() {
     const double dt = sim_.model().time_step_s;
+    wall_names_.clear();
+    for (const auto& wall : sim_.model().walls) wall_names_.push_back(wall.name);
     const TimeSpec& time = spec_.time;
     const double end_time = time.duration_s ? *time.duration_s : time.stop_when->max_time_s;
     max_steps_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(end_time / dt - 1e-9)));
@@ -184,7 +199,7 @@ class RunLoop {
       const double t = state.time_s;
       if (series_.due(t, dt)) write_series();
       if (snapshots_.due(t, dt)) write_snapshot();
-      if (checks_.due(t, dt) && t >= time.stop_when->min_time_s - 0.5 * dt &&
+      if (checks_.due(t, dt) && t >= time.stop_when->min_time_s - 0.5 * dt && released(*time.stop_when, state) &&
           dem::kinetic_energy(state) < time.stop_when->kinetic_energy_below_J) {
         stop_reason_ = "kinetic_energy_below";
         break;
@@ -380,6 +395,7 @@ class RunLoop {
   dem::BlowUpMonitor monitor_;
   Schedule snapshots_, series_, checks_, checkpoints_;
   std::int64_t max_steps_ = 0;
+  std::vector<std::string> wall_names_;  // the model's walls by index, for stop_when.released_by_wall
   std::int64_t last_snapshot_step_ = -1, last_series_step_ = -1;
   std::int64_t series_rows_ = 0;  // rows of each series written (one per write_series)
   std::string stop_reason_;
@@ -512,6 +528,9 @@ RunResult run_scene(const RunOptions& given) {
   }
   const double setup_wall_s = seconds_since(t0);
   const double dt = sim.model().time_step_s;
+  if (!spec.materials_file.empty()) spdlog::info("materials and interactions from {}", spec.materials_file);
+  for (const auto& pair : spec.interactions)
+    for (const auto& unused : pair.unused_from_materials_file) spdlog::info("not used by this scene's law: {}", unused);
   spdlog::info("scene '{}': {} particles, {} walls, dt = {:.4g} s ({:.3f} of the Rayleigh time {:.4g} s), {} threads",
                spec.name, sim.state().particles.size(), sim.model().walls.size(), dt, dt / limits.rayleigh_time_s,
                limits.rayleigh_time_s, threads);
@@ -584,6 +603,7 @@ RunResult run_scene(const RunOptions& given) {
   json& s = result.summary;
   s["format"] = "rollsim-summary 1";
   s["scene"] = spec.name;
+  if (!spec.materials_file.empty()) s["materials_file"] = spec.materials_file;
   s["scene_file"] = options.scene_file.string();
   s["overrides"] = options.overrides;
   s["version"] = ROLLSIM_VERSION;

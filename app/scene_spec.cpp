@@ -1,6 +1,7 @@
 #include "app/scene_spec.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -162,7 +163,7 @@ TimeSpec read_time(const YamlSection& root) {
     spec.duration_s = time.required<double>("duration_s", Range::positive());
   } else {
     const YamlSection stop = time.section("stop_when");
-    expect_keys(stop, {"kinetic_energy_below_J", "check_every_s", "min_time_s", "max_time_s"});
+    expect_keys(stop, {"kinetic_energy_below_J", "check_every_s", "min_time_s", "max_time_s", "released_by_wall"});
     StopWhenSpec s;
     s.kinetic_energy_below_J = stop.required<double>("kinetic_energy_below_J", Range::positive());
     s.check_every_s = stop.optional<double>("check_every_s", 0.01, Range::positive());
@@ -170,6 +171,8 @@ TimeSpec read_time(const YamlSection& root) {
     s.max_time_s = stop.required<double>("max_time_s", Range::positive());
     if (!(s.max_time_s > s.min_time_s))
       stop.fail("max_time_s", "must be greater than min_time_s (" + std::to_string(s.min_time_s) + " s)");
+    s.released_by_wall = stop.optional<std::string>("released_by_wall", "");
+    s.released_by_wall_at = SceneKey(stop, "released_by_wall");
     spec.stop_when = s;
   }
   return spec;
@@ -682,18 +685,32 @@ std::vector<InteractionSpec> read_interactions(const YamlSection& root, const Ma
     p.restitution = item.required<double>("restitution", Range::open_closed(0.0, 1.0));
     p.friction_static = item.required<double>("friction_static", Range::non_negative());
     p.friction_rolling = item.required<double>("friction_rolling", Range::non_negative());
+    // A value the scene's law does not use is an error in the scene itself, but a materials file holds a
+    // material's whole calibration (friction, JKR, bonds) for every scene that reads it: there such a value
+    // is read and checked as usual, then left out, and the scene's summary names it.
+    const bool from_library = item.from_materials_file();
+    auto unused = [&](const char* key, const std::string& why, const std::string& advice) {
+      if (!from_library) item.fail(key, "has no effect " + why + "; " + advice);
+      spec.unused_from_materials_file.push_back(item.key_path(key) + " (" + why + ")");
+    };
     p.surface_energy_J_m2 = item.optional<double>("surface_energy_J_m2", 0.0, Range::non_negative());
-    if (p.surface_energy_J_m2 > 0 && law.cohesion == dem::CohesionPart::None)
-      item.fail("surface_energy_J_m2", "has no effect with contact_law.cohesion 'none'; remove it or choose a cohesion part");
+    if (p.surface_energy_J_m2 > 0 && law.cohesion == dem::CohesionPart::None) {
+      unused("surface_energy_J_m2", "with contact_law.cohesion 'none'", "remove it or choose a cohesion part");
+      p.surface_energy_J_m2 = 0.0;
+    }
     if (const auto bond = item.optional_section("bond")) {
+      const dem::BondProperties bond_properties = read_bond(*bond, gravity);
       if (law.bond != dem::BondPart::ParallelBond)
-        item.fail("bond", "has no effect without contact_law.bond 'parallel_bond'; remove it or choose the bond part");
-      p.bond = read_bond(*bond, gravity);
+        unused("bond", "without contact_law.bond 'parallel_bond'", "remove it or choose the bond part");
+      else
+        p.bond = bond_properties;
     }
     if (const auto eepa = item.optional_section("eepa")) {
+      const auto eepa_properties = read_eepa(*eepa);
       if (law.normal != dem::NormalPart::Eepa)
-        item.fail("eepa", "has no effect without contact_law.normal 'eepa'; remove it or choose the eepa normal part");
-      p.eepa = read_eepa(*eepa);
+        unused("eepa", "without contact_law.normal 'eepa'", "remove it or choose the eepa normal part");
+      else
+        p.eepa = eepa_properties;
     }
     if (const auto moisture = item.optional_section("moisture")) p.moisture = read_moisture(*moisture, p);
     out.push_back(spec);
@@ -757,6 +774,7 @@ SceneSpec read_scene(const YamlDocument& document) {
   SceneSpec spec;
   root.optional<std::string>("files_relative_to", "");  // applied when the document was read (yaml_document.cpp)
   spec.source_name = document.source_name();
+  spec.materials_file = document.materials_file();
   spec.name = std::filesystem::path(document.source_name()).stem().string();
   spec.name = root.optional<std::string>("name", spec.name);
   if (!is_plain_name(spec.name, "-.") || spec.name.front() == '.')
@@ -790,6 +808,10 @@ SceneSpec read_scene(const YamlDocument& document) {
     if (!wall_names.insert(w.name).second) w.name_at.fail("another wall is named '" + w.name + "'");
     spec.walls.push_back(std::move(w));
   }
+  if (spec.time.stop_when && !spec.time.stop_when->released_by_wall.empty() &&
+      wall_names.count(spec.time.stop_when->released_by_wall) == 0)
+    spec.time.stop_when->released_by_wall_at.fail("no wall is named '" + spec.time.stop_when->released_by_wall +
+                                                  "' (walls: " + fmt::format("{}", fmt::join(wall_names, ", ")) + ")");
   spec.particles = read_particles(root, spec.seed);
   for (const auto& source : spec.particles)
     std::visit([&](const auto& s) { names.check(s.material, s.material_at); }, source);

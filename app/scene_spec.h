@@ -55,6 +55,9 @@ struct InteractionSpec {
   std::array<std::string, 2> pair;  // material names, in file order
   dem::PairProperties properties;
   SceneKey at;  // interactions[i].pair
+  // Values the materials file gives that this scene's contact law does not use (key path and why): read,
+  // checked and left out (scene_spec.cpp read_interactions); the run's log names them.
+  std::vector<std::string> unused_from_materials_file;
 };
 
 // A mesh wall before its file is read: compile() loads it (dem/geometry/mesh_loader.h).
@@ -127,6 +130,10 @@ struct StopWhenSpec {
   double check_every_s = 0.01;          // simulated seconds between checks
   double min_time_s = 0.0;              // never stop before this
   double max_time_s = 0.0;              // stop here even if still moving
+  // Never stop while this wall (by name) touches a particle: a lifted baffle has released the soil only once
+  // nothing rests on it, whatever height the fill stands at. Empty: no such condition.
+  std::string released_by_wall;
+  SceneKey released_by_wall_at;
 };
 
 struct TimeSpec {
@@ -153,6 +160,7 @@ struct SceneSpec {
   std::string name;               // the scene's name (default: the file's stem): out/<name>, summary.json
   std::string description;
   std::string source_name;        // the scene file as named in messages
+  std::string materials_file;     // the materials file it reads (`materials_file:`), as named in messages; or empty
   std::string scene_text;         // the scene as run: the file, or the tree after --set overrides
   std::uint64_t seed = 12345;
   TimeSpec time;

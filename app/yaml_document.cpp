@@ -1,5 +1,6 @@
 #include "app/yaml_document.h"
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -30,6 +31,9 @@ struct DocumentState {
   };
   std::map<std::string, SectionRecord, std::less<>> sections;  // by key path
   std::vector<std::pair<std::string, std::string>> overrides;  // canonical key path, "--set" text
+  // Top-level keys taken from a materials file (`materials_file:`), with that file as named in messages.
+  std::vector<std::pair<std::string, std::string>> included;
+  std::string materials_file;  // as named in messages; empty without one
 };
 
 namespace {
@@ -69,10 +73,20 @@ const std::string* override_of(const DocumentState& doc, std::string_view path) 
   return nullptr;
 }
 
+// The file a key path's value was read from: the materials file for the keys it gave, else the scene.
+const std::string& file_of(const DocumentState& doc, std::string_view path) {
+  for (const auto& [key, file] : doc.included)
+    if (path.size() >= key.size() && path.substr(0, key.size()) == key &&
+        (path.size() == key.size() || path[key.size()] == '.' || path[key.size()] == '['))
+      return file;
+  return doc.source_name;
+}
+
 [[noreturn]] void fail_at(const DocumentState& doc, const YAML::Mark& mark, const std::string& path, std::string reason) {
   if (const std::string* assignment = override_of(doc, path)) reason += " (set by --set " + *assignment + ")";
   const bool placed = has_place(mark);
-  throw SceneError(doc.source_name, placed ? mark.line + 1 : 0, placed ? mark.column + 1 : 0, path, std::move(reason));
+  throw SceneError(file_of(doc, path), placed ? mark.line + 1 : 0, placed ? mark.column + 1 : 0, path,
+                   std::move(reason));
 }
 
 [[noreturn]] void fail_at(const DocumentState& doc, const Value& value, std::string reason) {
@@ -526,6 +540,75 @@ YamlDocument YamlDocument::from_file(const std::filesystem::path& file) {
   return from_string(text.str(), file.string(), std::filesystem::absolute(directory));
 }
 
+namespace {
+
+// `materials_file: FILE` (relative to the scene's folder): the file's `materials` and `interactions` become the
+// scene's, as if written there, before any --set override is applied, so that overrides and calibration factors
+// (`interactions.0.friction_static`) address them as usual. Errors about those keys name the materials file and
+// its line. A key given both in the scene and in the file is refused: a value has one place. The key itself is
+// taken out of the tree, so the scene as run (dump()) stands alone.
+void include_materials_file(DocumentState& doc) {
+  const YAML::Node name_node = std::as_const(doc.root)["materials_file"];
+  if (!name_node) return;
+  const YAML::Mark name_mark = name_node.Mark();
+  const auto fail_here = [&](const std::string& reason) {
+    throw SceneError(doc.source_name, name_mark.line + 1, name_mark.column + 1, "materials_file", reason);
+  };
+  if (!name_node.IsScalar() || name_node.Scalar().empty())
+    fail_here("must name a YAML file (relative to the scene's folder), got " + kind_of(name_node));
+  const std::filesystem::path file = (doc.directory / name_node.Scalar()).lexically_normal();
+  // named in messages as the scene's own name is: relative to where the scene was named from
+  std::filesystem::path shown = std::filesystem::path(doc.source_name).parent_path();
+  if (std::filesystem::path(doc.source_name).has_parent_path() &&
+      std::filesystem::absolute(shown).lexically_normal() == std::filesystem::absolute(doc.directory).lexically_normal())
+    shown = (shown / name_node.Scalar()).lexically_normal();
+  else
+    shown = file;
+  const std::string shown_name = shown.string();
+  std::ifstream in(file, std::ios::binary);
+  if (!in) fail_here("cannot read the materials file '" + shown_name + "': " + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  YAML::Node included;
+  try {
+    included = YAML::Load(text.str());
+  } catch (const YAML::ParserException& e) {
+    throw SceneError(shown_name, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw SceneError(shown_name, 0, 0, "", std::string("cannot parse as YAML: ") + e.what());
+  }
+  if (!included.IsDefined() || !included.IsMap())
+    throw SceneError(shown_name, 1, 1, "", "a materials file is a map with 'materials' and 'interactions', got " +
+                                               kind_of(included));
+  static const std::set<std::string, std::less<>> allowed = {"name", "description", "materials", "interactions"};
+  for (auto it = included.begin(); it != included.end(); ++it) {
+    const YAML::Node key = it->first;
+    const std::string word = key.IsScalar() ? key.Scalar() : std::string();
+    if (allowed.count(word) == 0) {
+      std::string reason = "unknown key in a materials file";
+      if (const auto near = nearest(word, allowed)) reason += "; did you mean '" + *near + "'?";
+      reason += " (it may hold 'materials', 'interactions', 'name' and 'description')";
+      throw SceneError(shown_name, key.Mark().line + 1, key.Mark().column + 1, word, reason);
+    }
+  }
+  for (const char* key : {"materials", "interactions"}) {
+    const YAML::Node from_file = std::as_const(included)[key];
+    if (!from_file) continue;
+    if (const auto in_scene = find_entry(doc.root, key)) {  // the keys' own places, not their values'
+      const YAML::Mark m = in_scene->key.Mark();
+      throw SceneError(doc.source_name, m.line + 1, m.column + 1, key,
+                       fmt::format("is also given by the materials file '{}' (line {}); give it in one place",
+                                   shown_name, find_entry(included, key)->key.Mark().line + 1));
+    }
+    doc.root[key] = from_file;
+    doc.included.emplace_back(key, shown_name);
+  }
+  doc.materials_file = shown_name;
+  doc.root.remove("materials_file");
+}
+
+}  // namespace
+
 YamlDocument YamlDocument::from_string(std::string text, std::string source_name, std::filesystem::path directory) {
   auto state = std::make_shared<DocumentState>();
   state->source_name = std::move(source_name);
@@ -547,6 +630,7 @@ YamlDocument YamlDocument::from_string(std::string text, std::string source_name
   // resolved against, relative to its own; read_scene asks for the key so that it is not unknown.
   if (const YAML::Node base = std::as_const(state->root)["files_relative_to"]; base && base.IsScalar())
     state->directory = (state->directory / base.as<std::string>()).lexically_normal();
+  include_materials_file(*state);
   return YamlDocument(std::move(state));
 }
 
@@ -571,6 +655,10 @@ void YamlDocument::reject_unknown_keys() const {
 }
 
 const std::string& YamlDocument::source_name() const { return state_->source_name; }
+
+const std::string& YamlDocument::materials_file() const { return state_->materials_file; }
+
+bool YamlSection::from_materials_file() const { return file_of(*document_, path_) != document_->source_name; }
 
 const std::string& YamlDocument::text() const { return state_->text; }
 

@@ -10,6 +10,8 @@
 // has been read, reject_unknown_keys() reports any key never asked for, with the nearest known key.
 // Overrides (`--set key.path=value`) are applied to the tree before reading; they may replace an
 // existing value or add a key to an existing map, and an error about an overridden value says so.
+// A scene may take its `materials` and `interactions` from a materials file (`materials_file: FILE`, read when
+// the document is, before the overrides); errors about those keys name that file and its line.
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -144,6 +146,9 @@ class YamlSection {
   // getters cannot make: "dt above the stable bound", "axis must not be zero".
   [[noreturn]] void fail(std::string_view key, const std::string& reason) const;
 
+  // Whether this map came from the scene's materials file (`materials_file:`) rather than the scene itself.
+  bool from_materials_file() const;
+
   const std::string& path() const { return path_; }  // "" for the top level
   std::string key_path(std::string_view key) const;  // path() + "." + key
 
@@ -186,7 +191,10 @@ class YamlDocument {
   void reject_unknown_keys() const;
 
   const std::string& source_name() const;
-  const std::string& text() const;  // the file as read
+  // The materials file the scene names (`materials_file:`), as named in messages; empty without one. Its
+  // `materials` and `interactions` are in the tree as if written in the scene, and errors about them name it.
+  const std::string& materials_file() const;
+  const std::string& text() const;  // the scene file as read
   std::string dump() const;         // the tree as YAML after overrides: the scene as run
 
  private:

@@ -26,8 +26,14 @@ std::filesystem::path absolute_path(const std::filesystem::path& p) {
 }
 
 nlohmann::json row_record(const SweepRow& row) {
-  // The runner path is left out: resuming with a rebuilt or moved executable is fine.
-  return {{"row", row.number}, {"arguments", std::vector<std::string>(row.argv.begin() + 1, row.argv.end())}};
+  // The runner path is left out: resuming with a rebuilt or moved executable is fine. The scene and the row's
+  // folder are recorded relative to the sweep's folder (OUT, two above the row's), so that a sweep kept with
+  // its results (a calibration committed run by run) resumes from another checkout or machine.
+  const std::filesystem::path sweep_dir = row.dir.parent_path().parent_path();
+  std::vector<std::string> arguments(row.argv.begin() + 1, row.argv.end());
+  for (auto& a : arguments)
+    if (const std::filesystem::path p(a); p.is_absolute()) a = p.lexically_relative(sweep_dir).generic_string();
+  return {{"row", row.number}, {"arguments", arguments}};
 }
 
 }  // namespace

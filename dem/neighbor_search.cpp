@@ -61,6 +61,20 @@ const std::vector<ParticleIndex>& NeighborSearch::rebuild(Particles& p, PairList
   const size_t n = p.size();
   double r_max = 0.0;
   for (double r : p.radius) r_max = std::max(r_max, r);
+  // The particles' bounding box inside the domain: the grid covers it, not the whole domain. A domain left
+  // roomy for what may fly out (the stacking box's is 3 x 2.35 x 1.1 m around a 0.4 m box) made 30 mm cells
+  // under the cell-count cap below where the spheres need 11 mm, and each pair search scanned twenty times
+  // the candidates it needs. Positions only (not the thread count) decide it, so the order stays the same.
+  Vec3 x_min = Vec3::Constant(std::numeric_limits<double>::infinity()), x_max = -x_min;
+  for (const Vec3& x : p.position) {
+    x_min = x_min.cwiseMin(x);
+    x_max = x_max.cwiseMax(x);
+  }
+  Vec3 box_lo = lo_, box_hi = hi_;
+  if (n > 0 && x_min.allFinite() && x_max.allFinite()) {  // a NaN position: the whole domain, as before
+    box_lo = x_min.cwiseMax(lo_).cwiseMin(hi_);
+    box_hi = x_max.cwiseMin(hi_).cwiseMax(box_lo);
+  }
   // The axis the particles spread furthest along becomes the slowest in cell order (see CellGrid::reset): a
   // bed 0.5 x 0.25 m wide and 0.16 m deep was split across its depth, at a face 3.2 times the one across its
   // length, and the pairs across that face are the ones the threads share (+8 % on 2 threads). Only where the
@@ -69,22 +83,19 @@ const std::vector<ParticleIndex>& NeighborSearch::rebuild(Particles& p, PairList
   // and keeps z.
   int slowest_axis = 2;
   if (static_cast<long>(n) >= kParallelMinItems) {
-    Vec3 x_min = Vec3::Constant(std::numeric_limits<double>::infinity()), x_max = -x_min;
-    for (const Vec3& x : p.position) {
-      x_min = x_min.cwiseMin(x);
-      x_max = x_max.cwiseMax(x);
-    }
-    const Vec3 spread = (x_max - x_min).cwiseMin(hi_ - lo_);  // a particle outside: no further than the domain
+    const Vec3 spread = box_hi - box_lo;  // a particle outside: no further than the domain
     for (int a = 0; a < 2; ++a)
       if (spread[a] > spread[slowest_axis]) slowest_axis = a;
   }
-  // Cells at least one interaction range wide; in a large, sparse domain they grow further so the grid
-  // stays within a few cells per particle (memory and clearing time O(N), not O(domain volume)).
-  const double volume = (hi_ - lo_).prod();
+  // Cells at least one interaction range wide; in a large, sparse box they grow further so the grid
+  // stays within a few cells per particle (memory and clearing time O(N), not O(box volume)).
+  const double reach = skin_ + extra_;  // beyond r_i + r_j
+  const double min_cell = std::max(2.0 * r_max + reach, 1e-9);
+  const Vec3 extent = (box_hi - box_lo).cwiseMax(Vec3::Constant(min_cell));
+  const double volume = extent.prod();
   const double max_cells = std::max(4096.0, 8.0 * static_cast<double>(n));
   const double sparse_size = std::cbrt(volume / max_cells);
-  const double reach = skin_ + extra_;  // beyond r_i + r_j
-  grid_.reset(lo_, hi_, std::max({2.0 * r_max + reach, sparse_size, 1e-9}), slowest_axis);
+  grid_.reset(box_lo, box_lo + extent, std::max(min_cell, sparse_size), slowest_axis);
 
   // Stage 1: bin the particles (counting sort by cell; stable, so the order is deterministic).
   const int cells = grid_.cell_count();

@@ -29,19 +29,7 @@ contact_law:
   bond_formation_time_s: 0.0
   bond_contact_radius_factor: 1.2
 
-materials:
-  soil:  {density_kg_m3: 2680, shear_modulus_Pa: 1.2e6, poisson_ratio: 0.38}
-  steel: {density_kg_m3: 7850, shear_modulus_Pa: 7.0e10, poisson_ratio: 0.3}
-
-interactions:
-  - pair: [soil, soil]
-    restitution: 0.45
-    friction_static: 0.32
-    friction_rolling: 0.10
-    surface_energy_J_m2: 5.5
-    bond: {normal_stiffness_N_m3: 2.1e6, shear_stiffness_N_m3: 2.2e6, normal_strength_Pa: 0.55e6,
-           shear_strength_Pa: 0.55e6, disc_radius_m: 0.012}
-  - {pair: [soil, steel], restitution: 0.40, friction_static: 0.51, friction_rolling: 0.15}
+materials_file: materials/paper_clay.yaml   # the paper's soil and steel, friction, JKR and bonds in one place
 
 walls:
   - {name: plate, material: steel, shape: {type: plane, normal: [0, 0, 1]}}

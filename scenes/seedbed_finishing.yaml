@@ -21,13 +21,7 @@ domain: {lo: [-0.01, -0.01, -0.01], hi: [1.21, 0.37, 0.6]}
 
 contact_law: {normal: hertz, damping: hertz_restitution, tangential: mindlin_no_slip, rolling: cdt, cohesion: jkr}
 
-materials:
-  soil:  {density_kg_m3: 2680, shear_modulus_Pa: 1.2e6, poisson_ratio: 0.38}
-  steel: {density_kg_m3: 7850, shear_modulus_Pa: 7.0e10, poisson_ratio: 0.3}
-
-interactions:
-  - {pair: [soil, soil], restitution: 0.45, friction_static: 0.32, friction_rolling: 0.10, surface_energy_J_m2: 5.5}
-  - {pair: [soil, steel], restitution: 0.40, friction_static: 0.51, friction_rolling: 0.15}
+materials_file: materials/paper_clay.yaml   # the paper's soil and steel, friction, JKR and bonds in one place
 
 walls:
   - {name: floor, material: steel, shape: {type: plane, normal: [0, 0, 1]}}

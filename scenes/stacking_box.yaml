@@ -8,9 +8,16 @@
 #   ./build/rollsim run scenes/stacking_box.yaml
 # writes lab/pile_boundary.csv, lab/pile_side_view.svg and summary.json's lab.stacking_angle_deg
 # (rollsim compare --stacking out/stacking_box). The box's walls (and the baffle) reach 1.0 m so that the loose
-# clods, placed above the box before they fall (soil_bed: loose solid fraction 0.35, about 0.75 m tall), fall into
-# it; it is filled to 0.3 m, and the baffle is lifted once they have settled.
-# Calibrated soil (physics.md): mu_s 0.32, mu_r 0.10 soil-soil, mu_s 0.51 soil-steel, JKR 5.5 J/m^2.
+# clods, placed above the box before they fall (soil_bed: loose solid fraction 0.35, about 0.7 m tall), fall into
+# it; the box is filled to its rim (0.4 m) and the baffle is lifted once they have settled.
+# The fill: the soil_bed counts its spheres from bin_m and bed_solid_fraction, and rigid Table 1 clods settle in
+# this narrow box at a bulk solid fraction of about 0.355 (mean top of 20 mm columns: 0.422 m for a count made for
+# 0.3 m at 0.5, 0.303 m for one made for 0.3 m at 0.355; seed 2024), so the count is made for 0.4 m at 0.355.
+# The fill settles within 0.5 s (its mean top changed by less than 2 mm from 0.5 s to 1.5 s), so the baffle
+# starts at 0.8 s. The run stops once the baffle touches no sphere (it has released the soil, whatever height
+# the clods sticking out of the fill reach) and the kinetic energy is below 1e-3 J.
+# The soil's values are in scenes/materials/paper_clay.yaml (mu_s 0.32, mu_r 0.10 soil-soil, mu_s 0.51 soil-steel,
+# JKR 5.5 J/m^2: the paper's calibration until rollsim's own replaces them); its bonds are not used here.
 name: stacking_box
 description: the paper's stacking test, rigid Table 1 clods in a 400 x 350 x 400 mm box, baffle lifted at 0.05 m/s
 seed: 2024
@@ -21,7 +28,7 @@ time:
   stop_when:
     kinetic_energy_below_J: 1.0e-3
     check_every_s: 0.05
-    min_time_s: 9.5           # the baffle starts at 1.5 s and clears the 0.3 m fill by 7.5 s; no stop before 9.5 s
+    released_by_wall: baffle  # not while the baffle still holds a sphere (it starts at 0.8 s)
     max_time_s: 15.0
 
 domain: {lo: [-1.0, -1.0, -0.02], hi: [2.0, 1.35, 1.1]}   # the base plate and room for a clod rolling off it, also behind the box
@@ -34,24 +41,18 @@ checks: {max_overlap_fraction: 2.0}
 
 contact_law: {normal: hertz, damping: hertz_restitution, tangential: mindlin_no_slip, rolling: cdt, cohesion: jkr}
 
-materials:
-  soil:  {density_kg_m3: 2680, shear_modulus_Pa: 1.2e6, poisson_ratio: 0.38}
-  steel: {density_kg_m3: 7850, shear_modulus_Pa: 7.0e10, poisson_ratio: 0.3}
-
-interactions:
-  - {pair: [soil, soil], restitution: 0.45, friction_static: 0.32, friction_rolling: 0.10, surface_energy_J_m2: 5.5}
-  - {pair: [soil, steel], restitution: 0.40, friction_static: 0.51, friction_rolling: 0.15}
+materials_file: materials/paper_clay.yaml   # soil and steel, friction and JKR (the calibration sets interactions.0/1)
 
 walls:   # the box [0, 0.4] x [0, 0.35], the baffle its +x face
   - {name: base_plate, material: steel, shape: {type: plane, normal: [0, 0, 1]}}
   - {name: back, material: steel, shape: {type: plate, size_m: [0.35, 1.0], normal: [1, 0, 0], axis_u: [0, 1, 0]}, position: [0, 0.175, 0.5]}
   - {name: side_right, material: steel, shape: {type: plate, size_m: [0.4, 1.0], normal: [0, 1, 0], axis_u: [1, 0, 0]}, position: [0.2, 0, 0.5]}
   - {name: side_left, material: steel, shape: {type: plate, size_m: [0.4, 1.0], normal: [0, 1, 0], axis_u: [1, 0, 0]}, position: [0.2, 0.35, 0.5]}
-  - name: baffle             # 440 mm wide, lifted at 0.05 m/s from 1.5 s (the clods have fallen and settled)
+  - name: baffle             # 440 mm wide, lifted at 0.05 m/s from 0.8 s (the clods have fallen and settled)
     material: steel
     shape: {type: plate, size_m: [0.44, 1.0], normal: [1, 0, 0], axis_u: [0, 1, 0]}
     position: [0.4, 0.175, 0.5]
-    motion: {velocity_m_s: [0, 0, 0.05], start_s: 1.5}
+    motion: {velocity_m_s: [0, 0, 0.05], start_s: 0.8}
 
 particles:
   - soil_bed:
@@ -62,12 +63,13 @@ particles:
         - {size_class: "30-69", clod: {shape: sphere, diameter_m: 0.05}}
         - {size_class: "70-109", clod: {shape: sphere, diameter_m: 0.09}}
         - {size_class: "110-150", clod: {shape: sphere, diameter_m: 0.13}}
-      bin_m: [0.4, 0.35, 0.3]
-      bed_solid_fraction: 0.5
+      bin_m: [0.4, 0.35, 0.4]          # the box, filled to its rim
+      bed_solid_fraction: 0.355        # as these clods settle in this box (see the top of this file)
       loose_solid_fraction: 0.35       # the densest loose arrangement: the lowest fall
       sphere_diameter_m: 0.010
       clod_kind: rigid          # the paper's stacking test: rigid multi-sphere clods
       templates_per_class: 2
+      template_cache_dir: ../out/clod_templates   # packed once (70 to 90 s on one core), read back by later runs
       material: soil
 
 measure:

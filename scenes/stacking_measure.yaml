@@ -22,13 +22,7 @@ checks: {max_overlap_fraction: 2.0}
 
 contact_law: {normal: hertz, damping: hertz_restitution, tangential: mindlin_no_slip, rolling: cdt, cohesion: jkr}
 
-materials:
-  soil:  {density_kg_m3: 2680, shear_modulus_Pa: 1.2e6, poisson_ratio: 0.38}
-  steel: {density_kg_m3: 7850, shear_modulus_Pa: 7.0e10, poisson_ratio: 0.3}
-
-interactions:
-  - {pair: [soil, soil], restitution: 0.45, friction_static: 0.32, friction_rolling: 0.10, surface_energy_J_m2: 5.5}
-  - {pair: [soil, steel], restitution: 0.40, friction_static: 0.51, friction_rolling: 0.15}
+materials_file: materials/paper_clay.yaml   # soil and steel, friction and JKR (the calibration sets interactions.0/1)
 
 walls:   # the box [0, 0.4] x [0, 0.35], the baffle its +x face
   - {name: base_plate, material: steel, shape: {type: plane, normal: [0, 0, 1]}}

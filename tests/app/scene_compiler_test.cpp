@@ -326,5 +326,115 @@ TEST_F(SceneCompiler, CandidateEffectKeysLandInTheModel) {
   EXPECT_EQ(at_ref.model.pair(0, 0).bond.shear_strength_Pa, 3.0e5);
 }
 
+// A materials file (`materials_file:`) gives the scene its materials and interactions as if written there.
+// Line numbers in the expectations refer to this file.
+const std::string kMaterialsFile =
+    "name: clay\n"                                                                       // 1
+    "materials:\n"                                                                       // 2
+    "  soil: {density_kg_m3: 2680, shear_modulus_Pa: 1.2e6, poisson_ratio: 0.38}\n"      // 3
+    "  steel: {density_kg_m3: 7850, shear_modulus_Pa: 7.0e10, poisson_ratio: 0.3}\n"     // 4
+    "interactions:\n"                                                                    // 5
+    "  - pair: [soil, soil]\n"                                                           // 6
+    "    restitution: 0.45\n"                                                            // 7
+    "    friction_static: 0.32\n"                                                        // 8
+    "    friction_rolling: 0.10\n"                                                       // 9
+    "    surface_energy_J_m2: 5.5\n"                                                     // 10
+    "    bond: {normal_stiffness_N_m3: 2.1e6, shear_stiffness_N_m3: 2.2e6, normal_strength_Pa: 0.55e6,\n"  // 11
+    "           shear_strength_Pa: 0.55e6, disc_radius_m: 0.012}\n"                      // 12
+    "  - {pair: [soil, steel], restitution: 0.40, friction_static: 0.51, friction_rolling: 0.15}\n";  // 13
+
+// The tiny scene with its materials (lines 7 to 18) taken from materials/clay.yaml.
+std::string tiny_scene_with_materials_file(const std::string& extra = "") {
+  return test::tiny_scene({{7, "materials_file: materials/clay.yaml" + extra},
+                           {8, ""}, {9, ""}, {10, ""}, {11, ""}, {12, ""}, {13, ""}, {14, ""}, {15, ""},
+                           {16, ""}, {17, ""}, {18, ""}});
+}
+
+TEST_F(SceneCompiler, AMaterialsFileGivesTheSceneItsMaterialsAndInteractions) {
+  fs::create_directories(dir_ / "materials");
+  test::write_text(dir_ / "materials" / "clay.yaml", kMaterialsFile);
+  const SceneSpec spec = read(tiny_scene_with_materials_file());
+  ASSERT_EQ(spec.materials.size(), 2u);
+  EXPECT_EQ(spec.materials[0].material.name, "soil");
+  EXPECT_EQ(spec.materials[0].material.density_kg_m3, 2680.0);
+  ASSERT_EQ(spec.interactions.size(), 2u);
+  EXPECT_EQ(spec.interactions[0].properties.friction_static, 0.32);
+  EXPECT_EQ(spec.interactions[1].properties.friction_static, 0.51);
+  EXPECT_EQ(spec.materials_file, (dir_ / "materials" / "clay.yaml").string());
+  // the tiny scene's law has no cohesion and no bond part: the file's JKR and bond values are read, checked,
+  // left out and named (a scene that wrote them itself is refused, next test)
+  EXPECT_EQ(spec.interactions[0].properties.surface_energy_J_m2, 0.0);
+  EXPECT_FALSE(spec.interactions[0].properties.bond.enabled());
+  ASSERT_EQ(spec.interactions[0].unused_from_materials_file.size(), 2u);
+  EXPECT_EQ(spec.interactions[0].unused_from_materials_file[0].rfind("interactions[0].surface_energy_J_m2 (", 0), 0u);
+  EXPECT_EQ(spec.interactions[0].unused_from_materials_file[1].rfind("interactions[0].bond (", 0), 0u);
+  // overrides and calibration factors address the file's values by the scene's key paths
+  const SceneSpec set = read(tiny_scene_with_materials_file(), {"interactions.0.friction_static=0.6"});
+  EXPECT_EQ(set.interactions[0].properties.friction_static, 0.6);
+  // and compiles into the model as a scene that wrote them
+  const CompiledScene compiled = compile(spec);
+  EXPECT_EQ(compiled.model.pair(0, 0).friction_static, 0.32);
+}
+
+TEST_F(SceneCompiler, ErrorsInAMaterialsFileNameThatFileAndItsLine) {
+  fs::create_directories(dir_ / "materials");
+  const fs::path file = dir_ / "materials" / "clay.yaml";
+  const std::string shown = file.string();
+  auto refusal = [&](const std::string& materials, const std::string& scene) {
+    test::write_text(file, materials);
+    return error_of(scene);
+  };
+  std::string bad = kMaterialsFile;
+  bad.replace(bad.find("restitution: 0.45"), 17, "restitution: 1.45");
+  const SceneError range = refusal(bad, tiny_scene_with_materials_file());
+  EXPECT_EQ(range.file(), shown);
+  EXPECT_EQ(range.line(), 7);
+  EXPECT_EQ(range.key(), "interactions[0].restitution");
+  EXPECT_NE(std::string(range.what()).find(shown + ":7:18: key 'interactions[0].restitution': must be in (0, 1]"),
+            std::string::npos) << range.what();
+
+  std::string typo = kMaterialsFile;
+  typo.replace(typo.find("friction_rolling: 0.10"), 22, "friction_rollng: 0.10");
+  const SceneError unknown = refusal(typo, tiny_scene_with_materials_file());
+  EXPECT_EQ(unknown.file(), shown);
+  EXPECT_EQ(unknown.line(), 9);
+  EXPECT_NE(std::string(unknown.what()).find("friction_rolling"), std::string::npos) << unknown.what();
+
+  const SceneError top = refusal("materials:\n  soil: {density_kg_m3: 1}\nwalls: []\n", tiny_scene_with_materials_file());
+  EXPECT_EQ(top.file(), shown);
+  EXPECT_EQ(top.line(), 3);
+  EXPECT_EQ(top.key(), "walls");
+  EXPECT_NE(std::string(top.what()).find("unknown key in a materials file"), std::string::npos) << top.what();
+
+  const SceneError syntax = refusal("materials: [\n", tiny_scene_with_materials_file());
+  EXPECT_EQ(syntax.file(), shown);
+  EXPECT_NE(std::string(syntax.what()).find("YAML syntax error"), std::string::npos) << syntax.what();
+
+  // a value has one place: interactions in the scene and in the file are refused at the scene's key
+  const SceneError both = refusal(kMaterialsFile, test::tiny_scene({{7, "materials_file: materials/clay.yaml\nmaterials:"}}));
+  EXPECT_EQ(both.file(), "scene.yaml");
+  EXPECT_EQ(both.line(), 8);
+  EXPECT_EQ(both.key(), "materials");
+  EXPECT_NE(std::string(both.what()).find("is also given by the materials file '" + shown + "' (line 2)"),
+            std::string::npos) << both.what();
+
+  fs::remove(file);
+  const SceneError missing = error_of(tiny_scene_with_materials_file());
+  EXPECT_EQ(missing.file(), "scene.yaml");
+  EXPECT_EQ(missing.line(), 7);
+  EXPECT_EQ(missing.key(), "materials_file");
+  EXPECT_NE(std::string(missing.what()).find("cannot read the materials file"), std::string::npos) << missing.what();
+}
+
+TEST_F(SceneCompiler, AValueTheLawDoesNotUseIsRefusedInTheSceneItself) {
+  // the same bond written in the scene (not in a materials file) has no effect and is an error, as before
+  const SceneError e = error_of(test::tiny_scene(
+      {{14, "    friction_rolling: 0.10\n    bond: {normal_stiffness_N_m3: 2.1e6, shear_stiffness_N_m3: 2.2e6, "
+            "normal_strength_Pa: 0.55e6, shear_strength_Pa: 0.55e6, disc_radius_m: 0.012}"}}));
+  EXPECT_EQ(e.file(), "scene.yaml");
+  EXPECT_EQ(e.key(), "interactions[0].bond");
+  EXPECT_NE(std::string(e.what()).find("has no effect without contact_law.bond"), std::string::npos) << e.what();
+}
+
 }  // namespace
 }  // namespace rollsim::app

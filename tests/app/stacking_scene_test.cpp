@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <string>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "tests/app/reduced_stacking_scene.h"
@@ -63,6 +64,39 @@ TEST(StackingScene, PileAngleRisesWithSlidingAndRollingFriction) {
   EXPECT_LT(base.angle_deg, 60.0);
   EXPECT_GT(sliding.angle_deg, base.angle_deg + 1.0);
   EXPECT_GT(rolling.angle_deg, base.angle_deg + 1.0);
+}
+
+// stop_when.released_by_wall: the kinetic-energy stop waits until the lifted baffle touches no sphere. Without
+// it (and without min_time_s) the settled fill is at rest before the baffle has moved and the run stops there;
+// with it the run goes on until the baffle's lower edge (at 0.05 (t - 0.4) m) has passed the fill's spheres
+// and the pile has come to rest.
+TEST(StackingScene, TheStopWaitsUntilTheBaffleHasReleasedTheSoil) {
+  ScratchDir dir;
+  write_text(dir / "pile.yaml", reduced_stacking_scene(0.3, 0.05));
+  auto stop_time = [&](const std::string& name, const std::vector<std::string>& sets) {
+    std::vector<std::string> args = {"run", "pile.yaml", "-o", name, "--set", "time.stop_when.min_time_s=0"};
+    for (const auto& set : sets) args.insert(args.end(), {"--set", set});
+    const CliResult r = run_rollsim(args, dir.path());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const auto s = nlohmann::json::parse(read_text(dir / name / "summary.json"));
+    EXPECT_EQ(s.at("stop_reason").get<std::string>(), "kinetic_energy_below");
+    return s.at("simulated_time_s").get<double>();
+  };
+  const double unconditioned = stop_time("at_rest", {});
+  const double released = stop_time("released", {"time.stop_when.released_by_wall=baffle"});
+  std::printf("stopped at %.2f s without the condition, %.2f s with it\n", unconditioned, released);
+  EXPECT_LT(unconditioned, 0.45);  // the fill at rest before the lift
+  // the fill of 900 spheres in the 0.1 x 0.1 m box stands more than 5 cm: the baffle's edge passes it after 1.4 s
+  EXPECT_GT(released, 1.4);
+
+  write_text(dir / "typo.yaml", reduced_stacking_scene(0.3, 0.05));
+  const CliResult typo = run_rollsim({"run", "typo.yaml", "-o", "typo", "--set", "time.stop_when.released_by_wall=bafle"},
+                                     dir.path());
+  EXPECT_NE(typo.exit_code, 0);
+  EXPECT_NE(typo.output.find("key 'time.stop_when.released_by_wall': no wall is named 'bafle' (walls: back, baffle, "
+                             "base_plate, side_left, side_right)"),
+            std::string::npos)
+      << typo.output;
 }
 
 }  // namespace

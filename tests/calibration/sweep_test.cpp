@@ -181,5 +181,31 @@ TEST_F(Sweep, ResumingWithOtherSettingsIsRefused) {
   EXPECT_THROW(plan_sweep(s), InputError);
 }
 
+TEST_F(Sweep, ASweepMovedWithItsSceneResumesWithoutRerunningAndRecordsNoAbsolutePath) {
+  // a calibration committed run by run resumes from another checkout: row.json holds the scene and the row's
+  // folder relative to the sweep's folder
+  std::filesystem::create_directories(path("checkout"));
+  std::filesystem::rename(scene({{"pile.angle_deg", "10 * mu_s"}}), path("checkout") / "scene.yaml");
+  SweepSpec s = spec(path("checkout") / "scene.yaml", design_rows(3), 1);
+  s.out_dir = path("checkout") / "sweep";
+  const SweepSummary first = run_sweep_local(plan_sweep(s));
+  ASSERT_EQ(first.finished, 3);
+  std::ifstream record(path("checkout") / "sweep" / "runs" / "row-0002" / "row.json");
+  std::stringstream text;
+  text << record.rdbuf();
+  EXPECT_NE(text.str().find("\"../scene.yaml\""), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("\"runs/row-0002\""), std::string::npos) << text.str();
+  EXPECT_EQ(text.str().find(dir_.string()), std::string::npos) << text.str();
+
+  std::filesystem::rename(path("checkout"), path("elsewhere"));
+  s.scene = path("elsewhere") / "scene.yaml";
+  s.out_dir = path("elsewhere") / "sweep";
+  const SweepSummary resumed = run_sweep_local(plan_sweep(s));
+  EXPECT_EQ(resumed.finished_before, 3);
+  EXPECT_EQ(resumed.ran, 0);
+  EXPECT_EQ(resumed.finished, 3);
+  for (const auto& [row, count] : starts()) EXPECT_EQ(count, 1) << row;
+}
+
 }  // namespace
 }  // namespace rollsim::calibration
