@@ -46,6 +46,9 @@ double kick_drift(Particles& p, double dt, const std::vector<Vec3>& reference, c
                                   : std::pair<size_t, size_t>{n * static_cast<size_t>(t) / static_cast<size_t>(nt),
                                                               n * static_cast<size_t>(t + 1) / static_cast<size_t>(nt)};
     for (size_t i = begin; i < end; ++i) {
+      // a rigid clump's member is moved by its clump (clump_kick_drift sets its pose, twist and displacement),
+      // so kicking and drifting it here was a tenth of the stacking box's step spent on values overwritten
+      if (p.clump[i] >= 0) continue;
       p.velocity[i] += (h * p.inv_mass[i]) * p.force[i];
       p.angular_velocity[i] += (h * p.inv_inertia[i]) * p.torque[i];
       p.position[i] += dt * p.velocity[i];

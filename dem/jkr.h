@@ -8,10 +8,25 @@
 // load-controlled pull-off force -3 pi gamma R* (at a^3 = a_0^3 / 4); displacement-controlled break at
 // delta_c = -3 a_c^2 / R*, a_c^3 = pi gamma R*^2 / (4 E*), where the force is -(5/3) pi gamma R*.
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace rollsim::dem::kernels {
+
+// Cube root of a positive, finite x to within 3 epsilon of std::cbrt (relative), without its frexp / ldexp: the
+// exponent divided by 3 in the bits (5 % off at most), then three Halley steps y <- y (y^3 + 2x) / (2y^3 + x),
+// each cubing the relative error (5e-2, 1e-4, 1e-12, rounding). The JKR contact radius takes one per contact
+// and step; std::cbrt was 6 % of the stacking box's step, this is about a third of it.
+inline double positive_cbrt(double x) {
+  double y = std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) / 3 + 0x2A9F7893782DA1CEull);
+  for (int k = 0; k < 3; ++k) {
+    const double y3 = y * y * y;
+    y *= (y3 + 2.0 * x) / (2.0 * y3 + x);
+  }
+  return y;
+}
 
 // JKR normal force at contact radius a   [N]
 inline double jkr_force(double E_star, double R_star, double gamma, double a) {
@@ -65,7 +80,7 @@ inline double jkr_contact_radius(double E_star, double R_star, double gamma, dou
   if (disc < 0.0) return jkr_critical_contact_radius(E_star, R_star, gamma);
   // m = u + v with u = cbrt(-Q/2 + sqrt(D)) > 0 and u v = -P/3; m = (u^3 + v^3) / (u^2 - u v + v^2) and
   // u^3 + v^3 = -Q = p^2/8 avoids the cancellation of u + v when P >> 0 (large overlaps).
-  const double u = std::cbrt(half_Q + std::sqrt(disc));
+  const double u = positive_cbrt(half_Q + std::sqrt(disc));  // half_Q > 0, disc >= 0
   const double v = -q / (3.0 * u);
   const double m = (p * p / 8.0) / (u * u - u * v + v * v);
   const double w = std::sqrt(2.0 * m);

@@ -5,7 +5,9 @@
 // they check the pair loop (a contact that holds at negative overlap) as well as the law.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <numbers>
 
@@ -92,6 +94,20 @@ std::vector<Sample> prescribed_path(double start_overlap, double velocity_x, std
 }
 
 }  // namespace
+
+TEST(JkrKernels, PositiveCubeRootAgreesWithTheLibrarysToFourEpsilon) {
+  // over the magnitudes the JKR contact radius meets (half_Q + sqrt(disc) ~ (R* delta)^(3/2), 1e-30 to 1e-6)
+  // and beyond, including powers of two where the exponent's division by 3 is exact
+  double worst = 0.0;
+  for (double x = 1e-40; x < 1e40; x *= 1.0137) {
+    for (const double v : {x, std::ldexp(1.0, static_cast<int>(std::log2(x)))}) {
+      const double exact = std::cbrt(v);
+      worst = std::max(worst, std::abs(kernels::positive_cbrt(v) - exact) / exact);
+    }
+  }
+  EXPECT_LT(worst, 4.0 * std::numeric_limits<double>::epsilon()) << worst;  // measured 3.0 eps
+  EXPECT_EQ(kernels::positive_cbrt(27.0), 3.0);
+}
 
 TEST(JkrKernels, ContactRadiusSolvesTheOverlapRelationOnTheStableBranch) {
   const double Es = soil_E_star();
