@@ -89,6 +89,9 @@ SweepSummary run_sweep_local(const SweepPlan& plan) {
           check_responses(read_summary(file), plan.spec.responses, file.string());  // throws: nothing else runs
           responses_checked = true;
         }
+        // results.csv grows with every finished row (written whole and renamed), so that a sweep of hours shows,
+        // and can be committed with, what it has so far
+        write_results(plan, collect_rows(plan));
       } else {
         spdlog::warn("sweep: {} failed: exit status {}, no summary.json (see {})", row.name, *status,
                      (row.dir / row_log_name()).string());

@@ -106,6 +106,9 @@ TEST_F(Sweep, KilledSweepResumesWithoutRerunningFinishedRows) {
   }
   ASSERT_GE(finished.size(), 3u);
   ASSERT_LT(finished.size(), 8u) << "the sweep ended before it was interrupted";
+  // results.csv grew with the finished rows before the kill (the last two may have ended unreaped)
+  ASSERT_TRUE(std::filesystem::exists(plan.spec.out_dir / "results.csv"));
+  EXPECT_GE(read_csv(plan.spec.out_dir / "results.csv").row_count() + 2, finished.size());
 
   const SweepSummary resumed = run_sweep_local(plan_sweep(s));
   EXPECT_EQ(resumed.finished_before, static_cast<int>(finished.size()));
