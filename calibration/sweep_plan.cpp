@@ -25,14 +25,20 @@ std::filesystem::path absolute_path(const std::filesystem::path& p) {
   return p.empty() ? p : std::filesystem::absolute(p).lexically_normal();
 }
 
+// A path as the run is given it: relative to the working directory the sweep runs in (as a user would type it),
+// so that what the runs write (summary.json's scene_file and materials_file) names no folder of this machine.
+std::string as_given(const std::filesystem::path& p) {
+  return p.lexically_proximate(std::filesystem::current_path()).generic_string();
+}
+
 nlohmann::json row_record(const SweepRow& row) {
   // The runner path is left out: resuming with a rebuilt or moved executable is fine. The scene and the row's
-  // folder are recorded relative to the sweep's folder (OUT, two above the row's), so that a sweep kept with
-  // its results (a calibration committed run by run) resumes from another checkout or machine.
+  // folder (argv[2] and argv[4]) are recorded relative to the sweep's folder (OUT, two above the row's), so that
+  // a sweep kept with its results (a calibration committed run by run) resumes from another checkout or machine.
   const std::filesystem::path sweep_dir = row.dir.parent_path().parent_path();
   std::vector<std::string> arguments(row.argv.begin() + 1, row.argv.end());
-  for (auto& a : arguments)
-    if (const std::filesystem::path p(a); p.is_absolute()) a = p.lexically_relative(sweep_dir).generic_string();
+  for (const std::size_t k : {std::size_t{1}, std::size_t{3}})
+    arguments[k] = absolute_path(arguments[k]).lexically_relative(sweep_dir).generic_string();
   return {{"row", row.number}, {"arguments", arguments}};
 }
 
@@ -106,7 +112,7 @@ SweepPlan plan_sweep(SweepSpec spec) {
       // scatter, which is only fair if every run carries the same packing noise.
       row.seed = spec.base_seed + row.number - 1;
     }
-    row.argv = {spec.runner.string(), "run", spec.scene.string(), "-o", row.dir.string()};
+    row.argv = {spec.runner.string(), "run", as_given(spec.scene), "-o", as_given(row.dir)};
     for (const auto& fixed : spec.fixed_sets) row.argv.insert(row.argv.end(), {"--set", fixed});
     for (const auto& [column, key] : settings) {
       const std::string& value = design.rows[r][column].text;

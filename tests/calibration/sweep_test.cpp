@@ -50,7 +50,11 @@ TEST_F(Sweep, RowsBecomeRunsWithTheirSettingsSeedsAndResponses) {
   ASSERT_EQ(plan.factor_columns, (std::vector<std::string>{"mu_s", "mu_r"}));
   const auto& argv = plan.rows[1].argv;
   const std::vector<std::string> tail(argv.begin() + 1, argv.end());
-  EXPECT_EQ(tail, (std::vector<std::string>{"run", scene_path.string(), "-o", plan.rows[1].dir.string(), "--set",
+  // paths as a user types them, relative to the working directory, so that the runs' summaries name no folder
+  // of this machine
+  const auto cwd = std::filesystem::current_path();
+  EXPECT_EQ(tail, (std::vector<std::string>{"run", scene_path.lexically_proximate(cwd).generic_string(), "-o",
+                                            plan.rows[1].dir.lexically_proximate(cwd).generic_string(), "--set",
                                             "duration_s=0.5", "--set", "mu_s=0.20", "--set",
                                             "materials.soil.rolling_friction=0.10", "--set", "seed=1001"}));
   const SweepSummary summary = run_sweep_local(plan);
