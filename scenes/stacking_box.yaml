@@ -40,7 +40,9 @@ domain: {lo: [-3.0, -3.0, -0.02], hi: [4.0, 3.35, 1.1]}
 # between it and the plate carries the clod's weight on one contact (Hertz: 0.6 r at rest, more in the
 # landing), and a clod landing on another at 1 m/s gives a single contact more than the sphere's radius. The
 # default blow-up limit (the smaller radius) is for free spheres; the kinetic-energy jump check stays.
-checks: {max_overlap_fraction: 2.0}
+# The checks every 100 steps (8 ms), not 10: each check copies the particles for the error report and weighs the
+# system's energy, 4 % of this scene's step at 10 (perf, the flow after the baffle lifts); they only watch.
+checks: {max_overlap_fraction: 2.0, check_every_steps: 100}
 
 contact_law: {normal: hertz, damping: hertz_restitution, tangential: mindlin_no_slip, rolling: cdt, cohesion: jkr}
 
