@@ -250,6 +250,7 @@ class RunLoop {
     s["kinetic_energy_J"] = energy.kinetic_J();
     s["energy"] = energy_json(energy);
     s["neighbor_rebuilds"] = sim_.neighbors().stats().rebuilds;
+    s["particles_removed_outside"] = sim_.neighbors().stats().removed;  // domain.outside: remove
     s["contacts_per_particle"] =
         n > 0 ? (2.0 * static_cast<double>(state.pairs.touching_count()) +
                  static_cast<double>(state.wall_contacts.touching_count())) / n

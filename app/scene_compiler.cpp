@@ -264,6 +264,7 @@ CompiledScene compile(const SceneSpec& spec) {
   model.gravity = spec.gravity;
   model.domain_lo = spec.domain_lo;
   model.domain_hi = spec.domain_hi;
+  model.remove_outside = spec.remove_outside;
   model.skin_m = spec.skin_m.value_or(0.0);
 
   for (const auto& w : spec.walls) {

@@ -786,9 +786,10 @@ SceneSpec read_scene(const YamlDocument& document) {
   spec.gravity = root.optional<Vec3>("gravity_m_s2", spec.gravity);
 
   const YamlSection domain = root.section("domain");
-  expect_keys(domain, {"lo", "hi"});
+  expect_keys(domain, {"lo", "hi", "outside"});
   spec.domain_lo = domain.required<Vec3>("lo");
   spec.domain_hi = domain.required<Vec3>("hi");
+  spec.remove_outside = domain.optional_enum<bool>("outside", false, {{"stop", false}, {"remove", true}});
   if ((spec.domain_hi.array() <= spec.domain_lo.array()).any()) domain.fail("hi", "must be above lo in x, y and z");
   spec.domain_at = SceneKey(root, "domain");
 

@@ -166,6 +166,7 @@ struct SceneSpec {
   TimeSpec time;
   dem::Vec3 gravity = dem::Vec3(0, 0, -9.81);  // m/s^2
   dem::Vec3 domain_lo = dem::Vec3::Zero(), domain_hi = dem::Vec3::Ones();  // m
+  bool remove_outside = false;  // domain.outside: remove (EDEM's way) or stop (the default)
   SceneKey domain_at;
   std::optional<double> skin_m;   // Verlet skin, m; nullopt: the solver's default
   dem::ContactLaw law;

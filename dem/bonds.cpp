@@ -46,12 +46,18 @@ void BondList::index(size_t n) {
   }
 }
 
-void BondList::remap(const std::vector<ParticleIndex>& order) {
+void BondList::remap(const std::vector<ParticleIndex>& order, size_t old_count) {
   if (empty()) return;
-  std::vector<ParticleIndex> new_index(order.size());
+  std::vector<ParticleIndex> new_index(old_count, -1);
   for (size_t k = 0; k < order.size(); ++k) new_index[static_cast<size_t>(order[k])] = static_cast<ParticleIndex>(k);
+  bool dropped = false;
   for (size_t b = 0; b < size(); ++b) {
     ParticleIndex a = new_index[static_cast<size_t>(i[b])], c = new_index[static_cast<size_t>(j[b])];
+    if (a < 0 || c < 0) {  // an end was removed (it left the domain): the bond goes with it, not as broken
+      broken_now[b] = 1;
+      dropped = true;
+      continue;
+    }
     if (a > c) {
       // i and j swap: the state is "on i" and the axis "from j to i", so the force and moment vectors on the
       // new i are the opposite ones (the scalar normal force and twist, measured along the axis, stay)
@@ -62,7 +68,10 @@ void BondList::remap(const std::vector<ParticleIndex>& order) {
     i[b] = a;
     j[b] = c;
   }
-  index(order.size());
+  if (dropped)
+    remove_broken(order.size());  // compacts the flagged bonds away and indexes the rest
+  else
+    index(order.size());
 }
 
 void BondList::remove_broken(size_t n) {

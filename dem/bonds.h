@@ -54,8 +54,9 @@ struct BondList {
   void add(ParticleIndex a, ParticleIndex b, double overburden_stress_Pa = 0.0);
   // Rebuilds the per-particle index for n particles (after adding, removing or remapping bonds).
   void index(size_t particle_count);
-  // Follows a particle permutation (new k <- old order[k]).
-  void remap(const std::vector<ParticleIndex>& order);
+  // Follows a particle permutation (new k <- old order[k]) of old_count particles; a bond whose end the order
+  // drops (a particle removed for leaving the domain) is dropped too.
+  void remap(const std::vector<ParticleIndex>& order, size_t old_count);
   // Removes the bonds marked broken_now, keeping the order of the others; re-indexes.
   void remove_broken(size_t particle_count);
 };

@@ -79,11 +79,52 @@ double ClumpList::kinetic_energy(size_t c) const {
   return 0.5 * mass[c] * velocity[c].squaredNorm() + 0.5 * angular_momentum[c].dot(angular_velocity(c));
 }
 
-void ClumpList::remap(const std::vector<ParticleIndex>& order) {
+namespace {
+template <class T>
+void keep_entries(std::vector<T>& a, const std::vector<std::uint8_t>& keep) {
+  size_t w = 0;
+  for (size_t k = 0; k < a.size(); ++k)
+    if (keep[k]) a[w++] = a[k];
+  a.resize(w);
+}
+}  // namespace
+
+void ClumpList::remap(const std::vector<ParticleIndex>& order, size_t old_count, Particles& particles) {
   if (empty()) return;
-  std::vector<ParticleIndex> new_index(order.size());
+  std::vector<ParticleIndex> new_index(old_count, -1);
   for (size_t k = 0; k < order.size(); ++k) new_index[static_cast<size_t>(order[k])] = static_cast<ParticleIndex>(k);
   for (auto& k : member) k = new_index[static_cast<size_t>(k)];
+  if (order.size() == old_count) return;
+  // particles were removed: drop the clumps they took with them, renumber the rest
+  std::vector<std::uint8_t> keep_clump(size(), 1), keep_member(member.size(), 1);
+  std::vector<std::int32_t> new_clump(size(), -1);
+  std::vector<std::int32_t> starts{0};
+  std::int32_t kept = 0;
+  for (size_t c = 0; c < size(); ++c) {
+    bool gone = false;
+    for (std::int32_t m = member_start[c]; m < member_start[c + 1]; ++m) gone |= member[static_cast<size_t>(m)] < 0;
+    if (gone) {
+      keep_clump[c] = 0;
+      for (std::int32_t m = member_start[c]; m < member_start[c + 1]; ++m) keep_member[static_cast<size_t>(m)] = 0;
+    } else {
+      new_clump[c] = kept++;
+      starts.push_back(starts.back() + (member_start[c + 1] - member_start[c]));
+    }
+  }
+  keep_entries(mass, keep_clump);
+  keep_entries(principal_inertia, keep_clump);
+  keep_entries(position, keep_clump);
+  keep_entries(orientation, keep_clump);
+  keep_entries(velocity, keep_clump);
+  keep_entries(angular_momentum, keep_clump);
+  keep_entries(force, keep_clump);
+  keep_entries(torque, keep_clump);
+  keep_entries(body, keep_clump);
+  keep_entries(member, keep_member);
+  keep_entries(member_offset, keep_member);
+  member_start = std::move(starts);
+  for (auto& c : particles.clump)
+    if (c >= 0) c = new_clump[static_cast<size_t>(c)];
 }
 
 namespace {

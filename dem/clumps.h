@@ -61,8 +61,10 @@ struct ClumpList {
   // Kinetic energy of clump c, 1/2 M V^2 + 1/2 L . w.
   double kinetic_energy(size_t c) const;
 
-  // Follows a particle permutation (new k <- old order[k]).
-  void remap(const std::vector<ParticleIndex>& order);
+  // Follows a particle permutation (new k <- old order[k]) of particles that numbered old_count before it. An order
+  // shorter than old_count removed particles: a clump whose members are gone (a rebuild removes whole clumps) is
+  // dropped, and the members left (already permuted in `particles`) get their clump's new index.
+  void remap(const std::vector<ParticleIndex>& order, size_t old_count, Particles& particles);
 };
 
 // Opening half kick and drift of every clump, then its members' positions, velocities and angular velocities.

@@ -23,6 +23,9 @@ struct Model {
   double skin_m = 0.0;               // Verlet skin; 0: a tenth of the smallest particle radius
   Vec3 domain_lo = Vec3::Zero();     // m, the cell grid covers [lo, hi]
   Vec3 domain_hi = Vec3::Ones();
+  // A particle found outside [domain_lo, domain_hi] at a neighbour rebuild is removed (with the rest of its rigid
+  // clump), as EDEM deletes particles leaving its domain; false: the run stops with an error naming it.
+  bool remove_outside = false;
 
   // Derived at finalize(): per material pair constants, row-major (materials x materials).
   std::vector<PairConstants> pair_constants;

@@ -108,15 +108,42 @@ const std::vector<ParticleIndex>& NeighborSearch::rebuild(Particles& p, PairList
     const bool inside = (x.array() >= lo_.array()).all() && (x.array() <= hi_.array()).all();
     if (!inside) outside_.push_back(static_cast<ParticleIndex>(i));
     cell_of_[i] = grid_.index_of(x);
+  }
+  // Removal: the particles outside, and the whole of any rigid clump one of them belongs to (a clump is one
+  // body); they get no cell and so no new index. A NaN position is not removed: it is a blow-up to report.
+  std::vector<std::uint8_t> removed;
+  if (remove_outside_ && !outside_.empty()) {
+    removed.assign(n, 0);
+    std::vector<std::int32_t> clumps_out;
+    for (const ParticleIndex i : outside_) {
+      if (!p.position[static_cast<size_t>(i)].allFinite()) continue;
+      removed[static_cast<size_t>(i)] = 1;
+      if (p.clump[static_cast<size_t>(i)] >= 0) clumps_out.push_back(p.clump[static_cast<size_t>(i)]);
+    }
+    std::sort(clumps_out.begin(), clumps_out.end());
+    for (size_t i = 0; i < n; ++i)
+      if (p.clump[i] >= 0 && std::binary_search(clumps_out.begin(), clumps_out.end(), p.clump[i])) removed[i] = 1;
+    std::vector<ParticleIndex> still_outside;
+    for (const ParticleIndex i : outside_)
+      if (!removed[static_cast<size_t>(i)]) still_outside.push_back(i);
+    outside_.swap(still_outside);
+  }
+  size_t kept = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (!removed.empty() && removed[i]) continue;
     ++cell_start_[static_cast<size_t>(cell_of_[i]) + 1];
+    ++kept;
   }
   std::partial_sum(cell_start_.begin(), cell_start_.end(), cell_start_.begin());
-  order_.resize(n);
+  order_.resize(kept);
   {
     std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (size_t i = 0; i < n; ++i) order_[static_cast<size_t>(fill[static_cast<size_t>(cell_of_[i])]++)] =
-        static_cast<ParticleIndex>(i);
+    for (size_t i = 0; i < n; ++i) {
+      if (!removed.empty() && removed[i]) continue;
+      order_[static_cast<size_t>(fill[static_cast<size_t>(cell_of_[i])]++)] = static_cast<ParticleIndex>(i);
+    }
   }
+  stats_.removed += static_cast<std::int64_t>(n - kept);
 
   // Stage 2: put the particles in cell order, so a cell's particles are contiguous.
   p.permute(order_);

@@ -17,6 +17,7 @@ namespace rollsim::dem {
 struct NeighborStats {
   std::int64_t rebuilds = 0;
   std::int64_t last_rebuild_step = -1;
+  std::int64_t removed = 0;  // particles removed for leaving the domain (set_remove_outside)
 };
 
 class NeighborSearch {
@@ -26,6 +27,10 @@ class NeighborSearch {
       : lo_(domain_lo), hi_(domain_hi), skin_(skin_m) {}
 
   double skin() const { return skin_; }
+  // Whether a rebuild removes the particles it finds outside the domain (and every member of a rigid clump one
+  // of them belongs to), as EDEM deletes particles that leave its domain, rather than reporting them in
+  // outside() for the caller to stop on. The returned order is then shorter than the particles were.
+  void set_remove_outside(bool remove) { remove_outside_ = remove; }
   // Range beyond r_i + r_j + skin (and r_i + skin for walls) that candidate lists must also cover: contacts
   // that hold at a negative overlap (JKR, down to delta_c) must stay in the lists across a rebuild.
   void set_contact_range_extra(double extra_m) { extra_ = extra_m; }
@@ -41,7 +46,8 @@ class NeighborSearch {
   const std::vector<Vec3>& build_positions() const { return position_at_build_; }
 
   // Rebuilds both lists, permuting the particles into cell order. Returns the permutation as
-  // new index k <- old index order[k] (for other per-particle state to follow).
+  // new index k <- old index order[k] (for other per-particle state to follow); with set_remove_outside, the
+  // old indices of removed particles appear nowhere in it.
   const std::vector<ParticleIndex>& rebuild(Particles& p, PairList& pairs, WallContactList& wall_contacts,
                                             const std::vector<Wall>& walls, std::vector<WallState>& ws,
                                             std::int64_t step);
@@ -65,6 +71,7 @@ class NeighborSearch {
 
   Vec3 lo_, hi_;
   double skin_;
+  bool remove_outside_ = false;
   double extra_ = 0.0;
   CellGrid grid_;
   std::vector<std::int32_t> cell_start_;

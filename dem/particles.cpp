@@ -5,7 +5,7 @@ namespace rollsim::dem {
 namespace {
 template <class T>
 void permute_array(std::vector<T>& a, const std::vector<ParticleIndex>& order, std::vector<T>& scratch) {
-  scratch.resize(a.size());
+  scratch.resize(order.size());  // shorter than a when particles were removed
   for (size_t k = 0; k < order.size(); ++k) scratch[k] = a[static_cast<size_t>(order[k])];
   a.swap(scratch);
 }

@@ -53,7 +53,8 @@ struct Particles {
     return static_cast<ParticleIndex>(size() - 1);
   }
 
-  // Reorders every array so that new index k holds old particle order[k].
+  // Reorders every array so that new index k holds old particle order[k]; an order shorter than the particles
+  // drops those it does not name (particles removed for leaving the domain).
   void permute(const std::vector<ParticleIndex>& order);
 
   void reserve(size_t n);

@@ -28,6 +28,7 @@ Simulation::Simulation(Model model, State state)
       start_step_(state_.step) {
   if (model_.pair_constants.empty()) model_.finalize();
   neighbors_.set_contact_range_extra(contact_range_extra_m(model_, state_.particles));
+  neighbors_.set_remove_outside(model_.remove_outside);
   if (state_.walls.size() != model_.walls.size()) {  // a fresh run (a restart brings its wall states)
     state_.walls.assign(model_.walls.size(), WallState{});
     for (size_t w = 0; w < model_.walls.size(); ++w) {
@@ -55,10 +56,11 @@ void Simulation::rebuild_if_needed(bool force, double max_displacement_m) {
                             : neighbors_.needs_rebuild(state_.particles, model_.walls, state_.walls);
     if (!needed) return;
   }
+  const size_t count_before = state_.particles.size();
   const auto& order = neighbors_.rebuild(state_.particles, state_.pairs, state_.wall_contacts, model_.walls,
                                          state_.walls, state_.step);
-  state_.bonds.remap(order);
-  state_.clumps.remap(order);
+  state_.bonds.remap(order, count_before);
+  state_.clumps.remap(order, count_before, state_.particles);
   for (auto& cb : reorder_callbacks_) cb(order);
   const auto& outside = neighbors_.outside();
   if (!outside.empty()) {

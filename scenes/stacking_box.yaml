@@ -31,10 +31,11 @@ time:
     released_by_wall: baffle  # not while the baffle still holds a sphere (it starts at 0.8 s)
     max_time_s: 15.0
 
-# The base plate and room around it: a fine has rolled 1.2 m sideways off the plate (seed 2025), and a design run
-# that ends with a sphere outside the domain is lost; the cell grid covers only the spheres' bounding box, so the
-# room costs nothing until a sphere goes far (its cells then grow, within 8 per sphere).
-domain: {lo: [-3.0, -3.0, -0.02], hi: [4.0, 3.35, 1.1]}
+# The base plate and room around it: a fine has rolled 1.2 m sideways off the plate (seed 2025), and a design
+# run that stops on a sphere outside the domain is lost, so one that gets out is removed. The cell grid covers
+# only the spheres' bounding box: the room costs nothing until a sphere goes far (its cells then grow, within 8
+# per sphere).
+domain: {lo: [-3.0, -3.0, -0.02], hi: [4.0, 3.35, 1.1], outside: remove}   # a sphere that gets out is removed, as in EDEM
 
 # A rigid clod of the paper's soft soil (G = 1.2 MPa) weighs up to 1.3 kg on 10 mm spheres: a fine caught
 # between it and the plate carries the clod's weight on one contact (Hertz: 0.6 r at rest, more in the
