@@ -87,13 +87,16 @@ const std::vector<ParticleIndex>& NeighborSearch::rebuild(Particles& p, PairList
     for (int a = 0; a < 2; ++a)
       if (spread[a] > spread[slowest_axis]) slowest_axis = a;
   }
-  // Cells at least one interaction range wide; in a large, sparse box they grow further so the grid
-  // stays within a few cells per particle (memory and clearing time O(N), not O(box volume)).
+  // Cells at least one interaction range wide; in a large, sparse box they grow further so the grid stays
+  // within 64 cells per particle (memory and clearing time O(N), not O(box volume): 256 B per particle at most,
+  // a dense bed's box needs about one cell per particle). 64 and not fewer: one fine rolled 1.6 m from the
+  // stacking box stretches the box to 2 x 1 x 0.5 m, and at 8 cells per particle its cells were 15 mm, not the
+  // 11 mm the spheres need (2.4 times the candidates to check); at 64 a sphere 4 m off still leaves 11 mm.
   const double reach = skin_ + extra_;  // beyond r_i + r_j
   const double min_cell = std::max(2.0 * r_max + reach, 1e-9);
   const Vec3 extent = (box_hi - box_lo).cwiseMax(Vec3::Constant(min_cell));
   const double volume = extent.prod();
-  const double max_cells = std::max(4096.0, 8.0 * static_cast<double>(n));
+  const double max_cells = std::min(std::max(4096.0, 64.0 * static_cast<double>(n)), 1.0e9);  // int cell indices
   const double sparse_size = std::cbrt(volume / max_cells);
   grid_.reset(box_lo, box_lo + extent, std::max(min_cell, sparse_size), slowest_axis);
 

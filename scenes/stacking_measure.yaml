@@ -14,8 +14,8 @@ time:
 
 # The base plate and room around it: a fine has rolled 1.2 m sideways off the plate (seed 2025), and a design
 # run that stops on a sphere outside the domain is lost, so one that gets out is removed. The cell grid covers
-# only the spheres' bounding box: the room costs nothing until a sphere goes far (its cells then grow, within 8
-# per sphere).
+# only the spheres' bounding box: the room costs nothing until a sphere goes far (its cells then grow, within 64
+# cells per sphere: 11 mm still with one 4 m off).
 domain: {lo: [-3.0, -3.0, -0.02], hi: [4.0, 3.35, 1.1], outside: remove}   # a sphere that gets out is removed, as in EDEM
 
 # A rigid clod of the paper's soft soil (G = 1.2 MPa) weighs up to 1.3 kg on 10 mm spheres: a fine caught
