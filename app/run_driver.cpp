@@ -141,21 +141,22 @@ class RunLoop {
         checkpoints_(spec.output.checkpoint_interval_s) {}
 
   // Whether stop_when's released_by_wall (if any) touches no particle now (a lifted baffle has let go of the soil).
-  bool released(const StopWhenSpec& stop, const dem::State& state) const {
-    if (stop.released_by_wall.empty()) return true;
-    std::int32_t w = -1;
-    for (std::size_t k = 0; k < state.walls.size(); ++k)
-      if (k < wall_names_.size() && wall_names_[k] == stop.released_by_wall) w = static_cast<std::int32_t>(k);
+  bool released(const dem::State& state) const {
+    if (released_by_wall_ < 0) return true;
     const auto& c = state.wall_contacts;
     for (std::size_t e = 0; e < c.size(); ++e)
-      if (c.wall[e] == w && c.touching[e]) return false;
+      if (c.wall[e] == released_by_wall_ && c.touching[e]) return false;
     return true;
   }
 
   void run() {
     const double dt = sim_.model().time_step_s;
-    wall_names_.clear();
-    for (const auto& wall : sim_.model().walls) wall_names_.push_back(wall.name);
+    if (spec_.time.stop_when && !spec_.time.stop_when->released_by_wall.empty()) {
+      const auto& walls = sim_.model().walls;  // read_scene checked that the name is one of them
+      const auto it = std::find_if(walls.begin(), walls.end(),
+                                   [&](const dem::Wall& w) { return w.name == spec_.time.stop_when->released_by_wall; });
+      released_by_wall_ = static_cast<std::int32_t>(it - walls.begin());
+    }
     const TimeSpec& time = spec_.time;
     const double end_time = time.duration_s ? *time.duration_s : time.stop_when->max_time_s;
     max_steps_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(end_time / dt - 1e-9)));
@@ -199,7 +200,7 @@ class RunLoop {
       const double t = state.time_s;
       if (series_.due(t, dt)) write_series();
       if (snapshots_.due(t, dt)) write_snapshot();
-      if (checks_.due(t, dt) && t >= time.stop_when->min_time_s - 0.5 * dt && released(*time.stop_when, state) &&
+      if (checks_.due(t, dt) && t >= time.stop_when->min_time_s - 0.5 * dt && released(state) &&
           dem::kinetic_energy(state) < time.stop_when->kinetic_energy_below_J) {
         stop_reason_ = "kinetic_energy_below";
         break;
@@ -396,7 +397,7 @@ class RunLoop {
   dem::BlowUpMonitor monitor_;
   Schedule snapshots_, series_, checks_, checkpoints_;
   std::int64_t max_steps_ = 0;
-  std::vector<std::string> wall_names_;  // the model's walls by index, for stop_when.released_by_wall
+  std::int32_t released_by_wall_ = -1;  // stop_when.released_by_wall's index in the model's walls; -1: none
   std::int64_t last_snapshot_step_ = -1, last_series_step_ = -1;
   std::int64_t series_rows_ = 0;  // rows of each series written (one per write_series)
   std::string stop_reason_;

@@ -62,23 +62,44 @@ std::string located(const std::string& file, int line, int column, const std::st
 
 bool has_place(const YAML::Mark& mark) { return !mark.is_null() && mark.line >= 0; }
 
+// Whether key path `path` is `prefix` or lies inside it ("walls[1].radius" in "walls", not in "wall").
+bool within(std::string_view path, std::string_view prefix) {
+  return path.substr(0, prefix.size()) == prefix &&
+         (path.size() == prefix.size() || path[prefix.size()] == '.' || path[prefix.size()] == '[');
+}
+
 // The override (if any) that set this path or a map or list above it.
 const std::string* override_of(const DocumentState& doc, std::string_view path) {
-  for (auto it = doc.overrides.rbegin(); it != doc.overrides.rend(); ++it) {
-    const std::string& o = it->first;
-    if (path.size() >= o.size() && path.substr(0, o.size()) == o &&
-        (path.size() == o.size() || path[o.size()] == '.' || path[o.size()] == '['))
-      return &it->second;
-  }
+  for (auto it = doc.overrides.rbegin(); it != doc.overrides.rend(); ++it)
+    if (within(path, it->first)) return &it->second;
   return nullptr;
+}
+
+// The text of a YAML file the scene reads; `fail` (which throws, in the caller's words) if it cannot be read.
+template <class Fail>
+std::string read_text(const std::filesystem::path& file, const Fail& fail) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) fail(std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Parses YAML text; a syntax error is a SceneError at its line in `source_name`.
+YAML::Node parse_yaml(const std::string& text, const std::string& source_name) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw SceneError(source_name, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw SceneError(source_name, 0, 0, "", std::string("cannot parse as YAML: ") + e.what());
+  }
 }
 
 // The file a key path's value was read from: the materials file for the keys it gave, else the scene.
 const std::string& file_of(const DocumentState& doc, std::string_view path) {
   for (const auto& [key, file] : doc.included)
-    if (path.size() >= key.size() && path.substr(0, key.size()) == key &&
-        (path.size() == key.size() || path[key.size()] == '.' || path[key.size()] == '['))
-      return file;
+    if (within(path, key)) return file;
   return doc.source_name;
 }
 
@@ -531,13 +552,12 @@ void YamlSection::fail(std::string_view key, const std::string& reason) const {
 // ---------------------------------------------------------------------------------------------
 
 YamlDocument YamlDocument::from_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw SceneError(file.string(), 0, 0, "", std::string("cannot read the scene file: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::string text = read_text(file, [&](const std::string& why) {
+    throw SceneError(file.string(), 0, 0, "", "cannot read the scene file: " + why);
+  });
   std::filesystem::path directory = file.parent_path();
   if (directory.empty()) directory = ".";
-  return from_string(text.str(), file.string(), std::filesystem::absolute(directory));
+  return from_string(std::move(text), file.string(), std::filesystem::absolute(directory));
 }
 
 namespace {
@@ -557,26 +577,14 @@ void include_materials_file(DocumentState& doc) {
   if (!name_node.IsScalar() || name_node.Scalar().empty())
     fail_here("must name a YAML file (relative to the scene's folder), got " + kind_of(name_node));
   const std::filesystem::path file = (doc.directory / name_node.Scalar()).lexically_normal();
-  // named in messages as the scene's own name is: relative to where the scene was named from
-  std::filesystem::path shown = std::filesystem::path(doc.source_name).parent_path();
-  if (std::filesystem::path(doc.source_name).has_parent_path() &&
-      std::filesystem::absolute(shown).lexically_normal() == std::filesystem::absolute(doc.directory).lexically_normal())
-    shown = (shown / name_node.Scalar()).lexically_normal();
-  else
-    shown = file;
-  const std::string shown_name = shown.string();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) fail_here("cannot read the materials file '" + shown_name + "': " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  YAML::Node included;
-  try {
-    included = YAML::Load(text.str());
-  } catch (const YAML::ParserException& e) {
-    throw SceneError(shown_name, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw SceneError(shown_name, 0, 0, "", std::string("cannot parse as YAML: ") + e.what());
-  }
+  // named in messages as the scene's own name is, beside it when the scene's files resolve beside it
+  const std::filesystem::path scene_dir = std::filesystem::path(doc.source_name).parent_path();
+  const bool beside = scene_dir.has_relative_path() && std::filesystem::absolute(scene_dir).lexically_normal() ==
+                                                           std::filesystem::absolute(doc.directory).lexically_normal();
+  const std::string shown_name = (beside ? (scene_dir / name_node.Scalar()).lexically_normal() : file).string();
+  const YAML::Node included = parse_yaml(read_text(file, [&](const std::string& why) {
+    fail_here("cannot read the materials file '" + shown_name + "': " + why);
+  }), shown_name);
   if (!included.IsDefined() || !included.IsMap())
     throw SceneError(shown_name, 1, 1, "", "a materials file is a map with 'materials' and 'interactions', got " +
                                                kind_of(included));
@@ -614,13 +622,7 @@ YamlDocument YamlDocument::from_string(std::string text, std::string source_name
   state->source_name = std::move(source_name);
   state->directory = std::move(directory);
   state->text = std::move(text);
-  try {
-    state->root = YAML::Load(state->text);
-  } catch (const YAML::ParserException& e) {
-    throw SceneError(state->source_name, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw SceneError(state->source_name, 0, 0, "", std::string("cannot parse as YAML: ") + e.what());
-  }
+  state->root = parse_yaml(state->text, state->source_name);
   if (!state->root.IsDefined() || state->root.IsNull())
     throw SceneError(state->source_name, 1, 1, "", "the scene is empty: expected a map of keys");
   if (!state->root.IsMap())

@@ -33,11 +33,12 @@ std::string as_given(const std::filesystem::path& p) {
 
 nlohmann::json row_record(const SweepRow& row) {
   // The runner path is left out: resuming with a rebuilt or moved executable is fine. The scene and the row's
-  // folder (argv[2] and argv[4]) are recorded relative to the sweep's folder (OUT, two above the row's), so that
-  // a sweep kept with its results (a calibration committed run by run) resumes from another checkout or machine.
+  // folder are recorded relative to the sweep's folder (OUT, two above the row's), so that a sweep kept with its
+  // results (a calibration committed run by run) resumes from another checkout or machine.
+  constexpr std::size_t kScene = 1, kOutput = 3;  // in the arguments "run SCENE -o DIR ..." (plan_sweep)
   const std::filesystem::path sweep_dir = row.dir.parent_path().parent_path();
   std::vector<std::string> arguments(row.argv.begin() + 1, row.argv.end());
-  for (const std::size_t k : {std::size_t{1}, std::size_t{3}})
+  for (const std::size_t k : {kScene, kOutput})
     arguments[k] = absolute_path(arguments[k]).lexically_relative(sweep_dir).generic_string();
   return {{"row", row.number}, {"arguments", arguments}};
 }

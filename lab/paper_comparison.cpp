@@ -26,7 +26,7 @@ namespace {
 
 constexpr int kBlocks[] = {50, 90, 130};
 // The paper's text: 39.0 deg measured, 41.0 deg simulated at the optimum, 5.1 % (../shared/physics.md).
-constexpr double kStackingMeasuredDeg = kStackingAngleMeasuredDeg, kStackingPaperSimulatedDeg = 41.0, kStackingPaperErrorPct = 5.1;
+constexpr double kStackingPaperSimulatedDeg = 41.0, kStackingPaperErrorPct = 5.1;
 
 std::string block_condition(int block_mm) { return fmt::format("block {} mm", block_mm); }
 std::string depth_condition(int block_mm, int depth_mm) { return fmt::format("block {} mm, depth {} mm", block_mm, depth_mm); }
@@ -36,7 +36,7 @@ std::string depth_condition(int block_mm, int depth_mm) { return fmt::format("bl
 std::vector<ComparisonRow> paper_rows(const std::filesystem::path& dir) {
   namespace cal = rollsim::calibration;
   std::vector<ComparisonRow> rows;
-  rows.push_back({"stacking", "stacking_angle_deg", "", kStackingMeasuredDeg, kStackingPaperSimulatedDeg, std::nullopt,
+  rows.push_back({"stacking", "stacking_angle_deg", "", kStackingAngleMeasuredDeg, kStackingPaperSimulatedDeg, std::nullopt,
                   kStackingPaperErrorPct});
   const cal::CsvTable t2 = cal::read_csv(dir / "table2_firmness_vs_depth.csv");
   const std::size_t depth = t2.column("depth_mm");

@@ -18,7 +18,6 @@ namespace rollsim::lab {
 // The paper's measured stacking angle (section 3.3, four repeats), deg.
 inline constexpr double kStackingAngleMeasuredDeg = 39.0;
 
-
 double relative_error_of_measured(double measured, double simulated);   // |m - s| / |m|, as the paper prints
 double relative_error_of_simulated(double measured, double simulated);  // |m - s| / |s|, as physics.md writes
 
