@@ -55,7 +55,7 @@ lab::CompressionSettings read_compression(const YamlSection& test) {
 
 lab::PileAngleOptions read_stacking_angle(const YamlSection& pile) {
   expect_keys(pile, {"column_width_m", "base_z_m", "low_fraction", "high_fraction", "x_min_m", "x_max_m", "max_empty_columns",
-                     "min_column_height_m"});
+                     "min_column_height_m", "fit_points", "contour_step_m", "min_flank_height_m", "flanks"});
   lab::PileAngleOptions o;
   o.column_width_m = pile.optional<double>("column_width_m", o.column_width_m, Range::positive());
   o.base_z_m = pile.optional<double>("base_z_m", o.base_z_m);
@@ -67,6 +67,12 @@ lab::PileAngleOptions read_stacking_angle(const YamlSection& pile) {
   if (o.x_min_m && o.x_max_m && *o.x_max_m <= *o.x_min_m) pile.fail("x_max_m", "must be above x_min_m");
   o.max_empty_columns = pile.optional<int>("max_empty_columns", o.max_empty_columns, Range::closed(0, 1000000));
   if (pile.has("min_column_height_m")) o.min_column_height_m = pile.required<double>("min_column_height_m", Range::non_negative());
+  static constexpr std::string_view kFitPoints[] = {"column_tops", "contour"};  // PileFitPoints' order
+  o.fit_points = static_cast<lab::PileFitPoints>(pile.optional_choice("fit_points", kFitPoints, 0));
+  static constexpr std::string_view kFlanks[] = {"both", "left", "right"};  // PileFlanks' order
+  o.flanks = static_cast<lab::PileFlanks>(pile.optional_choice("flanks", kFlanks, 0));
+  if (pile.has("contour_step_m")) o.contour_step_m = pile.required<double>("contour_step_m", Range::positive());
+  o.min_flank_height_m = pile.optional<double>("min_flank_height_m", 0.0, Range::non_negative());
   return o;
 }
 

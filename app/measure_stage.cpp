@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -32,16 +33,19 @@ void write_text(const fs::path& file, const std::string& text) {
 
 json stacking_stage(const lab::PileAngleOptions& o, const dem::Particles& bed, const fs::path& dir) {
   const lab::PileAngle a = lab::measure_pile_angle(bed.position, bed.radius, o);
+  // every column's top, and which flank's pile it belongs to (empty: the crest, or detached beyond a gap)
   std::string csv = "x_m,z_m,flank\n";
   auto flank_of = [&](const lab::BoundaryPoint& b) {
-    for (const auto& p : a.left.points)
-      if (p.x_m == b.x_m && p.z_m == b.z_m) return "left";
-    for (const auto& p : a.right.points)
-      if (p.x_m == b.x_m && p.z_m == b.z_m) return "right";
+    for (const auto& [name, f] : {std::pair<const char*, const lab::PileFlank*>{"left", &a.left}, {"right", &a.right}})
+      if (std::find(f->columns.begin(), f->columns.end(), b.column) != f->columns.end()) return name;
     return "";
   };
   for (const auto& b : a.boundary) csv += fmt::format("{:.9g},{:.9g},{}\n", b.x_m, b.z_m, flank_of(b));
   write_text(dir / "pile_boundary.csv", csv);
+  std::string fitted = "x_m,z_m,flank\n";  // the points each flank's line went through
+  for (const auto& [name, f] : {std::pair<const char*, const lab::PileFlank*>{"left", &a.left}, {"right", &a.right}})
+    for (const auto& p : f->points) fitted += fmt::format("{:.9g},{:.9g},{}\n", p.x_m, p.z_m, name);
+  write_text(dir / "pile_fit_points.csv", fitted);
   write_text(dir / "pile_side_view.svg",
              lab::pile_side_view_svg(a, bed.position, bed.radius, lab::kStackingAngleMeasuredDeg));
   json out;
@@ -49,16 +53,28 @@ json stacking_stage(const lab::PileAngleOptions& o, const dem::Particles& bed, c
   json flanks = json::object();
   for (const auto& [name, f] : {std::pair<const char*, const lab::PileFlank*>{"left", &a.left}, {"right", &a.right}})
     if (f->line) {
-      flanks[name] = {{"angle_deg", f->line->angle_deg()}, {"slope", f->line->slope}, {"intercept_m", f->line->intercept_m},
+      // a vertical line (every point at one x) has no finite slope or intercept: null in the JSON
+      flanks[name] = {{"angle_deg", f->line->angle_deg()},
+                      {"slope", std::isfinite(f->line->slope) ? json(f->line->slope) : json()},
+                      {"intercept_m", std::isfinite(f->line->intercept_m) ? json(f->line->intercept_m) : json()},
                       {"r_squared", f->line->r_squared}, {"points", f->line->points},
-                      {"detached_columns", f->detached_columns}};
+                      {"detached_columns", f->detached_columns},
+                      {"largest_step_m", f->largest_step_m}, {"largest_step_x_m", f->largest_step_x_m}};
       if (f->toe) flanks[name]["toe_m"] = {f->toe->x_m, f->toe->z_m};
     }
   out["stacking"] = {{"flanks", flanks},
+                     {"fit_points", o.fit_points == lab::PileFitPoints::contour ? "contour" : "column_tops"},
+                     {"band_m", {o.base_z_m + std::max(o.low_fraction * (a.crest.z_m - o.base_z_m), o.min_flank_height_m),
+                                 o.base_z_m + o.high_fraction * (a.crest.z_m - o.base_z_m)}},
                      {"crest_m", {a.crest.x_m, a.crest.z_m}},
                      {"boundary_points", a.boundary.size()},
-                     {"files", {"lab/pile_boundary.csv", "lab/pile_side_view.svg"}}};
+                     {"files", {"lab/pile_boundary.csv", "lab/pile_fit_points.csv", "lab/pile_side_view.svg"}}};
   if (a.angle_deg()) spdlog::info("stacking angle {:.2f} deg", *a.angle_deg());
+  for (const auto& [name, f] : {std::pair<const char*, const lab::PileFlank*>{"left", &a.left}, {"right", &a.right}})
+    if (f->largest_step_m > 10 * o.column_width_m)
+      spdlog::warn("stacking: the {} flank's silhouette falls {:.3f} m from one column to the next at x = {:.3f} m: "
+                   "the soil stands there as a block with a face, not as a slope",
+                   name, f->largest_step_m, f->largest_step_x_m);
   return out;
 }
 

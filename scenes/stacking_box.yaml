@@ -78,8 +78,13 @@ particles:
       template_cache_dir: ../out/clod_templates   # packed once (70 to 90 s on one core), read back by later runs
       material: soil
 
+# The angle as the paper takes it from its photograph: a line through points along the pile's outer contour
+# (fit_points: contour), so that where the soil stands as a block its face is in the fit, as it is in the
+# picture; the band starts no lower than the largest clod's diameter (130 mm), so that the apron of clods lying
+# one deep on the plate beyond the pile is not taken for its face; only the flank the baffle opened (+x) is a
+# flank: left of the crest the fill stands against the box's back wall (docs/lab.md, "The measuring rule").
 measure:
-  stacking_angle: {column_width_m: 0.02, x_min_m: 0.0}
+  stacking_angle: {column_width_m: 0.02, x_min_m: 0.0, flanks: right, fit_points: contour, min_flank_height_m: 0.13}
 
 output:
   snapshot_interval_s: 0.5
