@@ -615,6 +615,8 @@ RunResult run_scene(const RunOptions& given) {
   s["time_step_s"] = dt;
   s["rayleigh_time_s"] = limits.rayleigh_time_s;
   s["time_step_rayleigh_fraction"] = dt / limits.rayleigh_time_s;
+  s["time_step_stable_bound_s"] = limits.stable_bound_s;
+  s["time_step_bound_set_by"] = limits.bound_set_by;
   s["contact_law"] = law;
   s["setup_wall_time_s"] = setup_wall_s;
   loop.fill_summary(s);

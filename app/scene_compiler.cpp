@@ -227,18 +227,51 @@ class ParticleBuilder {
   std::set<dem::ParticleId> ids_;
 };
 
-// Chooses dt ("auto") or checks the one given against the stable bound.
+// Chooses dt ("auto") or checks the one given against the stable bound: the Rayleigh time, the bonds (those
+// the state has, or those that will form from it) and the wall contacts at the largest overlap the blow-up
+// check lets through (dem/time_step.h).
 void choose_time_step(const SceneSpec& spec, CompiledScene& out) {
   const TimeSpec& time = spec.time;
-  out.limits = dem::time_step_limits(out.model, out.state.particles, time.safety_fraction, 0.4);
+  dem::BondList would_form;
+  const dem::BondList* bonds = nullptr;
+  if (out.state.bonds.formed || out.model.law.bond == dem::BondPart::ParallelBond) {
+    // the bond terms read the pairs' bond values from the derived constants, which finalize() (after the step
+    // is chosen) derives again: the materials are already checked by the scene reader
+    out.model.pair_constants = out.model.interactions.derive(out.model.materials);
+    if (out.state.bonds.formed) {
+      bonds = &out.state.bonds;
+    } else {
+      dem::form_bonds(out.model, out.state.particles, would_form);
+      bonds = &would_form;
+    }
+  }
+  out.limits = dem::time_step_limits(out.model, out.state.particles, time.safety_fraction, 0.4, bonds,
+                                     spec.checks.max_overlap_fraction);
   const dem::TimeStepLimits& l = out.limits;
   const double dt = time.step_s ? *time.step_s : l.recommended_s;
   out.model.time_step_s = dt;
-  if (dt <= l.stable_bound_s) return;
-  const std::string why = fmt::format(
-      "time step {:.4g} s is above the stable bound 0.4 T_R = {:.4g} s (Rayleigh time T_R = {:.4g} s of the "
-      "'{}' spheres of radius {:.4g} m)",
-      dt, l.stable_bound_s, l.rayleigh_time_s, l.limiting_material, l.limiting_radius_m);
+  if (l.recommended_s < time.safety_fraction * l.rayleigh_time_s && !time.step_s)
+    spdlog::info("time step: {:.4g} s ({:.3f} T_R), half the critical step of the stiffest spring, the {}",
+                 l.recommended_s, l.recommended_s / l.rayleigh_time_s, l.bound_set_by);
+  // The Rayleigh bound is checked on what was asked (an explicit step, or safety_fraction x T_R: a stiffer spring
+  // lowers `auto`, it does not make a fraction above 0.4 acceptable); the springs' bound on the step taken.
+  const double rayleigh_bound_s = 0.4 * l.rayleigh_time_s;
+  const double asked = time.step_s ? *time.step_s : time.safety_fraction * l.rayleigh_time_s;
+  std::string why;
+  if (asked > rayleigh_bound_s) {
+    why = fmt::format("time step {:.4g} s is above the stable bound 0.4 T_R = {:.4g} s (Rayleigh time T_R = {:.4g} s of "
+                      "the '{}' spheres of radius {:.4g} m)",
+                      asked, rayleigh_bound_s, l.rayleigh_time_s, l.limiting_material, l.limiting_radius_m);
+    if (l.stable_bound_s < rayleigh_bound_s)
+      why += fmt::format("; the {} bounds it further, to {:.4g} s ({:.3f} T_R)", l.bound_set_by, l.stable_bound_s,
+                         l.stable_bound_s / l.rayleigh_time_s);
+  } else if (dt > l.stable_bound_s) {
+    why = fmt::format("time step {:.4g} s ({:.3f} T_R) is above the stable bound {:.4g} s ({:.3f} T_R) set by the {}: "
+                      "0.8 of its critical step 2/omega_max (docs/scene-format.md, time)",
+                      dt, dt / l.rayleigh_time_s, l.stable_bound_s, l.stable_bound_s / l.rayleigh_time_s, l.bound_set_by);
+  } else {
+    return;
+  }
   if (time.allow_unstable_step) {
     spdlog::warn("{}; running anyway (time.allow_unstable_step)", why);
     out.unstable_step_allowed = true;
@@ -246,8 +279,8 @@ void choose_time_step(const SceneSpec& spec, CompiledScene& out) {
   }
   const std::string override_hint = "or set time.allow_unstable_step: true to run anyway";
   if (time.step_s)
-    time.step_at.fail(why + fmt::format("; use step_s <= {:.4g}, 'auto' (0.2 T_R = {:.4g} s), ", l.stable_bound_s,
-                                        0.2 * l.rayleigh_time_s) + override_hint);
+    time.step_at.fail(why + fmt::format("; use step_s <= {:.4g}, 'auto' ({:.4g} s), ", l.stable_bound_s, l.recommended_s) +
+                      override_hint);
   time.safety_fraction_at.fail(why + "; use safety_fraction <= 0.4, " + override_hint);
 }
 

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 
 #include "calibration/atomic_file.h"
@@ -136,11 +137,28 @@ class Pipeline {
       stage.notes.push_back(fmt::format("no factor has p < {}; the strongest, {}, is kept alone", cfg.significance,
                                         codings_[strongest].name));
     }
+    // A Box-Behnken design exists for 3 factors or more: with fewer significant, the strongest of the others
+    // join them (by F), rather than the chain stopping after its screening
+    if (spec_.response_surface.design == "box_behnken") {
+      std::vector<std::size_t> by_strength(terms.size());
+      std::iota(by_strength.begin(), by_strength.end(), std::size_t{0});
+      std::stable_sort(by_strength.begin(), by_strength.end(), [&](std::size_t a, std::size_t b) {
+        return terms[a].f.value_or(0.0) > terms[b].f.value_or(0.0);
+      });
+      std::vector<std::string> joined;
+      for (const std::size_t f : by_strength) {
+        if (std::count(active_.begin(), active_.end(), true) >= 3) break;
+        if (!active_[f]) active_[f] = true, joined.push_back(codings_[f].name);
+      }
+      if (!joined.empty())
+        stage.notes.push_back(fmt::format("Box-Behnken needs 3 factors: the strongest of the others join ({})",
+                                          fmt::join(joined, ", ")));
+    }
     std::vector<std::string> kept, fixed;
     for (std::size_t f = 0; f < codings_.size(); ++f) {
       (active_[f] ? kept : fixed).push_back(codings_[f].name);
     }
-    stage.notes.push_back(fmt::format("significant (p < {}): {}", cfg.significance, fmt::join(kept, ", ")));
+    stage.notes.push_back(fmt::format("kept (p < {}, or joined as noted): {}", cfg.significance, fmt::join(kept, ", ")));
     if (!fixed.empty()) stage.notes.push_back(fmt::format("fixed at their centre from here on: {}", fmt::join(fixed, ", ")));
     stage.plots = {"predicted_vs_actual.svg"};
     write_file_atomically(stage.dir / "plots" / stage.plots.front(), predicted_vs_actual_svg(*stage.fit));
@@ -179,11 +197,17 @@ class Pipeline {
     }
     const auto best_run = static_cast<Eigen::Index>(best);  // sweep rows are in standard order
     const Eigen::VectorXd step = (full.coded.row(1) - full.coded.row(0)).transpose();
+    bool shifted = false;
     for (Eigen::Index f = 0; f < k; ++f) {
       if (!active_[static_cast<std::size_t>(f)]) continue;
       FactorCoding& c = codings_[static_cast<std::size_t>(f)];
-      const double centre = c.to_real(full.coded(best_run, f));
+      double centre = c.to_real(full.coded(best_run, f));
       const double half = std::abs(step(f)) > 0.0 ? std::abs(step(f)) * c.half_range : c.half_range;
+      // The region spans the path's neighbours of that run; nearest at the path's first run (a corner of the
+      // screening box), it would reach one step behind the origin, outside everything studied (below the low
+      // level: a negative stiffness for the paper's firmness path). It then starts at the origin instead.
+      const double origin_real = c.to_real(full.coded(0, f)), towards = step(f) >= 0.0 ? 1.0 : -1.0;
+      if (towards * (centre - towards * half - origin_real) < 0.0) centre = origin_real + towards * half, shifted = true;
       c = FactorCoding{c.name, centre, half};
     }
     const bool bracketed = std::any_of(y.begin(), y.end(), [&](double v) { return v >= spec_.target; }) &&
@@ -191,6 +215,9 @@ class Pipeline {
     stage.notes.push_back(fmt::format("run {} ({} = {}) is nearest the target {}; the next design is centred there "
                                       "with one path step as its half range",
                                       best + 1, spec_.response_name, format_significant(y[best], 6), spec_.target));
+    if (shifted)
+      stage.notes.push_back("that run is the path's first: the next design starts at the path's origin instead of "
+                            "reaching one step behind it");
     if (!bracketed) stage.notes.push_back("the path does not bracket the target: lengthen it or start elsewhere");
     stages_.push_back(std::move(stage));
   }

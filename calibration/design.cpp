@@ -14,7 +14,7 @@ Eigen::MatrixXd Design::real() const {
   Eigen::MatrixXd values = coded;
   for (Eigen::Index f = 0; f < coded.cols(); ++f) {
     const FactorCoding& c = factors[static_cast<std::size_t>(f)];
-    values.col(f) = (coded.col(f).array() * c.half_range + c.centre).matrix();
+    for (Eigen::Index r = 0; r < coded.rows(); ++r) values(r, f) = c.to_real(coded(r, f));  // a level of 0 stays 0
   }
   return values;
 }

@@ -2,6 +2,7 @@
 // Coded units: a factor's real value x maps to (x - centre) / half_range, so the design's low and high
 // levels are -1 and +1. Every fit, design and optimisation works in coded units, as Design-Expert does,
 // which makes coefficients comparable across factors with different units and keeps X'X well conditioned.
+#include <cmath>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,7 +15,13 @@ struct FactorCoding {
   double half_range = 1.0;  // real units per coded unit (> 0)
 
   double to_coded(double real) const { return (real - centre) / half_range; }
-  double to_real(double coded) const { return centre + coded * half_range; }
+  // centre + coded half_range. A level that cancels to zero comes out of the sum as a round-off (0.6 - 2 x 0.3 is
+  // -1.1e-16: Table 5's axial mu_s 0 would be a negative friction a scene refuses), so a result within 1e-12
+  // half ranges of zero is zero.
+  double to_real(double coded) const {
+    const double real = centre + coded * half_range;
+    return std::abs(real) < 1e-12 * std::abs(half_range) ? 0.0 : real;
+  }
   double low() const { return to_real(-1.0); }
   double high() const { return to_real(+1.0); }
 };

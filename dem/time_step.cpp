@@ -1,12 +1,84 @@
 #include "dem/time_step.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
 #include <limits>
+#include <numbers>
+#include <set>
 
 #include "dem/contact_kernels.h"
 
 namespace rollsim::dem {
 
-TimeStepLimits time_step_limits(const Model& model, const Particles& p, double safety_fraction, double max_fraction) {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+std::pair<SpringStepBound, SpringStepBound> bond_step_bounds(const Model& model, const Particles& p, const BondList& bonds) {
+  SpringStepBound rotation{kInf, "bond rotation", ""}, translation{kInf, "bond translation", ""};
+  const size_t n = p.size();
+  std::vector<double> k_translation(n, 0.0), k_rotation(n, 0.0);  // N/m, N m/rad: sums over each sphere's bonds
+  std::vector<int> count(n, 0);
+  for (size_t b = 0; b < bonds.size(); ++b) {
+    const auto i = static_cast<size_t>(bonds.i[b]), j = static_cast<size_t>(bonds.j[b]);
+    const BondProperties& prop = model.pair(p.material[i], p.material[j]).bond;
+    const double R = prop.radius_m, A = std::numbers::pi * R * R, J = 0.5 * std::numbers::pi * R * R * R * R;
+    const double Sn = prop.normal_stiffness_N_m3, St = prop.shear_stiffness_N_m3;
+    const double dist = (p.position[i] - p.position[j]).norm();
+    const double arm_i = dist * p.radius[i] / (p.radius[i] + p.radius[j]), arm_j = dist - arm_i;
+    const double k_axial = std::max(Sn, St) * A, k_turn = std::max(St * J, 0.5 * Sn * J);
+    k_translation[i] += k_axial, k_translation[j] += k_axial;
+    k_rotation[i] += k_turn + St * A * arm_i * arm_i, k_rotation[j] += k_turn + St * A * arm_j * arm_j;
+    ++count[i], ++count[j];
+  }
+  size_t worst_rotation = n, worst_translation = n;
+  double w2_rotation = 0.0, w2_translation = 0.0;
+  for (size_t k = 0; k < n; ++k) {
+    if (count[k] == 0) continue;
+    const double m = p.mass[k], inertia = 0.4 * m * p.radius[k] * p.radius[k];  // the sphere's own: bonded spheres are free
+    const double wt = 2.0 * k_translation[k] / m, wr = 2.0 * k_rotation[k] / inertia;
+    if (wt > w2_translation) w2_translation = wt, worst_translation = k;
+    if (wr > w2_rotation) w2_rotation = wr, worst_rotation = k;
+  }
+  auto describe = [&](SpringStepBound& s, size_t k, double w2) {
+    if (k == n) return;
+    s.critical_s = 2.0 / std::sqrt(w2);
+    s.where = fmt::format("sphere id {} of radius {:.4g} m with {} bonds", p.id[k], p.radius[k], count[k]);
+  };
+  describe(rotation, worst_rotation, w2_rotation);
+  describe(translation, worst_translation, w2_translation);
+  return {rotation, translation};
+}
+
+SpringStepBound wall_contact_step_bound(const Model& model, const Particles& p, double max_overlap_fraction) {
+  SpringStepBound out{kInf, "wall contact", ""};
+  std::set<int> wall_materials;
+  for (const auto& w : model.walls) wall_materials.insert(w.material);
+  for (size_t k = 0; k < p.size(); ++k) {
+    if (!(p.inv_mass[k] > 0.0)) continue;
+    const double m = 1.0 / p.inv_mass[k];  // a clod member's contacts move the clod's mass
+    const Material& a = model.materials[static_cast<size_t>(p.material[k])];
+    for (const int wm : wall_materials) {
+      const Material& b = model.materials[static_cast<size_t>(wm)];
+      const double E = kernels::effective_youngs_modulus(a.youngs_modulus_Pa(), a.poisson_ratio, b.youngs_modulus_Pa(),
+                                                         b.poisson_ratio);
+      const double r = p.radius[k], stiffness = 2.0 * E * std::sqrt(r * max_overlap_fraction * r);
+      const double critical = 2.0 * std::sqrt(m / stiffness);
+      if (critical < out.critical_s) {
+        out.critical_s = critical;
+        out.where = fmt::format("a '{}' sphere of radius {:.4g} m on '{}' at an overlap of {:.3g} of its radius "
+                                "(checks.max_overlap_fraction)",
+                                a.name, r, b.name, max_overlap_fraction);
+      }
+    }
+  }
+  return out;
+}
+
+TimeStepLimits time_step_limits(const Model& model, const Particles& p, double safety_fraction, double max_fraction,
+                                const BondList* bonds, double max_overlap_fraction) {
   TimeStepLimits out;
   out.rayleigh_time_s = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < p.size(); ++i) {
@@ -20,6 +92,18 @@ TimeStepLimits time_step_limits(const Model& model, const Particles& p, double s
   }
   out.recommended_s = safety_fraction * out.rayleigh_time_s;
   out.stable_bound_s = max_fraction * out.rayleigh_time_s;
+  out.bound_set_by = "the Rayleigh time";
+  out.bond_rotation = {kInf, "bond rotation", ""};
+  out.bond_translation = {kInf, "bond translation", ""};
+  if (bonds && !bonds->empty()) std::tie(out.bond_rotation, out.bond_translation) = bond_step_bounds(model, p, *bonds);
+  out.wall_contact = wall_contact_step_bound(model, p, max_overlap_fraction);
+  for (const SpringStepBound* s : {&out.bond_rotation, &out.bond_translation, &out.wall_contact}) {
+    out.recommended_s = std::min(out.recommended_s, kSpringRecommendedFraction * s->critical_s);
+    if (kSpringBoundFraction * s->critical_s < out.stable_bound_s) {
+      out.stable_bound_s = kSpringBoundFraction * s->critical_s;
+      out.bound_set_by = s->what + " (" + s->where + ")";
+    }
+  }
   return out;
 }
 

@@ -12,9 +12,10 @@ name: penetration
 description: cone penetrometer (6 mm, 0.01 m/s) into one bonded 90 mm clod on a steel plate
 seed: 2024
 
+# auto: half the critical step of the stiffest bond (0.096 T_R with the paper's bonds: a sphere with 12 bonds
+# turns at 0.193 T_R's limit, and the push blew up at 0.2 T_R), or 0.2 T_R where the bonds are softer
 time:
   step_s: auto
-  safety_fraction: 0.1
   duration_s: 0.3
 
 domain: {lo: [-0.02, -0.02, -0.02], hi: [0.16, 0.16, 0.4]}

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "calibration/csv_table.h"
+#include "tests/app/one_clod_scene.h"
 #include "tests/app/rollsim_cli.h"
 #include "tests/support/scratch_dir.h"
 
@@ -20,39 +21,10 @@ namespace rollsim::test {
 namespace {
 
 std::string one_clod_scene(double bond_stiffness_N_m3, int template_seed) {
-  return fmt::format(R"(name: penetration_reduced
-time: {{step_s: auto, safety_fraction: 0.1, duration_s: 0.15}}
-domain: {{lo: [-0.02, -0.02, -0.02], hi: [0.1, 0.1, 0.3]}}
-contact_law: {{normal: hertz, damping: hertz_restitution, tangential: mindlin_no_slip, rolling: cdt, cohesion: jkr,
-               bond: parallel_bond, bond_formation_time_s: 0.0, bond_contact_radius_factor: 1.2}}
-materials:
-  soil:  {{density_kg_m3: 2680, shear_modulus_Pa: 1.2e6, poisson_ratio: 0.38}}
-  steel: {{density_kg_m3: 7850, shear_modulus_Pa: 7.0e10, poisson_ratio: 0.3}}
-interactions:
-  - pair: [soil, soil]
-    restitution: 0.45
-    friction_static: 0.32
-    friction_rolling: 0.10
-    surface_energy_J_m2: 5.5
-    bond: {{normal_stiffness_N_m3: {0}, shear_stiffness_N_m3: {0}, normal_strength_Pa: 0.55e6, shear_strength_Pa: 0.55e6,
-           disc_radius_m: 0.012}}
-  - {{pair: [soil, steel], restitution: 0.40, friction_static: 0.51, friction_rolling: 0.15}}
-walls:
-  - {{name: plate, material: steel, shape: {{type: plane, normal: [0, 0, 1]}}}}
-particles:
-  - soil_bed:
-      size_table: one_clod.csv
-      classes: [{{size_class: "50", clod: {{shape: sphere, diameter_m: 0.05}}}}]
-      bin_m: [0.08, 0.08, 0.03]
-      bed_solid_fraction: 0.1
-      templates_per_class: 1
-      template_seed: {1}
-      material: soil
-measure:
-  penetrometer: {{at_m: highest, material: steel, speed_m_s: 0.05, depth_m: 0.02}}
-  block_diameter_mm: 50
-)",
-                     bond_stiffness_N_m3, template_seed);
+  OneClodScene scene;
+  scene.bond_stiffness_N_m3 = bond_stiffness_N_m3;
+  scene.template_seed = template_seed;
+  return scene.text();
 }
 
 struct Curve {
@@ -103,6 +75,38 @@ TEST(PenetrationScene, FirmnessGrowsWithDepthAndWithBondStiffness) {
   EXPECT_GT(ensemble_mean(soft, 0.01, 0.02), ensemble_mean(soft, 0.0, 0.01));
   EXPECT_GT(ensemble_mean(stiff, 0.01, 0.02), ensemble_mean(stiff, 0.0, 0.01));
   EXPECT_GT(ensemble_mean(stiff, 0.0, 0.02), ensemble_mean(soft, 0.0, 0.02));
+}
+
+// The bonds bound the step (dem/time_step.h): a sphere of the packed 50 mm clod with the paper's disc radius turns
+// faster than its Hertz contact allows for, so `auto` takes half the bonds' critical step instead of the asked
+// 0.3 T_R, and a step under 0.4 T_R but above the bonds' bound is refused with the bond named.
+TEST(PenetrationScene, TheBondsBoundTheTimeStep) {
+  ScratchDir dir;
+  write_text(dir / "one_clod.csv", "size_class_mm,volume_fraction_pct\n50,100\n");
+  std::string scene = one_clod_scene(2.2e6, 1);
+  const std::string time_line = "time: {step_s: auto, safety_fraction: 0.1, duration_s: 0.15}";
+  ASSERT_NE(scene.find(time_line), std::string::npos);
+  write_text(dir / "auto.yaml", std::string(scene).replace(scene.find(time_line), time_line.size(),
+                                                           "time: {step_s: auto, safety_fraction: 0.3, duration_s: 0.01}"));
+  const CliResult r = run_rollsim({"run", "auto.yaml", "-o", "auto"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto s = nlohmann::json::parse(read_text(dir / "auto" / "summary.json"));
+  const double fraction = s.at("time_step_rayleigh_fraction").get<double>();
+  const double bound = s.at("time_step_stable_bound_s").get<double>() / s.at("rayleigh_time_s").get<double>();
+  std::printf("auto: %.3f T_R, bound %.3f T_R, set by the %s\n", fraction, bound,
+              s.at("time_step_bound_set_by").get<std::string>().c_str());
+  EXPECT_NE(s.at("time_step_bound_set_by").get<std::string>().find("bond rotation"), std::string::npos);
+  EXPECT_LT(fraction, 0.3);
+  EXPECT_NEAR(fraction / bound, 0.5 / 0.8, 1e-9);  // half the critical step, the bound 0.8 of it
+  EXPECT_NE(r.output.find("half the critical step of the stiffest spring"), std::string::npos) << r.output;
+
+  write_text(dir / "explicit.yaml", std::string(scene).replace(scene.find(time_line), time_line.size(),
+                                                               "time: {step_s: 2.4e-4, duration_s: 0.01}"));
+  const CliResult refused = run_rollsim({"run", "explicit.yaml", "-o", "explicit"}, dir.path());
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.output.find("explicit.yaml:2:"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("set by the bond rotation (sphere id"), std::string::npos) << refused.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "explicit" / "summary.json"));
 }
 
 }  // namespace

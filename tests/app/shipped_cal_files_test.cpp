@@ -1,0 +1,107 @@
+// Each calibration shipped in scenes/calibration/ runs end to end through the executable: `rollsim calibrate`
+// on the CAL file as it is (its factors, keys, response, designs, optimisation and verification), with only its
+// scene swapped for a reduced copy that reads the same keys and writes the same response. A factor key the
+// scene does not have, a response the runs do not write, or a stage that cannot follow the one before (a
+// Box-Behnken design after a screening that keeps fewer than 3 factors) fails here, not after hours of runs.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include "tests/app/one_clod_scene.h"
+#include "tests/app/rollsim_cli.h"
+#include "tests/support/scratch_dir.h"
+
+namespace rollsim::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kCalibrations = fs::path(ROLLSIM_SOURCE_DIR) / "scenes" / "calibration";
+
+// The shipped CAL file with its `scene:` line pointing at `scene`.
+std::string with_scene(const std::string& cal_name, const std::string& scene) {
+  std::string text = read_text(kCalibrations / cal_name);
+  const auto at = text.find("\nscene: ");
+  EXPECT_NE(at, std::string::npos) << cal_name;
+  const auto end = text.find('\n', at + 1);
+  return text.replace(at + 1, end - at - 1, "scene: " + scene);
+}
+
+// stacking_angle_jkr.cal.yaml's keys: interactions.0 = [soil, soil] with JKR, interactions.1 = [soil, steel];
+// writes lab.stacking_angle_deg. 250 spheres of 20 mm (the paper's surface energies on 10 mm spheres stand as a
+// wall: a constant response has no surface) in a 0.2 x 0.1 m box (a fill 0.14 m tall), the baffle lifted at
+// 0.1 m/s, 1.5 simulated seconds; a column one sphere high is part of the pile.
+const char* const kStackingScene = R"(name: stacking_chain
+time:
+  step_s: auto
+  stop_when: {kinetic_energy_below_J: 1.0e-6, check_every_s: 0.05, released_by_wall: baffle, max_time_s: 1.5}
+domain: {lo: [-0.05, -0.05, -0.01], hi: [1.5, 0.15, 0.6], outside: remove}
+contact_law: {normal: hertz, damping: hertz_restitution, tangential: mindlin_no_slip, rolling: cdt, cohesion: jkr}
+materials:
+  soil:  {density_kg_m3: 2680, shear_modulus_Pa: 1.2e6, poisson_ratio: 0.38}
+  steel: {density_kg_m3: 7850, shear_modulus_Pa: 7.0e10, poisson_ratio: 0.3}
+interactions:
+  - {pair: [soil, soil], restitution: 0.45, friction_static: 0.32, friction_rolling: 0.10, surface_energy_J_m2: 5.5}
+  - {pair: [soil, steel], restitution: 0.40, friction_static: 0.51, friction_rolling: 0.15}
+walls:
+  - {name: base_plate, material: steel, shape: {type: plane, normal: [0, 0, 1]}}
+  - {name: back, material: steel, shape: {type: plate, size_m: [0.1, 0.4], normal: [1, 0, 0], axis_u: [0, 1, 0]}, position: [0, 0.05, 0.2]}
+  - {name: side_right, material: steel, shape: {type: plane, normal: [0, 1, 0]}}
+  - {name: side_left, material: steel, shape: {type: plane, normal: [0, -1, 0]}, position: [0, 0.1, 0]}
+  - name: baffle
+    material: steel
+    shape: {type: plate, size_m: [0.1, 0.4], normal: [1, 0, 0], axis_u: [0, 1, 0]}
+    position: [0.2, 0.05, 0.2]
+    motion: {velocity_m_s: [0, 0, 0.1], start_s: 0.1}
+particles:
+  - fill: {region: {type: box, lo: [0, 0, 0], hi: [0.2, 0.1, 0.5]}, sizes: [{diameter_m: 0.020}], count: 250, material: soil, min_gap_m: 0.0001}
+measure:
+  stacking_angle: {column_width_m: 0.02, x_min_m: 0.0, flanks: right, fit_points: contour, min_column_height_m: 0.015}
+output: {series_interval_s: 0.05}
+)";
+
+// firmness_bonded.cal.yaml's keys: interactions.0 = [soil, soil] with a bond; writes lab.firmness_kPa_at_depth_mm.30.
+// One bonded 50 mm clod of 10 mm spheres (tests/app/one_clod_scene.h), the needle 32 mm into it at 0.1 m/s.
+std::string firmness_scene() {
+  OneClodScene scene;
+  scene.time = "{step_s: auto, duration_s: 0.05}";
+  scene.needle_speed_m_s = 0.1;
+  scene.needle_depth_m = 0.032;
+  scene.template_cache_dir = "templates";
+  return scene.text();
+}
+
+// Runs the chain; returns the number of verification runs it finished (rows of its results.csv).
+std::size_t calibrate(const ScratchDir& dir, const std::string& cal_name, const std::string& scene_name,
+                      const std::string& scene_text, const std::string& verification_stage) {
+  write_text(dir / scene_name, scene_text);
+  write_text(dir / cal_name, with_scene(cal_name, scene_name));
+  const CliResult r = run_rollsim({"calibrate", cal_name, "-o", "out", "--jobs", "2"}, dir.path());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "out" / "report.md")) << r.output;
+  std::printf("%s\n", r.output.substr(r.output.size() > 1500 ? r.output.size() - 1500 : 0).c_str());
+  const fs::path results = dir / "out" / verification_stage / "sweep" / "results.csv";
+  if (!fs::exists(results)) return 0;
+  const std::string csv = read_text(results);
+  return static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')) - 1;  // less the header
+}
+
+TEST(ShippedCalFiles, TheStackingCalibrationRunsEndToEnd) {
+  ScratchDir dir;
+  EXPECT_EQ(calibrate(dir, "stacking_angle_jkr.cal.yaml", "stacking_chain.yaml", kStackingScene, "2-verification"),
+            4u);  // verify.replicates
+  EXPECT_TRUE(fs::exists(dir / "out" / "1-response-surface" / "fit.json"));
+}
+
+TEST(ShippedCalFiles, TheFirmnessCalibrationRunsEndToEnd) {
+  ScratchDir dir;
+  write_text(dir / "one_clod.csv", "size_class_mm,volume_fraction_pct\n50,100\n");
+  EXPECT_EQ(calibrate(dir, "firmness_bonded.cal.yaml", "firmness_chain.yaml", firmness_scene(), "4-verification"), 4u);
+  for (const char* stage : {"1-screening", "2-steepest-ascent", "3-response-surface"})
+    EXPECT_TRUE(fs::exists(dir / "out" / stage / "sweep" / "results.csv")) << stage;
+}
+
+}  // namespace
+}  // namespace rollsim::test
