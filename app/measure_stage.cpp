@@ -78,7 +78,8 @@ json stacking_stage(const lab::PileAngleOptions& o, const dem::Particles& bed, c
   return out;
 }
 
-json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, const dem::Particles& bed, const fs::path& dir) {
+json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, const dem::Particles& bed,
+                        const dem::BondList* bonds, const fs::path& dir) {
   const lab::PenetrometerSettings& s = *m.penetrometer;
   if (s.at_highest_point)
     spdlog::info("penetrometer under the highest sphere: {} mm below first contact at {} m/s", s.depth_m * 1e3, s.speed_m_s);
@@ -87,6 +88,9 @@ json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, co
                  s.speed_m_s);
   dem::State state;
   state.particles = bed;
+  // the bonds as the run left them (a clod broken before the needle stays broken); a bed without them forms
+  // its bonds afresh when the needle's run starts, as the compression test does
+  if (bonds && bonds->formed) state.bonds = *bonds;
   const double most_s = (s.start_above_m + s.depth_m + s.max_extra_travel_m) / s.speed_m_s;
   const auto samples = static_cast<std::int64_t>(std::ceil(most_s / s.sample_interval_s));
   ProgressBar bar(std::cerr, 0, samples, most_s, progress_options_for_stderr());
@@ -94,11 +98,20 @@ json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, co
     bar.update(static_cast<std::int64_t>(f * static_cast<double>(samples)), f * most_s);
   });
   bar.finish(static_cast<std::int64_t>(r.tip_z_m.size()), static_cast<double>(r.tip_z_m.size()) * s.sample_interval_s);
+  // One record, three datums and two sections (docs/lab.md, "Which depth, which S"): depth below first contact
+  // with S = pi r^2 (the figures the calibration reads), below the soil's surface under the needle (the hand
+  // instrument's), and the needle's travel from its start; and S the cone's wetted section.
   const double area = std::numbers::pi * s.needle_radius_m * s.needle_radius_m;
-  std::string csv = "tip_z_m,force_N,depth_m,firmness_kPa\n";
-  for (std::size_t k = 0; k < r.tip_z_m.size(); ++k)
-    csv += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g}\n", r.tip_z_m[k], r.force_N[k], r.curve.contact_z_m - r.tip_z_m[k],
-                       r.force_N[k] / area / 1e3);
+  const double tan_half = std::tan(s.cone_half_angle_deg * std::numbers::pi / 180.0);
+  std::string csv = "tip_z_m,force_N,depth_m,depth_below_surface_m,travel_m,firmness_kPa,wetted_section_m2,firmness_wetted_kPa\n";
+  for (std::size_t k = 0; k < r.tip_z_m.size(); ++k) {
+    const double depth = r.curve.contact_z_m - r.tip_z_m[k];
+    const double wetted_r = std::min(s.needle_radius_m, std::max(0.0, depth) * tan_half);
+    const double wetted = std::numbers::pi * wetted_r * wetted_r;
+    csv += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{}\n", r.tip_z_m[k], r.force_N[k], depth,
+                       r.surface_z_m - r.tip_z_m[k], r.start_z_m - r.tip_z_m[k], r.force_N[k] / area / 1e3, wetted,
+                       wetted > 0 ? fmt::format("{:.9g}", r.force_N[k] / wetted / 1e3) : std::string());
+  }
   write_text(dir / "penetration.csv", csv);
   std::vector<std::pair<double, double>> measured;
   if (m.measured_file) {
@@ -107,23 +120,49 @@ json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, co
     for (std::size_t row = 0; row < t.row_count(); ++row) measured.emplace_back(t.number(row, depth), t.number(row, value));
   }
   write_text(dir / "firmness_curve.svg", lab::firmness_curve_svg(r.curve, measured, "cone penetrometer: firmness against depth"));
-  json at_depth = json::object();
-  for (int depth_mm : {5, 10, 20, 30, 50}) {
-    const double p = r.curve.firmness_at_Pa(depth_mm * 1e-3);
-    if (std::isfinite(p)) at_depth[std::to_string(depth_mm)] = p / 1e3;
+  auto at_depths = [](const lab::FirmnessCurve& c) {
+    json at = json::object();
+    for (int depth_mm : {5, 10, 20, 30, 50}) {
+      const double p = c.firmness_at_Pa(depth_mm * 1e-3);
+      if (std::isfinite(p)) at[std::to_string(depth_mm)] = p / 1e3;
+    }
+    return at;
+  };
+  json at_depth = at_depths(r.curve);
+  // the bonds the push broke, and how many of them within two needle radii of the axis (at the tip's path)
+  std::string broken = "x_m,y_m,z_m,from_axis_m,below_surface_m\n";
+  std::size_t near_axis = 0;
+  for (const auto& b : r.broken_bonds) {
+    broken += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", b.centre_m.x(), b.centre_m.y(), b.centre_m.z(),
+                          b.from_axis_m, b.below_surface_m);
+    if (b.from_axis_m <= 2.0 * s.needle_radius_m) ++near_axis;
   }
+  write_text(dir / "broken_bonds.csv", broken);
+  if (r.bonds_at_push > 0)
+    spdlog::info("penetrometer: {} of {} bonds broken, {} within two needle radii of the axis", r.broken_bonds.size(),
+                 r.bonds_at_push, near_axis);
   json out;
   if (m.block_diameter_mm) out["block_diameter_mm"] = *m.block_diameter_mm;
   out["firmness_kPa_at_depth_mm"] = at_depth;
+  out["firmness_kPa_at_depth_below_surface_mm"] =
+      at_depths(lab::firmness_curve_from_datum(r.tip_z_m, r.force_N, r.surface_z_m, s.needle_radius_m));
+  out["firmness_kPa_at_travel_mm"] = at_depths(lab::firmness_curve_from_datum(r.tip_z_m, r.force_N, r.start_z_m, s.needle_radius_m));
+  out["firmness_wetted_section_kPa_at_depth_mm"] =
+      at_depths(lab::wetted_section_curve(r.curve, s.needle_radius_m, s.cone_half_angle_deg));
   if (at_depth.contains("50")) out["firmness_50mm_kPa"] = at_depth["50"];
   out["penetrometer"] = {{"x_m", r.x_m},
                          {"y_m", r.y_m},
                          {"surface_z_m", r.surface_z_m},
                          {"contact_z_m", r.curve.contact_z_m},
+                         {"start_z_m", r.start_z_m},
+                         {"contact_below_surface_m", r.surface_z_m - r.curve.contact_z_m},
                          {"particles", r.particles},
                          {"steps", r.steps},
                          {"wall_time_s", r.wall_s},
-                         {"files", {"lab/penetration.csv", "lab/firmness_curve.svg"}}};
+                         {"bonds_at_push", r.bonds_at_push},
+                         {"bonds_broken", r.broken_bonds.size()},
+                         {"bonds_broken_within_two_needle_radii", near_axis},
+                         {"files", {"lab/penetration.csv", "lab/firmness_curve.svg", "lab/broken_bonds.csv"}}};
   return out;
 }
 
@@ -170,14 +209,15 @@ json compression_stage(const lab::CompressionSettings& s, const dem::Model& mode
 
 }  // namespace
 
-json run_measure_stage(const MeasureSectionSpec& m, const dem::Model& model, const dem::Particles& bed, const fs::path& output_dir) {
+json run_measure_stage(const MeasureSectionSpec& m, const dem::Model& model, const dem::Particles& bed,
+                       const dem::BondList* bonds, const fs::path& output_dir) {
   const fs::path dir = output_dir / "lab";
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw dem::io::OutputError(dir, "cannot create: " + ec.message());
   json out = json::object();
   if (m.stacking_angle) out.update(stacking_stage(*m.stacking_angle, bed, dir));
-  if (m.penetrometer) out.update(penetrometer_stage(m, model, bed, dir));
+  if (m.penetrometer) out.update(penetrometer_stage(m, model, bed, bonds, dir));
   if (m.compression) out.update(compression_stage(*m.compression, model, bed, dir));
   return out;
 }

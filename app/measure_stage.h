@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/measure_section.h"
+#include "dem/bonds.h"
 #include "dem/model.h"
 #include "dem/particles.h"
 
@@ -13,7 +14,9 @@ namespace rollsim::app {
 
 // Throws std::invalid_argument (no soil under the probe) and dem::io::OutputError (a file that cannot be
 // written); calibration::InputError for a measured-firmness CSV without its columns.
+// bonds: the bed's bonds as the run left them (their particle indices those of `bed`), or nullptr; the
+// penetrometer keeps them, and forms the bed's bonds afresh without them.
 nlohmann::json run_measure_stage(const MeasureSectionSpec& measure, const dem::Model& model, const dem::Particles& bed,
-                                 const std::filesystem::path& output_dir);
+                                 const dem::BondList* bonds, const std::filesystem::path& output_dir);
 
 }  // namespace rollsim::app

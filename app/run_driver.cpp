@@ -599,7 +599,10 @@ RunResult run_scene(const RunOptions& given) {
                                   spec.measure ? &after_pass : nullptr, &checkpointing);
     }
   }
-  if (spec.measure) lab = run_measure_stage(*spec.measure, sim.model(), pass ? after_pass : sim.state().particles, dir);
+  // after a machine's pass the bed the pass left is measured; its bonds are formed afresh by the penetrometer
+  if (spec.measure)
+    lab = run_measure_stage(*spec.measure, sim.model(), pass ? after_pass : sim.state().particles,
+                            pass ? nullptr : &sim.state().bonds, dir);
   writer.close();
 
   json& s = result.summary;

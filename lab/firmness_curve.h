@@ -23,4 +23,16 @@ struct FirmnessCurve {
 FirmnessCurve firmness_curve(std::span<const double> tip_z_m, std::span<const double> upward_force_N,
                              double needle_radius_m = 0.006, double threshold_N = 1e-3);
 
+// The same record against another datum (the soil's surface under the needle, as the hand instrument reads
+// depth; or the needle's start, as a simulated needle that falls onto the clod counts its travel): depth =
+// datum_z_m - tip_z, S = pi r^2; samples above the datum are left out, contact_z_m is the datum.
+FirmnessCurve firmness_curve_from_datum(std::span<const double> tip_z_m, std::span<const double> upward_force_N,
+                                        double datum_z_m, double needle_radius_m = 0.006);
+
+// Paper Eq. 2 read with S "the cross-section of the needle in contact with the soil": while the cone is going
+// in, the section at the soil's level, pi (d tan(half angle))^2 for a tip d below first contact, then pi r^2
+// once the cone is in (d >= r / tan(half angle): 22.4 mm for the paper's 6 mm, 30 degree cone). The curve is
+// `full_section`'s times pi r^2 / S; its samples at d = 0 (no section yet) are left out.
+FirmnessCurve wetted_section_curve(const FirmnessCurve& full_section, double needle_radius_m, double cone_half_angle_deg);
+
 }  // namespace rollsim::lab

@@ -1,6 +1,9 @@
 #include "lab/penetrometer.h"
 
+#include <algorithm>
 #include <chrono>
+#include <map>
+#include <set>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -86,6 +89,7 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
   // the needle: a solid cone with its apex at the local origin (tip), then the shaft, both moving down
   const double cone_height = s.needle_radius_m / std::tan(s.cone_half_angle_deg * std::numbers::pi / 180.0);
   const double start_z = out.surface_z_m + s.start_above_m;
+  out.start_z_m = start_z;
   // the push ends depth_m below where the tip first met soil, which may be below the highest sphere
   // (the tip slips past it); the needle's path is bounded by start_above_m + depth_m + max_extra_travel_m
   const double travel = s.start_above_m + s.depth_m + s.max_extra_travel_m;
@@ -120,6 +124,19 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
   const auto rest_steps = static_cast<std::int64_t>(std::ceil(s.rest_s / dt));
   const auto push_steps = static_cast<std::int64_t>(std::ceil(push_s / dt));
   sim.advance(rest_steps);
+  // the bonds as the push starts (formed by now if the law has them), by their spheres' ids
+  auto bond_ids = [&] {
+    const dem::State& st = sim.state();
+    std::set<std::pair<dem::ParticleId, dem::ParticleId>> ids;
+    for (std::size_t b = 0; b < st.bonds.size(); ++b) {
+      const auto a = st.particles.id[static_cast<std::size_t>(st.bonds.i[b])];
+      const auto c = st.particles.id[static_cast<std::size_t>(st.bonds.j[b])];
+      ids.emplace(std::min(a, c), std::max(a, c));
+    }
+    return ids;
+  };
+  const auto bonds_before = bond_ids();
+  out.bonds_at_push = bonds_before.size();
   std::optional<double> contact_z;
   for (std::int64_t k = 0; k < push_steps; k += steps_per_sample) {
     sim.advance(std::min(steps_per_sample, push_steps - k));
@@ -132,6 +149,21 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
     if (contact_z && tip <= *contact_z - s.depth_m) break;
   }
   out.steps = sim.state().step;
+  {
+    const auto bonds_after = bond_ids();
+    const dem::Particles& end = sim.state().particles;
+    std::map<dem::ParticleId, std::size_t> index_of;
+    for (std::size_t i = 0; i < end.size(); ++i) index_of[end.id[i]] = i;
+    for (const auto& [a, c] : bonds_before) {
+      const auto ia = index_of.find(a), ic = index_of.find(c);
+      if (bonds_after.count({a, c}) || ia == index_of.end() || ic == index_of.end()) continue;  // intact, or removed
+      PenetrometerResult::BrokenBond b;
+      b.centre_m = 0.5 * (end.position[ia->second] + end.position[ic->second]);
+      b.from_axis_m = std::hypot(b.centre_m.x() - s.x_m, b.centre_m.y() - s.y_m);
+      b.below_surface_m = out.surface_z_m - b.centre_m.z();
+      out.broken_bonds.push_back(b);
+    }
+  }
   out.curve = firmness_curve(out.tip_z_m, out.force_N, s.needle_radius_m, kContactThreshold_N);
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return out;

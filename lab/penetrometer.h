@@ -38,9 +38,19 @@ struct PenetrometerResult {
   std::vector<double> tip_z_m, force_N;  // the raw record, one row per sample
   double x_m = 0.0, y_m = 0.0;           // where it went in
   double surface_z_m = 0.0;              // the highest sphere top within the needle's radius of the axis
+  double start_z_m = 0.0;                // the tip's height when the push starts (start_above_m over the surface)
   std::size_t particles = 0;             // in the column
   std::int64_t steps = 0;
   double wall_s = 0.0;
+  // The bonds of the column when the push starts, and those the push broke: where each was (its centre at the
+  // end of the push, the mean of its two spheres' centres), how far from the needle's axis and how deep below
+  // the soil's surface at the probe point.
+  struct BrokenBond {
+    dem::Vec3 centre_m;
+    double from_axis_m = 0.0, below_surface_m = 0.0;
+  };
+  std::size_t bonds_at_push = 0;
+  std::vector<BrokenBond> broken_bonds;
 };
 
 // progress(fraction in [0, 1]) every sample. Throws std::invalid_argument for a material that is not in the

@@ -10,7 +10,9 @@
 namespace rollsim::test {
 
 struct OneClodScene {
-  double bond_stiffness_N_m3 = 2.2e6;  // S_n = S_t (the strengths, 0.55 MPa, and R_B, 12 mm, are the paper's)
+  double bond_stiffness_N_m3 = 2.2e6;  // S_n = S_t
+  double bond_strength_Pa = 0.55e6;    // sigma_c = tau_c (the paper's)
+  double bond_disc_radius_m = 0.012;   // R_B (the paper's)
   int template_seed = 1;               // the clod's packing
   std::string time = "{step_s: auto, safety_fraction: 0.1, duration_s: 0.15}";
   double needle_speed_m_s = 0.05, needle_depth_m = 0.02;
@@ -30,8 +32,8 @@ interactions:
     friction_static: 0.32
     friction_rolling: 0.10
     surface_energy_J_m2: 5.5
-    bond: {{normal_stiffness_N_m3: {1}, shear_stiffness_N_m3: {1}, normal_strength_Pa: 0.55e6, shear_strength_Pa: 0.55e6,
-           disc_radius_m: 0.012}}
+    bond: {{normal_stiffness_N_m3: {1}, shear_stiffness_N_m3: {1}, normal_strength_Pa: {6}, shear_strength_Pa: {6},
+           disc_radius_m: {7}}}
   - {{pair: [soil, steel], restitution: 0.40, friction_static: 0.51, friction_rolling: 0.15}}
 walls:
   - {{name: plate, material: steel, shape: {{type: plane, normal: [0, 0, 1]}}}}
@@ -49,7 +51,8 @@ measure:
   block_diameter_mm: 50
 )",
                        time, bond_stiffness_N_m3, template_seed, needle_speed_m_s, needle_depth_m,
-                       template_cache_dir.empty() ? std::string() : "\n      template_cache_dir: " + template_cache_dir);
+                       template_cache_dir.empty() ? std::string() : "\n      template_cache_dir: " + template_cache_dir,
+                       bond_strength_Pa, bond_disc_radius_m);
   }
 };
 

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <numbers>
 #include <vector>
 #include <nlohmann/json.hpp>
 
@@ -107,6 +108,43 @@ TEST(PenetrationScene, TheBondsBoundTheTimeStep) {
   EXPECT_NE(refused.output.find("explicit.yaml:2:"), std::string::npos) << refused.output;
   EXPECT_NE(refused.output.find("set by the bond rotation (sphere id"), std::string::npos) << refused.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "explicit" / "summary.json"));
+}
+
+// Bonds that break under the needle, and where (lab.penetrometer.bonds_broken, lab/broken_bonds.csv): with the
+// paper's bonds (a break stretch of 0.26 m) none breaks; with a bond of S 1e8 N/m^3, 3e4 Pa, R_B 4 mm (break at
+// 0.3 mm and 1.5 N) the needle breaks its way in, and the bonds it breaks lie along its path.
+TEST(PenetrationScene, TheNeedleBreaksBondsThatCanBreakAlongItsPath) {
+  ScratchDir dir;
+  write_text(dir / "one_clod.csv", "size_class_mm,volume_fraction_pct\n50,100\n");
+  OneClodScene paper;
+  paper.needle_depth_m = 0.03;
+  write_text(dir / "paper.yaml", paper.text());
+  OneClodScene weak = paper;
+  weak.bond_stiffness_N_m3 = 1e8;
+  weak.bond_strength_Pa = 3e4;
+  weak.bond_disc_radius_m = 0.004;
+  write_text(dir / "weak.yaml", weak.text());
+  for (const char* name : {"paper", "weak"}) {
+    const CliResult r = run_rollsim({"run", std::string(name) + ".yaml", "-o", name}, dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  const auto p = nlohmann::json::parse(read_text(dir / "paper" / "summary.json")).at("lab").at("penetrometer");
+  const auto w = nlohmann::json::parse(read_text(dir / "weak" / "summary.json")).at("lab").at("penetrometer");
+  std::printf("paper's bonds: %d of %d broken; weak bonds: %d of %d broken, %d within two needle radii\n",
+              p.at("bonds_broken").get<int>(), p.at("bonds_at_push").get<int>(), w.at("bonds_broken").get<int>(),
+              w.at("bonds_at_push").get<int>(), w.at("bonds_broken_within_two_needle_radii").get<int>());
+  EXPECT_GT(p.at("bonds_at_push").get<int>(), 100);
+  EXPECT_EQ(p.at("bonds_broken").get<int>(), 0);
+  EXPECT_GT(w.at("bonds_broken").get<int>(), 0);
+  const auto t = calibration::read_csv(dir / "weak" / "lab" / "broken_bonds.csv");
+  ASSERT_EQ(t.row_count(), w.at("bonds_broken").get<std::size_t>());
+  double mean_from_axis = 0.0;
+  for (std::size_t row = 0; row < t.row_count(); ++row) mean_from_axis += t.number(row, t.column("from_axis_m"));
+  mean_from_axis /= static_cast<double>(t.row_count());
+  std::printf("mean distance of a broken bond from the axis: %.1f mm (clod radius 25 mm)\n", 1e3 * mean_from_axis);
+  // a point anywhere in a 25 mm ball lies on average 3 pi R / 16 = 14.7 mm from an axis through its centre (the
+  // needle enters at the top sphere, near it): the broken bonds are nearer the needle's path (11.9 mm measured)
+  EXPECT_LT(mean_from_axis, 3 * std::numbers::pi * 0.025 / 16);
 }
 
 }  // namespace

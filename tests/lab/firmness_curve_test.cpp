@@ -26,6 +26,38 @@ TEST(FirmnessCurve, LinearForceGivesItsFirmnessAtEachDepth) {
   EXPECT_NEAR(c.depth_m.back(), 0.02, 1.01e-5);
 }
 
+// The same record read from the surface and from the needle's start: the curve moves by the datum's offset; and
+// with S the cone's wetted section (paper Eq. 2), firmness is F / (pi (d tan a)^2) until the cone is in.
+TEST(FirmnessCurve, OtherDatumsShiftTheCurveAndTheWettedSectionFollowsTheCone) {
+  std::vector<double> z, f;
+  for (int k = 0; k <= 4000; ++k) {  // from z = 0.10 m at 0.01 m/s, soil from 0.09 m: F = 2000 N/m x depth
+    const double tip = 0.10 - 0.01 * 1e-3 * k;
+    z.push_back(tip);
+    f.push_back(tip < 0.09 ? 2000.0 * (0.09 - tip) : 0.0);
+  }
+  const double area = std::numbers::pi * 0.006 * 0.006;
+  // a surface 2 mm above where the tip met soil (the tip slipped past the top sphere): 2 mm more depth
+  const FirmnessCurve surface = firmness_curve_from_datum(z, f, 0.092, 0.006);
+  EXPECT_EQ(surface.contact_z_m, 0.092);
+  EXPECT_NEAR(surface.firmness_at_Pa(0.012), 2000.0 * 0.010 / area, 1e-9 / area);
+  EXPECT_NEAR(surface.firmness_at_Pa(0.001), 0.0, 1e-12);  // above the soil: no force
+  // travel from the start at 0.10 m
+  const FirmnessCurve travel = firmness_curve_from_datum(z, f, 0.10, 0.006);
+  EXPECT_NEAR(travel.firmness_at_Pa(0.030), 2000.0 * 0.020 / area, 1e-9 / area);
+  EXPECT_THROW(firmness_curve_from_datum(z, std::vector<double>{0}, 0.1), std::invalid_argument);
+
+  const FirmnessCurve full = firmness_curve(z, f, 0.006);
+  const FirmnessCurve wetted = wetted_section_curve(full, 0.006, 15.0);
+  const double tan15 = std::tan(15.0 * std::numbers::pi / 180.0), cone_height = 0.006 / tan15;  // 22.4 mm
+  for (const double d : {0.005, 0.01, 0.02}) {
+    const double section = std::numbers::pi * std::pow(d * tan15, 2);
+    EXPECT_NEAR(wetted.firmness_at_Pa(d) / (2000.0 * d / section), 1.0, 2e-3) << d;
+  }
+  EXPECT_NEAR(wetted.firmness_at_Pa(0.03), full.firmness_at_Pa(0.03), 1e-9);  // the cone is in: S = pi r^2
+  EXPECT_NEAR(cone_height, 0.02239, 1e-5);  // 6 mm / tan 15 deg: the wetted section is the full one past it
+  EXPECT_THROW(wetted_section_curve(full, 0.006, 90.0), std::invalid_argument);
+}
+
 TEST(FirmnessCurve, NoContactGivesAnEmptyCurve) {
   const std::vector<double> z{0.1, 0.09, 0.08}, f{0, 0, 0};
   const FirmnessCurve c = firmness_curve(z, f);
