@@ -7,7 +7,7 @@ namespace {
 // measure.penetrometer: where and how the needle goes into the bed (lab/penetrometer.h).
 lab::PenetrometerSettings read_penetrometer(const YamlSection& probe) {
   expect_keys(probe, {"at_m", "material", "needle_radius_m", "cone_half_angle_deg", "speed_m_s", "depth_m",
-                      "start_above_m", "crop_half_width_m", "rest_s", "sample_interval_s"});
+                      "start_above_m", "crop_half_width_m", "side_walls", "rest_s", "sample_interval_s"});
   lab::PenetrometerSettings p;
   // [x, y], or "highest": under the bed's highest sphere (a single clod that may have rolled on its plate)
   if (probe.has("at_m") && probe.value_text("at_m") == "highest") {
@@ -25,6 +25,8 @@ lab::PenetrometerSettings read_penetrometer(const YamlSection& probe) {
   p.depth_m = probe.optional<double>("depth_m", p.depth_m, Range::positive());
   p.start_above_m = probe.optional<double>("start_above_m", p.start_above_m, Range::non_negative());
   p.crop_half_width_m = probe.optional<double>("crop_half_width_m", *p.crop_half_width_m, Range::positive());
+  static constexpr std::string_view kSideWalls[] = {"auto", "on", "off"};  // SideWalls' order
+  p.side_walls = static_cast<lab::PenetrometerSettings::SideWalls>(probe.optional_choice("side_walls", kSideWalls, 0));
   p.rest_s = probe.optional<double>("rest_s", p.rest_s, Range::non_negative());
   p.sample_interval_s = probe.optional<double>("sample_interval_s", p.sample_interval_s, Range::positive());
   return p;

@@ -157,6 +157,7 @@ json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, co
                          {"start_z_m", r.start_z_m},
                          {"contact_below_surface_m", r.surface_z_m - r.curve.contact_z_m},
                          {"particles", r.particles},
+                         {"side_walls", r.side_walls},
                          {"steps", r.steps},
                          {"wall_time_s", r.wall_s},
                          {"bonds_at_push", r.bonds_at_push},

@@ -181,6 +181,21 @@ class Pipeline {
     path.points = cfg.points;
     path.moves = active_;
     path.ascend = spec_.target > surface.value(origin);
+    // From a corner of the screening box the path goes into the box or along its faces, never out of it: a
+    // factor whose gradient points out (below its low level from the low corner) would soon leave what any run
+    // can take (the paper's firmness path from the low corner took a bond stiffness negative), so it is held
+    // at its origin value.
+    std::vector<std::string> held;
+    if (corner != 0.0) {
+      const Eigen::VectorXd gradient = surface.gradient(origin);
+      for (Eigen::Index f = 0; f < k; ++f) {
+        const double moving = (path.ascend ? 1.0 : -1.0) * gradient(f);
+        if (path.moves[static_cast<std::size_t>(f)] && moving * corner > 0.0) {
+          path.moves[static_cast<std::size_t>(f)] = false;
+          held.push_back(codings_[static_cast<std::size_t>(f)].name);
+        }
+      }
+    }
     const Design full = steepest_ascent(codings_, surface, path);
     StageResult stage;
     stage.kind = "steepest_ascent";
@@ -215,6 +230,9 @@ class Pipeline {
     stage.notes.push_back(fmt::format("run {} ({} = {}) is nearest the target {}; the next design is centred there "
                                       "with one path step as its half range",
                                       best + 1, spec_.response_name, format_significant(y[best], 6), spec_.target));
+    if (!held.empty())
+      stage.notes.push_back(fmt::format("held at the path's origin, their gradient pointing out of the screening box: {}",
+                                        fmt::join(held, ", ")));
     if (shifted)
       stage.notes.push_back("that run is the path's first: the next design starts at the path's origin instead of "
                             "reaching one step behind it");

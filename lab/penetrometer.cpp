@@ -72,7 +72,12 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
   out.particles = column.particles.size();
 
   dem::Model model = bed_model;
-  if (s.crop_half_width_m) {
+  const dem::Particles& kept = column.particles;
+  const bool one_clod = kept.size() > 0 && kept.body[0] >= 0 &&
+                        std::all_of(kept.body.begin(), kept.body.end(), [&](auto b) { return b == kept.body[0]; });
+  out.side_walls = s.crop_half_width_m && (s.side_walls == PenetrometerSettings::SideWalls::on ||
+                                           (s.side_walls == PenetrometerSettings::SideWalls::automatic && !one_clod));
+  if (out.side_walls) {
     // the side walls just outside every kept sphere (whole clods may reach past the crop square), 1 mm clear
     Vec3 lo = Vec3::Constant(INFINITY), hi = -lo;
     const dem::Particles& c = column.particles;
@@ -137,6 +142,11 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
   };
   const auto bonds_before = bond_ids();
   out.bonds_at_push = bonds_before.size();
+  // where each sphere was when the push started: a broken bond is placed in the clod as the needle found it
+  // (its pieces may roll away afterwards)
+  std::map<dem::ParticleId, Vec3> start_position;
+  for (std::size_t i = 0; i < sim.state().particles.size(); ++i)
+    start_position[sim.state().particles.id[i]] = sim.state().particles.position[i];
   std::optional<double> contact_z;
   for (std::int64_t k = 0; k < push_steps; k += steps_per_sample) {
     sim.advance(std::min(steps_per_sample, push_steps - k));
@@ -151,14 +161,13 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
   out.steps = sim.state().step;
   {
     const auto bonds_after = bond_ids();
-    const dem::Particles& end = sim.state().particles;
-    std::map<dem::ParticleId, std::size_t> index_of;
-    for (std::size_t i = 0; i < end.size(); ++i) index_of[end.id[i]] = i;
+    std::set<dem::ParticleId> present;
+    for (const auto id : sim.state().particles.id) present.insert(id);
     for (const auto& [a, c] : bonds_before) {
-      const auto ia = index_of.find(a), ic = index_of.find(c);
-      if (bonds_after.count({a, c}) || ia == index_of.end() || ic == index_of.end()) continue;  // intact, or removed
+      // intact, or gone with a sphere removed for leaving the domain (not a break)
+      if (bonds_after.count({a, c}) || !present.count(a) || !present.count(c)) continue;
       PenetrometerResult::BrokenBond b;
-      b.centre_m = 0.5 * (end.position[ia->second] + end.position[ic->second]);
+      b.centre_m = 0.5 * (start_position.at(a) + start_position.at(c));
       b.from_axis_m = std::hypot(b.centre_m.x() - s.x_m, b.centre_m.y() - s.y_m);
       b.below_surface_m = out.surface_z_m - b.centre_m.z();
       out.broken_bonds.push_back(b);

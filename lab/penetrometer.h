@@ -28,6 +28,11 @@ struct PenetrometerSettings {
   double max_extra_travel_m = 0.05;   // how much further than start_above_m + depth_m the tip may go to find it
   double start_above_m = 0.005;       // the tip starts this far above the highest sphere under it
   std::optional<double> crop_half_width_m = 0.05;  // nullopt: the whole bed
+  // Rigid side walls 1 mm outside the kept column. They stand in for the soil the crop cut away, so a bed's
+  // column needs them; the paper's clod lies alone on its plate (it names no walls), so a column that is one
+  // clod has none. auto: walls unless every kept sphere belongs to one clod.
+  enum class SideWalls { automatic, on, off };
+  SideWalls side_walls = SideWalls::automatic;
   double rest_s = 0.01;
   std::string needle_material;        // a material of the model (steel)
   double sample_interval_s = 1e-3;
@@ -40,11 +45,12 @@ struct PenetrometerResult {
   double surface_z_m = 0.0;              // the highest sphere top within the needle's radius of the axis
   double start_z_m = 0.0;                // the tip's height when the push starts (start_above_m over the surface)
   std::size_t particles = 0;             // in the column
+  bool side_walls = false;               // whether the column had side walls
   std::int64_t steps = 0;
   double wall_s = 0.0;
-  // The bonds of the column when the push starts, and those the push broke: where each was (its centre at the
-  // end of the push, the mean of its two spheres' centres), how far from the needle's axis and how deep below
-  // the soil's surface at the probe point.
+  // The bonds of the column when the push starts, and those the push broke: where each was in the soil as the
+  // needle found it (the mean of its two spheres' centres when the push started), how far from the needle's
+  // axis and how deep below the soil's surface at the probe point.
   struct BrokenBond {
     dem::Vec3 centre_m;
     double from_axis_m = 0.0, below_surface_m = 0.0;

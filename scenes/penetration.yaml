@@ -18,7 +18,9 @@ time:
   step_s: auto
   duration_s: 0.3
 
-domain: {lo: [-0.02, -0.02, -0.02], hi: [0.16, 0.16, 0.4]}
+# The clod lies alone on the plate, as in the paper (no side walls: measure.penetrometer.side_walls auto); a piece
+# the needle breaks off may roll away across the plate, and one that leaves this room is removed, as EDEM does.
+domain: {lo: [-0.3, -0.3, -0.02], hi: [0.45, 0.45, 0.4], outside: remove}
 
 contact_law:
   normal: hertz

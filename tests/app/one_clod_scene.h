@@ -3,6 +3,8 @@
 // soil, JKR between spheres, bonds on the [soil, soil] pair listed first, as the firmness calibration's keys
 // expect) settles on a steel plate and the needle goes in from the clod's top. The bonds' stiffness, the
 // packing and the test's pace are parameters; the run needs one_clod.csv beside it (one size class, 50 mm).
+// The clod lies alone on the plate (no side walls, as the paper's test): a piece the needle breaks off may roll
+// away, and one that leaves the domain is removed, as EDEM deletes it.
 #include <string>
 
 #include <fmt/format.h>
@@ -20,7 +22,7 @@ struct OneClodScene {
   std::string text() const {
     return fmt::format(R"(name: penetration_reduced
 time: {0}
-domain: {{lo: [-0.02, -0.02, -0.02], hi: [0.1, 0.1, 0.3]}}
+domain: {{lo: [-0.2, -0.2, -0.02], hi: [0.3, 0.3, 0.3], outside: remove}}
 contact_law: {{normal: hertz, damping: hertz_restitution, tangential: mindlin_no_slip, rolling: cdt, cohesion: jkr,
                bond: parallel_bond, bond_formation_time_s: 0.0, bond_contact_radius_factor: 1.2}}
 materials:

@@ -143,7 +143,7 @@ TEST(PenetrationScene, TheNeedleBreaksBondsThatCanBreakAlongItsPath) {
   mean_from_axis /= static_cast<double>(t.row_count());
   std::printf("mean distance of a broken bond from the axis: %.1f mm (clod radius 25 mm)\n", 1e3 * mean_from_axis);
   // a point anywhere in a 25 mm ball lies on average 3 pi R / 16 = 14.7 mm from an axis through its centre (the
-  // needle enters at the top sphere, near it): the broken bonds are nearer the needle's path (11.9 mm measured)
+  // needle enters at the top sphere, near it): the broken bonds are nearer the needle's path (9.3 mm measured)
   EXPECT_LT(mean_from_axis, 3 * std::numbers::pi * 0.025 / 16);
 }
 
