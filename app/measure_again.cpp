@@ -4,7 +4,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -13,6 +12,8 @@
 #include "app/scene_compiler.h"
 #include "app/yaml_document.h"
 #include "calibration/atomic_file.h"
+#include "calibration/input_error.h"
+#include "calibration/summary_lookup.h"
 #include "dem/io/hdf5_run_reader.h"
 #include "dem/io/io_error.h"
 #include "dem/io/state_file.h"
@@ -24,16 +25,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw dem::io::InputError(file, 0, "cannot read: not a finished run's folder (no summary.json)");
-  try {
-    return json::parse(in);
-  } catch (const json::exception& e) {
-    throw dem::io::InputError(file, 0, std::string("not JSON: ") + e.what());
-  }
-}
 
 // The top-level keys in which two scene texts differ, `measure` left out: the run's physics must be the one
 // measured, only the way of measuring may change.
@@ -54,7 +45,9 @@ std::vector<std::string> keys_that_differ(const std::string& ran, const std::str
 
 json measure_again(const MeasureAgainOptions& options) {
   const fs::path summary_file = options.run_dir / "summary.json";
-  json summary = read_json(summary_file);
+  if (!fs::exists(summary_file))
+    throw dem::io::InputError(summary_file, 0, "cannot read: not a finished run's folder (no summary.json)");
+  json summary = calibration::read_summary(summary_file);
   const fs::path scene_file =
       options.scene_file.empty() ? fs::path(summary.value("scene_file", std::string())) : options.scene_file;
   if (scene_file.empty()) throw dem::io::InputError(summary_file, 0, "scene_file: missing; give --scene");

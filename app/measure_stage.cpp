@@ -33,17 +33,18 @@ void write_text(const fs::path& file, const std::string& text) {
 
 json stacking_stage(const lab::PileAngleOptions& o, const dem::Particles& bed, const fs::path& dir) {
   const lab::PileAngle a = lab::measure_pile_angle(bed.position, bed.radius, o);
+  const std::pair<const char*, const lab::PileFlank*> named_flanks[] = {{"left", &a.left}, {"right", &a.right}};
   // every column's top, and which flank's pile it belongs to (empty: the crest, or detached beyond a gap)
   std::string csv = "x_m,z_m,flank\n";
   auto flank_of = [&](const lab::BoundaryPoint& b) {
-    for (const auto& [name, f] : {std::pair<const char*, const lab::PileFlank*>{"left", &a.left}, {"right", &a.right}})
+    for (const auto& [name, f] : named_flanks)
       if (std::find(f->columns.begin(), f->columns.end(), b.column) != f->columns.end()) return name;
     return "";
   };
   for (const auto& b : a.boundary) csv += fmt::format("{:.9g},{:.9g},{}\n", b.x_m, b.z_m, flank_of(b));
   write_text(dir / "pile_boundary.csv", csv);
   std::string fitted = "x_m,z_m,flank\n";  // the points each flank's line went through
-  for (const auto& [name, f] : {std::pair<const char*, const lab::PileFlank*>{"left", &a.left}, {"right", &a.right}})
+  for (const auto& [name, f] : named_flanks)
     for (const auto& p : f->points) fitted += fmt::format("{:.9g},{:.9g},{}\n", p.x_m, p.z_m, name);
   write_text(dir / "pile_fit_points.csv", fitted);
   write_text(dir / "pile_side_view.svg",
@@ -51,7 +52,7 @@ json stacking_stage(const lab::PileAngleOptions& o, const dem::Particles& bed, c
   json out;
   if (const auto angle = a.angle_deg()) out["stacking_angle_deg"] = *angle;
   json flanks = json::object();
-  for (const auto& [name, f] : {std::pair<const char*, const lab::PileFlank*>{"left", &a.left}, {"right", &a.right}})
+  for (const auto& [name, f] : named_flanks)
     if (f->line) {
       // a vertical line (every point at one x) has no finite slope or intercept: null in the JSON
       flanks[name] = {{"angle_deg", f->line->angle_deg()},
@@ -64,13 +65,12 @@ json stacking_stage(const lab::PileAngleOptions& o, const dem::Particles& bed, c
     }
   out["stacking"] = {{"flanks", flanks},
                      {"fit_points", o.fit_points == lab::PileFitPoints::contour ? "contour" : "column_tops"},
-                     {"band_m", {o.base_z_m + std::max(o.low_fraction * (a.crest.z_m - o.base_z_m), o.min_flank_height_m),
-                                 o.base_z_m + o.high_fraction * (a.crest.z_m - o.base_z_m)}},
+                     {"band_m", {a.band_lo_m, a.band_hi_m}},
                      {"crest_m", {a.crest.x_m, a.crest.z_m}},
                      {"boundary_points", a.boundary.size()},
                      {"files", {"lab/pile_boundary.csv", "lab/pile_fit_points.csv", "lab/pile_side_view.svg"}}};
   if (a.angle_deg()) spdlog::info("stacking angle {:.2f} deg", *a.angle_deg());
-  for (const auto& [name, f] : {std::pair<const char*, const lab::PileFlank*>{"left", &a.left}, {"right", &a.right}})
+  for (const auto& [name, f] : named_flanks)
     if (f->largest_step_m > 10 * o.column_width_m)
       spdlog::warn("stacking: the {} flank's silhouette falls {:.3f} m from one column to the next at x = {:.3f} m: "
                    "the soil stands there as a block with a face, not as a slope",
@@ -102,12 +102,10 @@ json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, co
   // with S = pi r^2 (the figures the calibration reads), below the soil's surface under the needle (the hand
   // instrument's), and the needle's travel from its start; and S the cone's wetted section.
   const double area = std::numbers::pi * s.needle_radius_m * s.needle_radius_m;
-  const double tan_half = std::tan(s.cone_half_angle_deg * std::numbers::pi / 180.0);
   std::string csv = "tip_z_m,force_N,depth_m,depth_below_surface_m,travel_m,firmness_kPa,wetted_section_m2,firmness_wetted_kPa\n";
   for (std::size_t k = 0; k < r.tip_z_m.size(); ++k) {
     const double depth = r.curve.contact_z_m - r.tip_z_m[k];
-    const double wetted_r = std::min(s.needle_radius_m, std::max(0.0, depth) * tan_half);
-    const double wetted = std::numbers::pi * wetted_r * wetted_r;
+    const double wetted = lab::wetted_section_m2(depth, s.needle_radius_m, s.cone_half_angle_deg);
     csv += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{}\n", r.tip_z_m[k], r.force_N[k], depth,
                        r.surface_z_m - r.tip_z_m[k], r.start_z_m - r.tip_z_m[k], r.force_N[k] / area / 1e3, wetted,
                        wetted > 0 ? fmt::format("{:.9g}", r.force_N[k] / wetted / 1e3) : std::string());

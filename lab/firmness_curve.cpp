@@ -57,17 +57,22 @@ FirmnessCurve firmness_curve_from_datum(std::span<const double> tip_z_m, std::sp
   return c;
 }
 
+double wetted_section_m2(double depth_m, double needle_radius_m, double cone_half_angle_deg) {
+  const double r = std::min(needle_radius_m, std::max(0.0, depth_m) * std::tan(cone_half_angle_deg * std::numbers::pi / 180.0));
+  return std::numbers::pi * r * r;
+}
+
 FirmnessCurve wetted_section_curve(const FirmnessCurve& full, double needle_radius_m, double cone_half_angle_deg) {
   if (!(needle_radius_m > 0 && cone_half_angle_deg > 0 && cone_half_angle_deg < 90))
     throw std::invalid_argument("firmness: the needle radius must be > 0 and the cone's half angle in (0, 90) deg");
-  const double tan_half = std::tan(cone_half_angle_deg * std::numbers::pi / 180.0);
+  const double full_section = std::numbers::pi * needle_radius_m * needle_radius_m;
   FirmnessCurve c;
   c.contact_z_m = full.contact_z_m;
   for (std::size_t k = 0; k < full.depth_m.size(); ++k) {
-    const double wetted_radius = std::min(needle_radius_m, full.depth_m[k] * tan_half);
-    if (!(wetted_radius > 0)) continue;
+    const double wetted = wetted_section_m2(full.depth_m[k], needle_radius_m, cone_half_angle_deg);
+    if (!(wetted > 0)) continue;
     c.depth_m.push_back(full.depth_m[k]);
-    c.firmness_Pa.push_back(full.firmness_Pa[k] * (needle_radius_m / wetted_radius) * (needle_radius_m / wetted_radius));
+    c.firmness_Pa.push_back(full.firmness_Pa[k] * full_section / wetted);
   }
   return c;
 }

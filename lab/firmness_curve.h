@@ -35,4 +35,7 @@ FirmnessCurve firmness_curve_from_datum(std::span<const double> tip_z_m, std::sp
 // `full_section`'s times pi r^2 / S; its samples at d = 0 (no section yet) are left out.
 FirmnessCurve wetted_section_curve(const FirmnessCurve& full_section, double needle_radius_m, double cone_half_angle_deg);
 
+// That section for a tip depth_m below first contact (m^2): pi (min(r, d tan(half angle)))^2, 0 above contact.
+double wetted_section_m2(double depth_m, double needle_radius_m, double cone_half_angle_deg);
+
 }  // namespace rollsim::lab

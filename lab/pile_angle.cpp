@@ -124,6 +124,7 @@ PileAngle measure_pile_angle(std::span<const Vec3> positions_m, std::span<const 
   const double height = a.crest.z_m - o.base_z_m;
   const double lo = o.base_z_m + std::max(o.low_fraction * height, o.min_flank_height_m);
   const double hi = o.base_z_m + o.high_fraction * height;
+  a.band_lo_m = lo, a.band_hi_m = hi;
   const double min_height = o.min_column_height_m ? *o.min_column_height_m : 2.0 * o.column_width_m;
   // Walk out from the crest on each side while the silhouette is connected; the band [lo, hi] of the
   // connected run is the flank.

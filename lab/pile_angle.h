@@ -82,6 +82,7 @@ struct PileFlank {
 
 struct PileAngle {
   std::vector<BoundaryPoint> boundary;  // every column's top, in x order
+  double band_lo_m = 0.0, band_hi_m = 0.0;  // the heights between which flank points are fitted
   BoundaryPoint crest;
   PileFlank left, right;                // x below / above the crest (a flank not measured stays empty)
   // The angle of one flank, or the mean of both when both have a line; nullopt when neither does.

@@ -48,13 +48,14 @@ TEST(FirmnessCurve, OtherDatumsShiftTheCurveAndTheWettedSectionFollowsTheCone) {
 
   const FirmnessCurve full = firmness_curve(z, f, 0.006);
   const FirmnessCurve wetted = wetted_section_curve(full, 0.006, 15.0);
-  const double tan15 = std::tan(15.0 * std::numbers::pi / 180.0), cone_height = 0.006 / tan15;  // 22.4 mm
+  const double tan15 = std::tan(15.0 * std::numbers::pi / 180.0);  // the cone is in from 6 mm / tan 15 deg = 22.4 mm
   for (const double d : {0.005, 0.01, 0.02}) {
     const double section = std::numbers::pi * std::pow(d * tan15, 2);
     EXPECT_NEAR(wetted.firmness_at_Pa(d) / (2000.0 * d / section), 1.0, 2e-3) << d;
   }
   EXPECT_NEAR(wetted.firmness_at_Pa(0.03), full.firmness_at_Pa(0.03), 1e-9);  // the cone is in: S = pi r^2
-  EXPECT_NEAR(cone_height, 0.02239, 1e-5);  // 6 mm / tan 15 deg: the wetted section is the full one past it
+  EXPECT_NEAR(wetted_section_m2(0.03, 0.006, 15.0), std::numbers::pi * 0.006 * 0.006, 1e-15);
+  EXPECT_EQ(wetted_section_m2(-0.001, 0.006, 15.0), 0.0);  // above first contact
   EXPECT_THROW(wetted_section_curve(full, 0.006, 90.0), std::invalid_argument);
 }
 
