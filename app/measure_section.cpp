@@ -1,5 +1,12 @@
 #include "app/measure_section.h"
 
+#include <cmath>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "calibration/csv_table.h"
+
 namespace rollsim::app {
 
 namespace {
@@ -80,7 +87,7 @@ lab::PileAngleOptions read_stacking_angle(const YamlSection& pile) {
 
 }  // namespace
 
-std::optional<MeasureSectionSpec> read_measure_section(const YamlSection& root) {
+std::optional<MeasureSectionSpec> read_measure_section(const YamlSection& root, std::optional<double> one_clod_diameter_m) {
   const auto measure = root.optional_section("measure");
   if (!measure) return std::nullopt;
   expect_keys(*measure, {"stacking_angle", "penetrometer", "compression", "measured_firmness", "block_diameter_mm"});
@@ -89,15 +96,29 @@ std::optional<MeasureSectionSpec> read_measure_section(const YamlSection& root) 
   if (const auto pile = measure->optional_section("stacking_angle")) m.stacking_angle = read_stacking_angle(*pile);
   if (const auto probe = measure->optional_section("penetrometer")) m.penetrometer = read_penetrometer(*probe);
   if (const auto test = measure->optional_section("compression")) m.compression = read_compression(*test);
+  if (measure->has("block_diameter_mm")) {
+    if (!m.penetrometer) measure->fail("block_diameter_mm", "labels a penetration run: needs a penetrometer");
+    m.block_diameter_mm = measure->required<double>("block_diameter_mm", Range::positive());
+  } else if (m.penetrometer && one_clod_diameter_m) {
+    m.block_diameter_mm = std::round(1e4 * *one_clod_diameter_m) / 10;  // the one clod's size labels the run (0.1 mm)
+  }
   if (const auto measured = measure->optional_section("measured_firmness")) {
     expect_keys(*measured, {"file", "column"});
     if (!m.penetrometer) measure->fail("measured_firmness", "needs a penetrometer to compare with");
     m.measured_file = measured->required_file("file");
-    m.measured_column = measured->required<std::string>("column");
-  }
-  if (measure->has("block_diameter_mm")) {
-    if (!m.penetrometer) measure->fail("block_diameter_mm", "labels a penetration run: needs a penetrometer");
-    m.block_diameter_mm = measure->required<double>("block_diameter_mm", Range::positive());
+    // auto (or absent): Table 2's column of the clod's size, block_<mm>mm_kPa
+    m.measured_column = measured->optional<std::string>("column", "auto");
+    if (m.measured_column == "auto") {
+      if (!m.block_diameter_mm)
+        measured->fail("column", "auto needs the clod's size: a soil_bed with one_clod: true, or block_diameter_mm");
+      m.measured_column = fmt::format("block_{}mm_kPa", std::lround(*m.block_diameter_mm));
+    }
+    // checked now, not after the run: the file must have depth_mm and the column
+    const calibration::CsvTable table = calibration::read_csv(*m.measured_file);
+    for (const std::string& column : {std::string("depth_mm"), m.measured_column})
+      if (table.find_column(column) < 0)
+        measured->fail("column", fmt::format("{} has no column '{}' (it has: {})", m.measured_file->filename().string(),
+                                             column, fmt::join(table.header, ", ")));
   }
   if (!m.stacking_angle && !m.penetrometer && !m.compression)
     root.fail("measure", "asks for nothing: give stacking_angle, penetrometer or compression");

@@ -27,6 +27,9 @@ struct MeasureSectionSpec {
   std::optional<YamlSection> at;
 };
 
-std::optional<MeasureSectionSpec> read_measure_section(const YamlSection& root);
+// one_clod_diameter_m: the clod of a one-clod bed (soil_bed.one_clod), which labels a penetration run
+// (block_diameter_mm) and picks Table 2's column (measured_firmness.column: auto) when they are not given.
+std::optional<MeasureSectionSpec> read_measure_section(const YamlSection& root,
+                                                       std::optional<double> one_clod_diameter_m = std::nullopt);
 
 }  // namespace rollsim::app

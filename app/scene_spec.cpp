@@ -423,21 +423,40 @@ dem::ClodShape read_clod_shape(const YamlSection& clod) {
 SoilBedSourceSpec read_soil_bed(const YamlSection& bed, std::uint64_t default_seed) {
   expect_keys(bed, {"size_table", "classes", "bin_m", "material", "seed", "bed_solid_fraction",
                     "loose_solid_fraction", "clod_kind", "templates_per_class", "sphere_diameter_m", "template_seed",
-                    "template_cache_dir"});
+                    "template_cache_dir", "one_clod"});
   SoilBedSourceSpec spec;
   dem::SoilBedRequest& q = spec.request;
   spec.size_table = bed.required_file("size_table");
   spec.table_at = SceneKey(bed, "size_table");
   q.packing.sphere_radius_m = 0.5 * bed.optional<double>("sphere_diameter_m", 0.010, Range::positive());
-  q.bin_m = bed.required<Vec3>("bin_m", Range::positive());
-  spec.bin_at = SceneKey(bed, "bin_m");
+  q.one_clod = bed.optional<bool>("one_clod", false);
+  const auto classes = bed.section_list("classes");
+  if (q.one_clod) {
+    // the bin follows the clod (one key, the clod's size, selects the test): its largest diameter plus 50 mm
+    // across, as deep as the clod; the bed is that one clod
+    for (const char* key : {"bin_m", "bed_solid_fraction"})
+      if (bed.has(key)) bed.fail(key, "is set by one_clod from the clod's size: leave it out, or set one_clod: false");
+    if (classes.size() != 1 || classes[0].has("fines"))
+      bed.fail("one_clod", "needs exactly one size class, and it must be a clod (classes has " +
+                               std::to_string(classes.size()) + ")");
+    const YamlSection clod = classes[0].section("clod");
+    const dem::ClodShape shape = read_clod_shape(clod);
+    if (shape.kind == dem::ClodShape::Kind::Mesh)
+      clod.fail("shape", "one_clod sizes the bin from a sphere's or an ellipsoid's diameters: give bin_m and "
+                         "bed_solid_fraction for a mesh clod, with one_clod: false");
+    const double extent = 2 * shape.semi_axes_m.maxCoeff();
+    q.bin_m = Vec3(extent + 0.05, extent + 0.05, extent);
+  } else {
+    q.bin_m = bed.required<Vec3>("bin_m", Range::positive());
+  }
+  spec.bin_at = SceneKey(bed, q.one_clod ? "one_clod" : "bin_m");
   const double smallest_side = std::min(q.bin_m.x(), q.bin_m.y());
   if (!(q.bin_m.minCoeff() > 4 * q.packing.sphere_radius_m))
-    bed.fail("bin_m", "each side must be more than two sphere diameters (" +
-                          std::to_string(4 * q.packing.sphere_radius_m) + " m)");
+    bed.fail(q.one_clod ? "one_clod" : "bin_m", "each side of the bin must be more than two sphere diameters (" +
+                                                    std::to_string(4 * q.packing.sphere_radius_m) + " m)");
   spec.classes_at = SceneKey(bed, "classes");
   std::set<std::string> labels;
-  for (const YamlSection& item : bed.section_list("classes")) {
+  for (const YamlSection& item : classes) {
     expect_keys(item, {"size_class", "clod", "fines"});
     SoilBedClassSpec c;
     c.size_class = item.required<std::string>("size_class");
@@ -819,7 +838,12 @@ SceneSpec read_scene(const YamlDocument& document) {
   spec.output = read_output(root);
   spec.checks = read_checks(root);
   spec.machine = read_machine_section(root);
-  spec.measure = read_measure_section(root);
+  std::optional<double> one_clod_diameter_m;  // a one-clod bed's sphere clod labels a penetration run
+  if (!spec.particles.empty())
+    if (const auto* bed = std::get_if<SoilBedSourceSpec>(&spec.particles.front());
+        bed != nullptr && bed->request.one_clod && bed->classes.front().clod->kind == dem::ClodShape::Kind::Sphere)
+      one_clod_diameter_m = 2 * bed->classes.front().clod->semi_axes_m.x();
+  spec.measure = read_measure_section(root, one_clod_diameter_m);
 
   document.reject_unknown_keys();
   check_pairs_complete(spec, root);

@@ -1,6 +1,7 @@
 #include "calibration/calibration_pipeline.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -60,7 +61,7 @@ class Pipeline {
   }
 
   // Design on the active factors -> design.csv -> sweep (inactive factors fixed at their centre) -> results.
-  CsvTable sweep(StageResult& stage, int stage_index) {
+  CsvTable sweep(StageResult& stage, int stage_index, const std::map<std::string, std::string>& extra_sets = {}) {
     std::filesystem::create_directories(stage.dir);
     write_design_csv(stage.design, stage.dir / "design.csv");
     SweepSpec s;
@@ -75,7 +76,9 @@ class Pipeline {
         s.fixed_sets.push_back(spec_.factors[f].scene_key + "=" + format_number(codings_[f].centre));
       }
     }
-    for (const auto& [key, value] : spec_.fixed_sets) s.fixed_sets.push_back(key + "=" + value);
+    for (const auto& [key, value] : spec_.fixed_sets)
+      if (extra_sets.count(key) == 0) s.fixed_sets.push_back(key + "=" + value);
+    for (const auto& [key, value] : extra_sets) s.fixed_sets.push_back(key + "=" + value);
     s.responses = {{spec_.response_key, spec_.response_name}};
     s.seed_key = spec_.seed_key;
     s.base_seed = spec_.base_seed + seeds_per_stage * stage_index;
@@ -287,30 +290,62 @@ class Pipeline {
     stages_.push_back(std::move(stage));
   }
 
+  // The replicates at the calibrated settings: at the scene as it is, or at each of verify.conditions (each in
+  // its own folder of the stage, with the same seeds), each against its own target.
   void verify() {
-    const FitReport& fit = *stages_.back().fit;
-    const std::vector<double> solution = real_settings(fit, optimization_->level_set.nearest);
-    StageResult stage;
-    stage.kind = "verification";
-    stage.title = fmt::format("Verification: {} runs at the calibrated settings", spec_.verify_replicates);
-    stage.dir = options_.out_dir / fmt::format("{}-verification", stages_.size() + 1);
-    stage.design.kind = "verification";
-    stage.design.factors = fit.fit.data.factors;
-    stage.design.coded = optimization_->level_set.nearest.transpose().replicate(spec_.verify_replicates, 1);
-    stage.design.point_type.assign(static_cast<std::size_t>(spec_.verify_replicates), "verification");
-    set_standard_order(stage.design);
-    stage.results = sweep(stage, static_cast<int>(stages_.size()));
+    // copied: the stages pushed below may move the last stage's fit
+    const auto factors = stages_.back().fit->fit.data.factors;
+    const std::vector<double> solution = real_settings(*stages_.back().fit, optimization_->level_set.nearest);
+    const int stage_index = static_cast<int>(stages_.size());
+    const auto stage_dir = options_.out_dir / fmt::format("{}-verification", stages_.size() + 1);
+    std::vector<VerifyCondition> conditions = spec_.verify_conditions;
+    const bool named = !conditions.empty();
+    if (!named) conditions.push_back({"", {}, spec_.target});
     VerificationResult v;
-    v.responses = stage.results.numbers(stage.results.column(spec_.response_name));
-    const auto n = static_cast<double>(v.responses.size());
-    for (const double r : v.responses) v.mean += r / n;
-    for (const double r : v.responses) v.sd += (r - v.mean) * (r - v.mean) / std::max(1.0, n - 1.0);
-    v.sd = std::sqrt(v.sd);
+    for (const VerifyCondition& condition : conditions) {
+      StageResult stage;
+      stage.kind = "verification";
+      stage.title = named ? fmt::format("Verification at {}: {} runs at the calibrated settings", condition.name,
+                                        spec_.verify_replicates)
+                          : fmt::format("Verification: {} runs at the calibrated settings", spec_.verify_replicates);
+      stage.dir = named ? stage_dir / condition.name : stage_dir;
+      stage.design.kind = "verification";
+      stage.design.factors = factors;
+      stage.design.coded = optimization_->level_set.nearest.transpose().replicate(spec_.verify_replicates, 1);
+      stage.design.point_type.assign(static_cast<std::size_t>(spec_.verify_replicates), "verification");
+      set_standard_order(stage.design);
+      stage.results = sweep(stage, stage_index, condition.sets);
+      if (named) {
+        std::vector<std::string> sets;
+        for (const auto& [key, value] : condition.sets) sets.push_back(key + " = " + value);
+        stage.notes.push_back(fmt::format("condition {}: {}; target {}", condition.name, fmt::join(sets, ", "),
+                                          condition.target));
+      }
+      ConditionVerification c;
+      c.name = condition.name;
+      c.target = condition.target;
+      c.responses = stage.results.numbers(stage.results.column(spec_.response_name));
+      mean_sd(c.responses, c.mean, c.sd);
+      c.relative_error_pct = 100.0 * (c.mean - c.target) / c.target;
+      v.responses.insert(v.responses.end(), c.responses.begin(), c.responses.end());
+      if (named) v.conditions.push_back(std::move(c));
+      stages_.push_back(std::move(stage));
+    }
+    mean_sd(v.responses, v.mean, v.sd);
     v.relative_error_pct = 100.0 * (v.mean - spec_.target) / spec_.target;
     std::size_t next = 0;
     for (std::size_t f = 0; f < codings_.size(); ++f) v.settings.push_back(active_[f] ? solution[next++] : codings_[f].centre);
     verification_ = v;
-    stages_.push_back(std::move(stage));
+  }
+
+  // sample mean and SD (n - 1)
+  static void mean_sd(const std::vector<double>& x, double& mean, double& sd) {
+    const auto n = static_cast<double>(x.size());
+    mean = 0.0;
+    sd = 0.0;
+    for (const double r : x) mean += r / n;
+    for (const double r : x) sd += (r - mean) * (r - mean) / std::max(1.0, n - 1.0);
+    sd = std::sqrt(sd);
   }
 
   const CalibrationSpec& spec_;

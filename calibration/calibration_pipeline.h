@@ -37,12 +37,25 @@ struct StageResult {
   std::vector<std::string> plots;  // file names under dir/plots
 };
 
+// The runs at one verification condition (spec.verify_conditions), against its own target.
+struct ConditionVerification {
+  std::string name;
+  double target = 0.0;
+  std::vector<double> responses;
+  double mean = 0.0;
+  double sd = 0.0;
+  double relative_error_pct = 0.0;  // (mean - target) / target
+};
+
 struct VerificationResult {
   std::vector<double> settings;  // real units, every factor (inactive ones at their centre)
+  // every verification run; with conditions, the runs of all of them (the paper's 201.6 kPa is the mean of
+  // its three clod sizes' measurements)
   std::vector<double> responses;
   double mean = 0.0;
   double sd = 0.0;
   double relative_error_pct = 0.0;  // (mean - target) / target, as the paper's Table 12
+  std::vector<ConditionVerification> conditions;  // one per spec.verify_conditions, in their order
 };
 
 struct CalibrationResult {

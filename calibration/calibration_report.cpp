@@ -121,6 +121,15 @@ std::string calibration_report_markdown(const CalibrationResult& r) {
     md += fmt::format("Verification: {} = {} (SD {}, {} runs) against the target {}: relative error {} %.\n",
                       spec.response_name, format_significant(v.mean, 6), format_significant(v.sd, 3), v.responses.size(),
                       spec.target, format_fixed(v.relative_error_pct, 1));
+    if (!v.conditions.empty()) {
+      TextTable table;  // the paper's Table 12: each condition against its own measurement
+      table.header = {"condition", "runs", spec.response_name + " mean", "SD", "target", "relative error %"};
+      for (const ConditionVerification& c : v.conditions)
+        table.rows.push_back({c.name, std::to_string(c.responses.size()), format_significant(c.mean, 6),
+                              format_significant(c.sd, 3), format_significant(c.target, 6),
+                              format_fixed(c.relative_error_pct, 1)});
+      md += "\n" + table.markdown();
+    }
   }
   return md;
 }

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <set>
 
 #include "calibration/checked_yaml_section.h"
@@ -137,7 +139,39 @@ CalibrationSpec read_calibration_spec(const std::filesystem::path& path) {
     }
     spec.alternatives = o.get<int>("alternatives", spec.alternatives);
   }
-  if (top.has("verify")) spec.verify_replicates = top.child("verify", {"replicates"}).get<int>("replicates", 3);
+  if (top.has("verify")) {
+    const Section verify = top.child("verify", {"replicates", "conditions"});
+    spec.verify_replicates = verify.get<int>("replicates", 3);
+    if (spec.verify_replicates < 0) verify.fail(verify.node("replicates"), "verify.replicates must not be negative");
+    if (verify.has("conditions")) {
+      const YAML::Node conditions = verify.node("conditions");
+      if (!conditions.IsSequence() || conditions.size() == 0)
+        verify.fail(conditions, "verify.conditions must be a non-empty list of {name, set, target}");
+      std::set<std::string> condition_names;
+      for (std::size_t i = 0; i < conditions.size(); ++i) {
+        const Section c(conditions[i], file, fmt::format("verify.conditions[{}]", i), {"name", "set", "target"});
+        VerifyCondition condition;
+        condition.name = c.get<std::string>("name");
+        const bool folder_safe = !condition.name.empty() && std::all_of(condition.name.begin(), condition.name.end(), [](char ch) {
+          return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+        });
+        if (!folder_safe) c.fail(c.node("name"), "a condition's name names its folder: letters, digits, '_' and '-' only");
+        if (!condition_names.insert(condition.name).second)
+          c.fail(c.node("name"), fmt::format("condition '{}' appears twice", condition.name));
+        const YAML::Node sets = c.node("set");
+        if (!sets || !sets.IsMap() || sets.size() == 0) c.fail(conditions[i], "'set' must map scene keys to values");
+        for (const auto& item : sets) {
+          const auto key = item.first.as<std::string>();
+          for (const auto& factor : spec.factors)
+            if (factor.scene_key == key)
+              c.fail(sets, fmt::format("'{}' is factor '{}': a condition may not set a calibrated factor", key, factor.name));
+          condition.sets[key] = item.second.as<std::string>();
+        }
+        condition.target = c.get<double>("target");
+        spec.verify_conditions.push_back(std::move(condition));
+      }
+    }
+  }
   if (top.has("bootstrap")) {
     const Section b = top.child("bootstrap", {"replicates", "seed"});
     spec.bootstrap_replicates = b.get<int>("replicates", spec.bootstrap_replicates);

@@ -47,6 +47,14 @@ struct ResponseSurfaceStage {
   ModelOrder model = ModelOrder::quadratic;
 };
 
+// One condition the calibrated values are verified at (the paper's Table 12: each clod size), with its own
+// measured target; its sets are given to its runs on top of the calibration's.
+struct VerifyCondition {
+  std::string name;                        // a folder name: letters, digits, '_' and '-'
+  std::map<std::string, std::string> sets; // scene key -> value
+  double target = 0.0;
+};
+
 struct CalibrationSpec {
   std::filesystem::path file;              // the CAL file (paths below are relative to its folder)
   std::string name;
@@ -67,6 +75,7 @@ struct CalibrationSpec {
   SearchRegion region = SearchRegion::cube;
   int alternatives = 5;
   int verify_replicates = 3;
+  std::vector<VerifyCondition> verify_conditions;  // empty: the scene as it is, against target
   int bootstrap_replicates = 1000;
   std::uint64_t bootstrap_seed = 1;
 };

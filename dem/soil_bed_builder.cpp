@@ -111,6 +111,8 @@ std::map<std::string, double> paper_clod_diameters() {
 
 SoilBedPlan plan_soil_bed(const SoilBedRequest& q, ClodTemplateCache& cache) {
   if (q.classes.empty()) throw std::invalid_argument("soil bed: no size classes");
+  if (q.one_clod && (q.classes.size() != 1 || !q.classes[0].is_clod()))
+    throw std::invalid_argument("soil bed: one_clod needs a table of exactly one class, a clod");
   SoilBedPlan plan;
   plan.target_solid_volume_m3 = q.bin_m.prod() * q.bed_solid_fraction;
   const double v_sphere = sphere_volume(q.packing.sphere_radius_m);
@@ -129,6 +131,12 @@ SoilBedPlan plan_soil_bed(const SoilBedRequest& q, ClodTemplateCache& cache) {
       double v_mean = 0.0;
       for (const ClodTemplate* t : cc.templates) v_mean += t->solid_volume_m3() / static_cast<double>(cc.templates.size());
       cc.estimate = sc.volume_fraction * plan.target_solid_volume_m3 / v_mean;
+      // one clod: floor(1.5) = 1, and with one class every count gives the class its whole share, so the first
+      // combination tried (rounding down) is kept
+      if (q.one_clod) {
+        cc.estimate = 1.5;
+        plan.target_solid_volume_m3 = v_mean;
+      }
       clod_classes.push_back(cc);
     } else {
       fines_fraction += sc.volume_fraction;

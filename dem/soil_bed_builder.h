@@ -55,6 +55,9 @@ struct SoilBedRequest {
   double density_kg_m3 = 2680.0;      // the soil's density (the material's)
   std::uint64_t seed = 12345;         // positions, orientations and template choice
   double loose_solid_fraction = 0.2;  // of the loose arrangement the bed settles from (sets its height)
+  // A "bed" of exactly one clod (the penetrometer's and the compression test's sample): the table's only class
+  // gets one clod whatever bin_m and bed_solid_fraction say, so that one key (the clod's size) selects the test.
+  bool one_clod = false;
 };
 
 struct SoilBedClass {

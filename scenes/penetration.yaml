@@ -1,13 +1,16 @@
-# The paper's cone-penetrometer firmness test (../shared/seed/, section 2.4): one bonded clod (90 mm here; set
-# particles[0].soil_bed.classes[0].clod.diameter_m to 0.05 or 0.13 for the other two, and
-# measure.measured_firmness.column and measure.block_diameter_mm to match; docs/lab.md has the commands) of 10 mm spheres with the calibrated bonds rests on a steel plate;
-# a conical steel needle of radius 6 mm is pushed down into it at 0.01 m/s; firmness P = F / (pi r^2) against
-# depth, with the values at 5, 10, 20, 30 and 50 mm (Table 2) in summary.json's lab and the curve against the
-# paper's points in lab/firmness_curve.svg.
+# The paper's cone-penetrometer firmness test (../shared/seed/, section 2.4): one bonded clod of 10 mm spheres
+# with the calibrated bonds rests on a steel plate; a conical steel needle of radius 6 mm is pushed down into it
+# at 0.01 m/s; firmness P = F / (pi r^2) against depth, with the values at 5, 10, 20, 30 and 50 mm (Table 2) in
+# summary.json's lab and the curve against the paper's points in lab/firmness_curve.svg.
 #   ./build/rollsim run scenes/penetration.yaml
 #   ./build/rollsim compare --penetration out/penetration
-# The clod is the only class of a one-row size table (a bed of one clod), settled on the plate for 0.3 s; the
-# needle goes in at its top (at_m: highest: a round clod may roll a little on the plate).
+# One key selects the clod (90 mm here): the bin, the bed (one clod: soil_bed.one_clod), the label
+# lab.block_diameter_mm and Table 2's column follow from it. For the 50 mm clod:
+#   ./build/rollsim run scenes/penetration.yaml -o out/penetration_50 \
+#     --set 'particles[0].soil_bed.classes[0].clod.diameter_m=0.05'
+# The seed turns the clod (its orientation on the plate), so repeats at seeds 2024, 2025, ... put the needle into
+# different parts of its packing, as the lab's four penetrations of four clods. The clod settles on the plate for
+# 0.3 s; the needle goes in at its top (at_m: highest: a round clod may roll a little on the plate).
 name: penetration
 description: cone penetrometer (6 mm, 0.01 m/s) into one bonded 90 mm clod on a steel plate
 seed: 2024
@@ -40,10 +43,9 @@ walls:
 particles:
   - soil_bed:
       size_table: one_clod.csv
+      one_clod: true                  # the bed is one clod; its bin (diameter + 50 mm across) follows from its size
       classes:
-        - {size_class: clod, clod: {shape: sphere, diameter_m: 0.09}}   # one_clod.csv: the whole bed is one clod
-      bin_m: [0.14, 0.14, 0.05]
-      bed_solid_fraction: 0.16        # one 90 mm clod's solid volume in the 0.14 x 0.14 m bin
+        - {size_class: clod, clod: {shape: sphere, diameter_m: 0.09}}   # the one key of the clod's size
       loose_solid_fraction: 0.2
       sphere_diameter_m: 0.010
       clod_kind: bonded
@@ -53,8 +55,8 @@ particles:
 
 measure:
   penetrometer: {at_m: highest, material: steel, speed_m_s: 0.01, depth_m: 0.06}   # the clod's top
-  measured_firmness: {file: ../data/paper/table2_firmness_vs_depth.csv, column: block_90mm_kPa}
-  block_diameter_mm: 90      # the clod size, for rollsim compare (Table 2's column)
+  # column auto: Table 2's column of the clod's size (block_90mm_kPa here); lab.block_diameter_mm is the clod's
+  measured_firmness: {file: ../data/paper/table2_firmness_vs_depth.csv, column: auto}
 
 output:
   series_interval_s: 0.005

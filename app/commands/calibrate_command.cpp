@@ -43,6 +43,9 @@ void add_calibrate_command(CLI::App& root) {
         std::cout << fmt::format("calibrated {}: verification {} = {:.6g} against the target {} ({:+.1f} %)\n", spec.name,
                                  spec.response_name, result.verification->mean, spec.target,
                                  result.verification->relative_error_pct);
+        for (const auto& c : result.verification->conditions)
+          std::cout << fmt::format("  at {}: {} = {:.6g} (SD {:.3g}, {} runs) against {} ({:+.1f} %)\n", c.name,
+                                   spec.response_name, c.mean, c.sd, c.responses.size(), c.target, c.relative_error_pct);
       }
       std::cout << "report: " << result.report.string() << "\n";
     });

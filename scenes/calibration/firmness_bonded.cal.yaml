@@ -33,5 +33,13 @@ screening: {design: plackett_burman, runs: 12, significance: 0.05}
 steepest_ascent: {points: 5, step: 0.5, origin: low}
 response_surface: {design: box_behnken, centre_points: 5, model: quadratic}
 optimize: {region: cube, alternatives: 5}
-verify: {replicates: 4}      # Table 12: four measurements per clod size
+# Table 12: the calibrated bonds verified on each clod size against its own measurement at 30 mm, four
+# repeats each (the seed turns the clod on the plate); the pooled mean is compared with the target 201.6 kPa,
+# the mean of the three. The one key of the clod's size selects everything else (scenes/penetration.yaml).
+verify:
+  replicates: 4
+  conditions:
+    - {name: clod_50mm, set: {"particles[0].soil_bed.classes[0].clod.diameter_m": 0.05}, target: 202.9}
+    - {name: clod_90mm, set: {"particles[0].soil_bed.classes[0].clod.diameter_m": 0.09}, target: 195.4}
+    - {name: clod_130mm, set: {"particles[0].soil_bed.classes[0].clod.diameter_m": 0.13}, target: 206.5}
 bootstrap: {replicates: 1000, seed: 1}

@@ -19,7 +19,12 @@ struct OneClodScene {
   std::string time = "{step_s: auto, safety_fraction: 0.1, duration_s: 0.15}";
   double needle_speed_m_s = 0.05, needle_depth_m = 0.02;
   std::string template_cache_dir;      // empty: no cache
+  // true: the bed is soil_bed.one_clod (its bin sized from the clod, the run labelled with its size), so one key
+  // (classes[0].clod.diameter_m) selects the clod, as scenes/penetration.yaml; false: a bin of 80 mm filled to
+  // one clod's volume
+  bool one_clod = false;
   std::string text() const {
+    const std::string bin = one_clod ? "one_clod: true" : "bin_m: [0.08, 0.08, 0.03]\n      bed_solid_fraction: 0.1";
     return fmt::format(R"(name: penetration_reduced
 time: {0}
 domain: {{lo: [-0.2, -0.2, -0.02], hi: [0.3, 0.3, 0.3], outside: remove}}
@@ -43,18 +48,16 @@ particles:
   - soil_bed:
       size_table: one_clod.csv
       classes: [{{size_class: "50", clod: {{shape: sphere, diameter_m: 0.05}}}}]
-      bin_m: [0.08, 0.08, 0.03]
-      bed_solid_fraction: 0.1
+      {8}
       templates_per_class: 1
       template_seed: {2}{5}
       material: soil
 measure:
   penetrometer: {{at_m: highest, material: steel, speed_m_s: {3}, depth_m: {4}}}
-  block_diameter_mm: 50
-)",
+{9})",
                        time, bond_stiffness_N_m3, template_seed, needle_speed_m_s, needle_depth_m,
                        template_cache_dir.empty() ? std::string() : "\n      template_cache_dir: " + template_cache_dir,
-                       bond_strength_Pa, bond_disc_radius_m);
+                       bond_strength_Pa, bond_disc_radius_m, bin, one_clod ? "" : "  block_diameter_mm: 50\n");
   }
 };
 

@@ -7,6 +7,8 @@
 #include <numbers>
 #include <set>
 
+#include <fmt/format.h>
+
 #include "app/run_driver.h"
 #include "app/scene_compiler.h"
 #include "app/scene_spec.h"
@@ -257,6 +259,53 @@ TEST_F(SceneCompiler, ShippedScenesCompile) {
     EXPECT_EQ(hopper.open_edge_count(), 2 * 4 * 5);  // the inlet and the outlet rims
     EXPECT_NEAR(hopper.bounds().upper.z(), 0.2, 1e-6);
     EXPECT_LT(fs::file_size(scenes / "examples" / "meshes" / "hopper.stl"), 50u * 1024u);
+  }
+}
+
+// Issue 16: one key selects the penetrometer's clod. scenes/penetration.yaml with only the clod's diameter
+// changed builds one clod of that size in a bin around it, labels the run with its size and draws Table 2's
+// column of that size; every size settles from the same scene.
+TEST_F(SceneCompiler, OneKeySelectsThePenetrometersClod) {
+  const fs::path scene = fs::path(ROLLSIM_SOURCE_DIR) / "scenes" / "penetration.yaml";
+  for (const double d : {0.05, 0.09, 0.13}) {
+    SCOPED_TRACE(d);
+    const std::vector<std::string> sets = {fmt::format("particles[0].soil_bed.classes[0].clod.diameter_m={}", d),
+                                           "particles[0].soil_bed.template_cache_dir=" + dir_.path().string()};
+    const SceneSpec spec = load_scene(scene, sets);
+    const auto& bed = std::get<SoilBedSourceSpec>(spec.particles[0]);
+    EXPECT_NEAR(bed.request.bin_m.x(), d + 0.05, 1e-12);
+    EXPECT_NEAR(bed.request.bin_m.y(), d + 0.05, 1e-12);
+    ASSERT_TRUE(spec.measure && spec.measure->block_diameter_mm);
+    EXPECT_NEAR(*spec.measure->block_diameter_mm, 1e3 * d, 1e-9);
+    EXPECT_EQ(spec.measure->measured_column, fmt::format("block_{}mm_kPa", std::lround(1e3 * d)));
+    const CompiledScene c = compile(spec);
+    const std::set<std::int32_t> bodies(c.state.particles.body.begin(), c.state.particles.body.end());
+    EXPECT_EQ(bodies, std::set<std::int32_t>{0});  // one clod, no fines
+    // its spheres fill a ball of about d: the clod's solid volume is 0.45 to 0.75 of the ball's
+    double solid_m3 = 0;
+    for (const double r : c.state.particles.radius) solid_m3 += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    const double ball_m3 = std::numbers::pi * d * d * d / 6.0;
+    EXPECT_GT(solid_m3, 0.45 * ball_m3);
+    EXPECT_LT(solid_m3, 0.75 * ball_m3);
+  }
+}
+
+TEST_F(SceneCompiler, OneClodRefusesABinAndAColumnTheTableLacks) {
+  const fs::path scene = fs::path(ROLLSIM_SOURCE_DIR) / "scenes" / "penetration.yaml";
+  const std::string cache = "particles[0].soil_bed.template_cache_dir=" + dir_.path().string();
+  try {
+    load_scene(scene, std::vector<std::string>{cache, "particles[0].soil_bed.bin_m=[0.1, 0.1, 0.05]"});
+    ADD_FAILURE() << "a bin with one_clod was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("bin_m"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("one_clod"), std::string::npos) << e.what();
+  }
+  try {  // Table 2 has no 70 mm clod: refused when the scene is read, not after the run
+    load_scene(scene, std::vector<std::string>{cache, "particles[0].soil_bed.classes[0].clod.diameter_m=0.07"});
+    ADD_FAILURE() << "a column Table 2 lacks was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("block_70mm_kPa"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("measure.measured_firmness.column"), std::string::npos) << e.what();
   }
 }
 

@@ -8,6 +8,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <string>
+#include <utility>
+
+#include <fmt/format.h>
 
 #include "tests/app/one_clod_scene.h"
 #include "tests/app/rollsim_cli.h"
@@ -70,6 +73,7 @@ std::string firmness_scene() {
   scene.needle_speed_m_s = 0.1;
   scene.needle_depth_m = 0.032;
   scene.template_cache_dir = "templates";
+  scene.one_clod = true;  // the CAL file's verification conditions select the clod by its diameter
   return scene.text();
 }
 
@@ -98,9 +102,33 @@ TEST(ShippedCalFiles, TheStackingCalibrationRunsEndToEnd) {
 TEST(ShippedCalFiles, TheFirmnessCalibrationRunsEndToEnd) {
   ScratchDir dir;
   write_text(dir / "one_clod.csv", "size_class_mm,volume_fraction_pct\n50,100\n");
-  EXPECT_EQ(calibrate(dir, "firmness_bonded.cal.yaml", "firmness_chain.yaml", firmness_scene(), "4-verification"), 4u);
+  // The verification's three clod sizes by the CAL file's own key, smaller (40, 50 and 60 mm for 50, 90 and 130
+  // mm) so that the suite stays short.
+  std::string cal = with_scene("firmness_bonded.cal.yaml", "firmness_chain.yaml");
+  for (const auto& [from, to] : {std::pair{"diameter_m\": 0.05}", "diameter_m\": 0.04}"},
+                                 std::pair{"diameter_m\": 0.09}", "diameter_m\": 0.05}"},
+                                 std::pair{"diameter_m\": 0.13}", "diameter_m\": 0.06}"}}) {
+    const auto at = cal.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    cal.replace(at, std::string(from).size(), to);
+  }
+  write_text(dir / "firmness_chain.yaml", firmness_scene());
+  write_text(dir / "firmness_bonded.cal.yaml", cal);
+  const CliResult r = run_rollsim({"calibrate", "firmness_bonded.cal.yaml", "-o", "out", "--jobs", "2"}, dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* stage : {"1-screening", "2-steepest-ascent", "3-response-surface"})
     EXPECT_TRUE(fs::exists(dir / "out" / stage / "sweep" / "results.csv")) << stage;
+  for (const auto& [condition, block_mm] : {std::pair{"clod_50mm", 40}, std::pair{"clod_90mm", 50}, std::pair{"clod_130mm", 60}}) {
+    const fs::path results = dir / "out" / "4-verification" / condition / "sweep" / "results.csv";
+    ASSERT_TRUE(fs::exists(results)) << condition;
+    const std::string csv = read_text(results);
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5) << condition << ": four repeats and the header";
+    // the run is labelled with the clod the condition's key selected
+    const std::string summary = read_text(dir / "out" / "4-verification" / condition / "sweep" / "runs" / "row-0001" / "summary.json");
+    EXPECT_NE(summary.find(fmt::format("\"block_diameter_mm\": {}", block_mm)), std::string::npos) << condition;
+  }
+  const std::string report = read_text(dir / "out" / "report.md");
+  EXPECT_NE(report.find("| clod_130mm | 4 |"), std::string::npos) << r.output;
 }
 
 }  // namespace

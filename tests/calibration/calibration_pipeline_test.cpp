@@ -104,6 +104,50 @@ TEST_F(Calibrate, ScreeningPathAndBoxBehnkenReachTheTargetAndTheReportHasEveryTa
   EXPECT_EQ(events().size(), runs_before);
 }
 
+// The paper's Table 12: the calibrated values verified on each clod size against its own measurement. A
+// condition's key shifts the response by 10 per unit; each condition's runs land in their own folder.
+TEST_F(Calibrate, VerificationAtEachConditionAgainstItsOwnTarget) {
+  scene({{"needle.firmness_kPa", std::string(firmness) + " + 10 * clod_size"}}, 0.0, 2.0);
+  std::string text = cal_file("scene.yaml");
+  text.replace(text.find("verify: {replicates: 3}"), 23,
+               "verify:\n  replicates: 3\n  conditions:\n"
+               "    - {name: small, set: {clod.size: -1}, target: 190}\n"
+               "    - {name: large, set: {clod.size: 1}, target: 215}\n");
+  write("sizes.cal.yaml", text);
+  const CalibrationSpec spec = read_calibration_spec(path("sizes.cal.yaml"));
+  ASSERT_EQ(spec.verify_conditions.size(), 2u);
+  CalibrationRunOptions options;
+  options.out_dir = path("out");
+  options.runner = sweep_testing::fake_runner();
+  const CalibrationResult result = run_calibration(spec, options);
+  ASSERT_EQ(result.stages.size(), 5u);  // screening, path, surface, and one verification stage per condition
+  ASSERT_TRUE(result.verification.has_value());
+  const VerificationResult& v = *result.verification;
+  ASSERT_EQ(v.conditions.size(), 2u);
+  EXPECT_EQ(v.conditions[0].name, "small");
+  EXPECT_EQ(v.conditions[0].responses.size(), 3u);
+  EXPECT_NEAR(v.conditions[0].mean, 191.6, 6.0);  // the calibration's 201.6, less 10
+  EXPECT_NEAR(v.conditions[1].mean, 211.6, 6.0);
+  EXPECT_NEAR(v.conditions[1].relative_error_pct, 100.0 * (v.conditions[1].mean - 215.0) / 215.0, 1e-9);
+  EXPECT_EQ(v.responses.size(), 6u);  // the pooled runs, against the calibration's target
+  EXPECT_NEAR(v.mean, 0.5 * (v.conditions[0].mean + v.conditions[1].mean), 1e-9);
+  for (const char* name : {"small", "large"})
+    EXPECT_TRUE(std::filesystem::exists(path("out") / "4-verification" / name / "sweep" / "results.csv")) << name;
+  const std::string report = read_text_file(result.report);
+  EXPECT_NE(report.find("| small | 3 |"), std::string::npos) << report;
+  EXPECT_NE(report.find("Verification at large"), std::string::npos);
+
+  // a condition may not set a calibrated factor
+  text.replace(text.find("clod.size: 1}"), 13, "bond.kn: 2e6}");
+  write("bad.cal.yaml", text);
+  try {
+    read_calibration_spec(path("bad.cal.yaml"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("factor 'kn'"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(Calibrate, UnknownKeyInTheCalFileIsAnErrorWithFileLineAndColumn) {
   write("bad.cal.yaml", cal_file("scene.yaml") + "verify: {replicates: 3}\n");
   EXPECT_THROW(read_calibration_spec(path("bad.cal.yaml")), InputError);  // "verify" twice
