@@ -68,19 +68,31 @@ void fill_simulated(std::vector<ComparisonRow>& rows, const SimulatedValues& v) 
       double mean = 0.0;
       for (double x : a) mean += x / n;
       row.simulated = mean;
+      row.simulated_runs = a.size();
       if (a.size() > 1) {  // the sample standard deviation over the repeated seeds, and the range
         double ss = 0.0;
         for (double x : a) ss += (x - mean) * (x - mean);
+        row.simulated_sd = std::sqrt(ss / (n - 1.0));
         const auto [lo, hi] = std::minmax_element(a.begin(), a.end());
         row.condition = fmt::format("mean of {} runs, sd {:.2f} deg, range {:.1f}-{:.1f}", a.size(),
                                     std::sqrt(ss / (n - 1.0)), *lo, *hi);
       }
     }
+    std::vector<double> repeats;  // every run's value for this row
     for (const auto& [block, by_depth] : v.firmness_kPa)
       for (const auto& [depth, kPa] : by_depth) {
-        if (row.table == "table2" && row.condition == depth_condition(block, depth)) row.simulated = kPa;
-        if (row.table == "table12" && depth == 30 && row.condition == block_condition(block)) row.simulated = kPa;
+        if (row.table == "table2" && row.condition == depth_condition(block, depth)) repeats.push_back(kPa);
+        if (row.table == "table12" && depth == 30 && row.condition == block_condition(block)) repeats.push_back(kPa);
       }
+    if (!repeats.empty()) {
+      const double n = static_cast<double>(repeats.size());
+      double mean = 0.0, ss = 0.0;
+      for (double x : repeats) mean += x / n;
+      for (double x : repeats) ss += (x - mean) * (x - mean);
+      row.simulated = mean;
+      row.simulated_runs = repeats.size();
+      if (repeats.size() > 1) row.simulated_sd = std::sqrt(ss / (n - 1.0));
+    }
     if (row.table == "table13") {
       if (row.quantity == "flatness_unleveled_seedbed_mm") row.simulated = v.flatness_before_mm;
       if (row.quantity == "flatness_after_finishing_mm") row.simulated = v.flatness_after_mm;
@@ -93,13 +105,59 @@ std::string comparison_table(const std::vector<ComparisonRow>& rows) {
   auto cell = [](const std::optional<double>& v, const char* format) {
     return v ? fmt::format(fmt::runtime(format), *v) : std::string("-");
   };
-  std::string out = fmt::format("{:<9} {:<30} {:<26} {:>10} {:>10} {:>8} {:>10} {:>8}\n", "table", "quantity", "condition",
-                                "measured", "paper sim", "paper %", "rollsim", "error %");
+  std::string out = fmt::format("{:<9} {:<30} {:<26} {:>10} {:>10} {:>8} {:>10} {:>8} {:>8} {:>4}\n", "table", "quantity",
+                                "condition", "measured", "paper sim", "paper %", "rollsim", "sd", "error %", "runs");
   for (const ComparisonRow& r : rows)
-    out += fmt::format("{:<9} {:<30} {:<26} {:>10.4g} {:>10} {:>8} {:>10} {:>8}\n", r.table, r.quantity, r.condition,
-                       r.measured, cell(r.paper_simulated, "{:.4g}"), cell(r.paper_error_pct, "{:.1f}"),
-                       cell(r.simulated, "{:.4g}"), cell(r.error_pct(), "{:.1f}"));
-  out += "error % = |measured - simulated| / measured x 100, as the paper prints its errors (docs/lab.md)\n";
+    out += fmt::format("{:<9} {:<30} {:<26} {:>10.4g} {:>10} {:>8} {:>10} {:>8} {:>8} {:>4}\n", r.table, r.quantity,
+                       r.condition, r.measured, cell(r.paper_simulated, "{:.4g}"), cell(r.paper_error_pct, "{:.1f}"),
+                       cell(r.simulated, "{:.4g}"), cell(r.simulated_sd, "{:.3g}"), cell(r.error_pct(), "{:.1f}"),
+                       r.simulated_runs > 0 ? std::to_string(r.simulated_runs) : std::string("-"));
+  out += "error % = |measured - simulated| / measured x 100, as the paper prints its errors (docs/lab.md); rollsim is "
+         "the mean of the runs, sd their sample SD\n";
+  return out;
+}
+
+std::vector<FirmnessCurveCheck> firmness_curve_checks(const std::vector<ComparisonRow>& rows) {
+  std::vector<FirmnessCurveCheck> out;
+  for (int block : kBlocks) {
+    FirmnessCurveCheck c;
+    c.block_mm = block;
+    double ss = 0.0;
+    std::optional<double> at10, at30;
+    for (const ComparisonRow& r : rows) {
+      if (r.table != "table2" || !r.simulated) continue;
+      for (int depth : {5, 10, 20, 30, 50}) {
+        if (r.condition != depth_condition(block, depth)) continue;
+        ++c.points;
+        c.runs = std::max(c.runs, r.simulated_runs);
+        ss += (*r.simulated - r.measured) * (*r.simulated - r.measured);
+        if (depth == 10) at10 = r.simulated;
+        if (depth == 30) at30 = r.simulated;
+        if (depth == 50) c.firmness_50mm_kPa = r.simulated;
+        if (r.simulated_sd && *r.simulated != 0.0)
+          c.worst_standard_error_pct =
+              std::max(c.worst_standard_error_pct, 100.0 * *r.simulated_sd / std::sqrt(static_cast<double>(r.simulated_runs)) /
+                                                       std::abs(*r.simulated));
+      }
+    }
+    if (c.points == 0) continue;
+    c.rmse_kPa = std::sqrt(ss / static_cast<double>(c.points));
+    if (at10 && at30 && *at10 > 0) c.ratio_30_to_10 = *at30 / *at10;
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::string firmness_curve_checks_text(const std::vector<FirmnessCurveCheck>& checks) {
+  std::string out;
+  for (const FirmnessCurveCheck& c : checks) {
+    out += fmt::format("firmness curve, block {} mm: {} depths, {} runs, RMSE {:.1f} kPa", c.block_mm, c.points, c.runs,
+                       c.rmse_kPa);
+    if (c.ratio_30_to_10) out += fmt::format(", f(30)/f(10) {:.2f}", *c.ratio_30_to_10);
+    if (c.firmness_50mm_kPa) out += fmt::format(", f(50) {:.1f} kPa", *c.firmness_50mm_kPa);
+    if (c.runs > 1) out += fmt::format(", largest standard error {:.1f} % of its mean", c.worst_standard_error_pct);
+    out += "\n";
+  }
   return out;
 }
 

@@ -29,6 +29,9 @@ struct ComparisonRow {
   std::optional<double> paper_simulated;  // the paper's own EDEM value where it printed one
   std::optional<double> simulated;        // this tool's, from a run
   std::optional<double> paper_error_pct;  // as printed
+  // over repeated runs of one condition (seeds, as the paper's four penetrations): simulated is their mean
+  std::size_t simulated_runs = 0;
+  std::optional<double> simulated_sd = std::nullopt;  // their sample SD, with two runs or more
   // this tool's error, |m - s| / m in percent (nullopt without a simulated value)
   std::optional<double> error_pct() const;
 };
@@ -43,7 +46,8 @@ std::vector<ComparisonRow> paper_rows(const std::filesystem::path& paper_dir);
 struct SimulatedValues {
   // one angle per stacking run (repeated seeds): the row gets their mean, its condition their spread
   std::vector<double> stacking_angles_deg;
-  // firmness_kPa[block_mm][depth_mm]
+  // one entry per penetration run: (block_mm, [(depth_mm, kPa)]); runs of the same block are repeats, and
+  // each row gets their mean and SD
   std::vector<std::pair<int, std::vector<std::pair<int, double>>>> firmness_kPa;
   std::optional<double> flatness_before_mm, flatness_after_mm, firmness_50mm_kPa;  // the field run
 };
@@ -51,5 +55,21 @@ void fill_simulated(std::vector<ComparisonRow>& rows, const SimulatedValues& val
 
 // A fixed-width text table of the rows, the way `rollsim compare` prints it.
 std::string comparison_table(const std::vector<ComparisonRow>& rows);
+
+// The firmness curve of one clod size against Table 2, in the terms of the calibration's targets: the RMSE
+// over the depths both have (the 50 mm clod's 0 at 50 mm included: the needle must go through), the
+// concavity f(30) / f(10) (measured 1.52 to 1.62: at most 2 asks for the measured shape), f(50), and the
+// largest standard error of a mean (SD / sqrt(n)) relative to it.
+struct FirmnessCurveCheck {
+  int block_mm = 0;
+  std::size_t points = 0;               // depths with a simulated value
+  std::size_t runs = 0;                 // the most repeats at one depth
+  double rmse_kPa = 0.0;
+  std::optional<double> ratio_30_to_10;
+  std::optional<double> firmness_50mm_kPa;
+  double worst_standard_error_pct = 0.0;
+};
+std::vector<FirmnessCurveCheck> firmness_curve_checks(const std::vector<ComparisonRow>& rows);
+std::string firmness_curve_checks_text(const std::vector<FirmnessCurveCheck>& checks);
 
 }  // namespace rollsim::lab

@@ -2,7 +2,8 @@
 // [--csv FILE]: simulated against measured for every row of the paper's Tables 2, 12 and 13 and its
 // stacking angle (lab/paper_comparison.h), with this tool's values read from the runs' summary.json:
 //   stacking run     lab.stacking_angle_deg (several runs: their mean, with the spread in the condition)
-//   penetration run  lab.block_diameter_mm and lab.firmness_kPa_at_depth_mm.{5,10,20,30,50}
+//   penetration run  lab.block_diameter_mm and lab.firmness_kPa_at_depth_mm.{5,10,20,30,50} (runs of one size:
+//                    their mean and SD, and the curve's RMSE, f(30)/f(10) and f(50) per size)
 //   seedbed run      machine.profiles.<LINE>.flatness_before_m / flatness_after_m, lab.firmness_50mm_kPa
 // Rows without a run print "-". Keys and the error definition: docs/lab.md.
 #include <CLI/CLI.hpp>
@@ -56,7 +57,8 @@ void add_compare_command(CLI::App& root) {
   auto o = std::make_shared<CompareOptions>();
   cmd->add_option("--paper-data", o->paper_data, "Folder of the paper's table CSVs")->capture_default_str();
   cmd->add_option("--stacking", o->stacking, "Run folder of a stacking-box run (repeatable: seeds, mean and spread)");
-  cmd->add_option("--penetration", o->penetration, "Run folder of a penetration run (repeatable: one per clod size)");
+  cmd->add_option("--penetration", o->penetration,
+                  "Run folder of a penetration run (repeatable: runs of one clod size are repeats, with mean and SD)");
   cmd->add_option("--seedbed", o->seedbed, "Run folder of a seedbed-finishing run");
   cmd->add_option("--profile", o->profile, "Pin-board line of the seedbed run for flatness (default: its first)");
   cmd->add_option("--csv", o->csv, "Also write the rows as CSV");
@@ -95,15 +97,18 @@ void add_compare_command(CLI::App& root) {
     }
     rollsim::lab::fill_simulated(rows, v);
     std::cout << rollsim::lab::comparison_table(rows);
+    std::cout << rollsim::lab::firmness_curve_checks_text(rollsim::lab::firmness_curve_checks(rows));
     if (!o->csv.empty()) {
       namespace cal = rollsim::calibration;
       auto cell = [](const std::optional<double>& x) { return x ? cal::format_number(*x) : std::string(); };
       std::vector<std::vector<std::string>> out;
       for (const auto& r : rows)
         out.push_back({r.table, r.quantity, r.condition, cal::format_number(r.measured), cell(r.paper_simulated),
-                       cell(r.paper_error_pct), cell(r.simulated), cell(r.error_pct())});
+                       cell(r.paper_error_pct), cell(r.simulated), cell(r.error_pct()), cell(r.simulated_sd),
+                       std::to_string(r.simulated_runs)});
       cal::write_file_atomically(o->csv, cal::csv_text({"table", "quantity", "condition", "measured", "paper_simulated",
-                                                         "paper_error_pct", "simulated", "error_pct"},
+                                                         "paper_error_pct", "simulated", "error_pct", "simulated_sd",
+                                                         "simulated_runs"},
                                                         out));
     }
   });

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <cmath>
 
 namespace rollsim::lab {
@@ -66,6 +69,32 @@ TEST(PaperComparison, RepeatedStackingSeedsGiveTheirMeanAndSpread) {
   EXPECT_NEAR(*rows.front().simulated, 40.0, 1e-12);
   EXPECT_NEAR(*rows.front().error_pct(), 100 * 1.0 / 39.0, 1e-9);
   EXPECT_EQ(rows.front().condition, "mean of 3 runs, sd 1.73 deg, range 38.0-41.0");
+}
+
+TEST(PaperComparison, RepeatedPenetrationsGiveTheirMeanSdAndTheCurvesChecks) {
+  auto rows = paper_rows(kPaper);
+  SimulatedValues v;
+  // two repeats of the 90 mm clod at 10 and 30 mm, one at 50 mm
+  v.firmness_kPa = {{90, {{10, 110.0}, {30, 190.0}, {50, 280.0}}}, {90, {{10, 130.0}, {30, 210.0}}}};
+  fill_simulated(rows, v);
+  const auto row = std::find_if(rows.begin(), rows.end(), [](const ComparisonRow& r) {
+    return r.table == "table2" && r.condition == "block 90 mm, depth 30 mm";
+  });
+  ASSERT_NE(row, rows.end());
+  EXPECT_NEAR(*row->simulated, 200.0, 1e-12);
+  EXPECT_EQ(row->simulated_runs, 2u);
+  EXPECT_NEAR(*row->simulated_sd, std::sqrt(200.0), 1e-9);  // deviations of 10 and 10 over n - 1 = 1
+  const auto checks = firmness_curve_checks(rows);
+  ASSERT_EQ(checks.size(), 1u);
+  EXPECT_EQ(checks[0].block_mm, 90);
+  EXPECT_EQ(checks[0].points, 3u);
+  EXPECT_EQ(checks[0].runs, 2u);
+  // measured 120.3, 195.4, 274.1 against 120, 200, 280
+  const double rmse = std::sqrt((0.3 * 0.3 + 4.6 * 4.6 + 5.9 * 5.9) / 3.0);
+  EXPECT_NEAR(checks[0].rmse_kPa, rmse, 1e-9);
+  EXPECT_NEAR(*checks[0].ratio_30_to_10, 200.0 / 120.0, 1e-12);
+  EXPECT_NEAR(*checks[0].firmness_50mm_kPa, 280.0, 1e-12);
+  EXPECT_NEAR(checks[0].worst_standard_error_pct, 100.0 * std::sqrt(200.0) / std::sqrt(2.0) / 120.0, 1e-9);  // at 10 mm
 }
 
 }  // namespace
