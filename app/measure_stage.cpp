@@ -136,6 +136,12 @@ json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, co
     if (b.from_axis_m <= 2.0 * s.needle_radius_m) ++near_axis;
   }
   write_text(dir / "broken_bonds.csv", broken);
+  // a sample not at rest: the needle's speed is the scale (the paper's 0.01 m/s); a tenth of it moves the sample
+  // by a tenth of the depth during the push
+  if (r.bulk_speed_at_push_m_s > 0.1 * s.speed_m_s)
+    spdlog::warn("penetrometer: the sample was not at rest when the push started: its centre of mass moved at {:.3g} "
+                 "m/s (the needle {} m/s), its fastest sphere at {:.3g} m/s; let it settle longer",
+                 r.bulk_speed_at_push_m_s, s.speed_m_s, r.max_speed_at_push_m_s);
   if (r.bonds_at_push > 0)
     spdlog::info("penetrometer: {} of {} bonds broken, {} within two needle radii of the axis", r.broken_bonds.size(),
                  r.bonds_at_push, near_axis);
@@ -161,6 +167,8 @@ json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, co
                          {"bonds_at_push", r.bonds_at_push},
                          {"bonds_broken", r.broken_bonds.size()},
                          {"bonds_broken_within_two_needle_radii", near_axis},
+                         {"bulk_speed_at_push_m_s", r.bulk_speed_at_push_m_s},
+                         {"max_speed_at_push_m_s", r.max_speed_at_push_m_s},
                          {"files", {"lab/penetration.csv", "lab/firmness_curve.svg", "lab/broken_bonds.csv"}}};
   return out;
 }

@@ -149,6 +149,19 @@ class RunLoop {
     return true;
   }
 
+  // Whether the particles have come to rest by stop_when's measure: the kinetic energy, or the RMS speed.
+  bool at_rest(const dem::State& state) const {
+    const StopWhenSpec& stop = *spec_.time.stop_when;
+    if (stop.kinetic_energy_below_J > 0) return dem::kinetic_energy(state) < stop.kinetic_energy_below_J;
+    const dem::Particles& p = state.particles;
+    double mass = 0.0, mv2 = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      mass += p.mass[i];
+      mv2 += p.mass[i] * p.velocity[i].squaredNorm();
+    }
+    return mass > 0 && std::sqrt(mv2 / mass) < stop.rms_speed_below_m_s;
+  }
+
   void run() {
     const double dt = sim_.model().time_step_s;
     if (spec_.time.stop_when && !spec_.time.stop_when->released_by_wall.empty()) {
@@ -200,9 +213,8 @@ class RunLoop {
       const double t = state.time_s;
       if (series_.due(t, dt)) write_series();
       if (snapshots_.due(t, dt)) write_snapshot();
-      if (checks_.due(t, dt) && t >= time.stop_when->min_time_s - 0.5 * dt && released(state) &&
-          dem::kinetic_energy(state) < time.stop_when->kinetic_energy_below_J) {
-        stop_reason_ = "kinetic_energy_below";
+      if (checks_.due(t, dt) && t >= time.stop_when->min_time_s - 0.5 * dt && released(state) && at_rest(state)) {
+        stop_reason_ = time.stop_when->kinetic_energy_below_J > 0 ? "kinetic_energy_below" : "rms_speed_below";
         break;
       }
       const int stop_signal = StopRequest::signal();

@@ -126,7 +126,11 @@ using ParticleSourceSpec = std::variant<FillSourceSpec, LammpsSourceSpec, SoilBe
 
 // Stop once the kinetic energy has fallen below a threshold (a bed at rest).
 struct StopWhenSpec {
-  double kinetic_energy_below_J = 0.0;  // total translational + rotational kinetic energy, J
+  // exactly one of the two is > 0: the total translational + rotational kinetic energy, J; or the particles'
+  // root-mean-square speed sqrt(sum m v^2 / sum m), m/s, which does not depend on how much soil there is (one
+  // key, a clod's size, then selects a test whose sample must come to rest)
+  double kinetic_energy_below_J = 0.0;
+  double rms_speed_below_m_s = 0.0;
   double check_every_s = 0.01;          // simulated seconds between checks
   double min_time_s = 0.0;              // never stop before this
   double max_time_s = 0.0;              // stop here even if still moving

@@ -10,6 +10,7 @@
 
 #include "calibration/atomic_file.h"
 #include "calibration/calibration_report.h"
+#include "calibration/curve_fit.h"
 #include "calibration/design_box_behnken.h"
 #include "calibration/design_central_composite.h"
 #include "calibration/design_factorial.h"
@@ -18,6 +19,7 @@
 #include "calibration/input_error.h"
 #include "calibration/response_plots.h"
 #include "calibration/steepest_ascent.h"
+#include "calibration/summary_lookup.h"
 #include "calibration/sweep_runner.h"
 
 namespace rollsim::calibration {
@@ -38,7 +40,12 @@ class Pipeline {
     if (spec_.screening) screen();
     if (spec_.steepest_ascent) climb();
     surface();
-    if (spec_.verify_replicates > 0) verify();
+    const Eigen::VectorXd chain_solution = optimization_->level_set.nearest;
+    if (spec_.verify_replicates > 0) verification_ = verify_at(chain_solution, "");
+    if (!spec_.curve_points.empty()) {
+      fit_whole_curve(chain_solution);
+      if (spec_.verify_replicates > 0) curve_verification_ = verify_at(curve_->coded, "curve fit");
+    }
     CalibrationResult result;
     result.spec = spec_;
     result.stages = std::move(stages_);
@@ -46,6 +53,8 @@ class Pipeline {
     result.active = active_;
     result.optimization = std::move(optimization_);
     result.verification = std::move(verification_);
+    result.curve = std::move(curve_);
+    result.curve_verification = std::move(curve_verification_);
     result.report = options_.out_dir / "report.md";
     write_file_atomically(result.report, calibration_report_markdown(result));
     return result;
@@ -114,7 +123,7 @@ class Pipeline {
     const ScreeningStage& cfg = *spec_.screening;
     StageResult stage;
     stage.kind = "screening";
-    stage.dir = options_.out_dir / fmt::format("{}-screening", stages_.size() + 1);
+    stage.dir = next_folder("screening");
     if (cfg.design == "plackett_burman") {
       stage.design = plackett_burman(codings_, cfg.runs);
       stage.title = fmt::format("Screening: Plackett-Burman design, {} runs", stage.design.runs());
@@ -126,7 +135,7 @@ class Pipeline {
       stage.title = fmt::format("Screening: two-level factorial, {} runs", stage.design.runs());
     }
     if (cfg.centre_points > 0) add_centre_points(stage.design, cfg.centre_points);
-    stage.results = sweep(stage, static_cast<int>(stages_.size()));
+    stage.results = sweep(stage, folder_index());
     stage.fit = fit(stage, ModelOrder::linear);
     // Keep the factors whose main effect is significant; the others stay at their centre from now on.
     const auto& terms = stage.fit->anova.terms;
@@ -204,9 +213,9 @@ class Pipeline {
     stage.kind = "steepest_ascent";
     stage.title = fmt::format("Steepest {}: {} runs along the screening gradient", path.ascend ? "ascent" : "descent",
                               cfg.points);
-    stage.dir = options_.out_dir / fmt::format("{}-steepest-ascent", stages_.size() + 1);
+    stage.dir = next_folder("steepest-ascent");
     stage.design = active_only(full);
-    stage.results = sweep(stage, static_cast<int>(stages_.size()));
+    stage.results = sweep(stage, folder_index());
     // Recentre on the path run nearest the target; one path step becomes the new half range.
     const auto y = stage.results.numbers(stage.results.column(spec_.response_name));
     std::size_t best = 0;
@@ -258,7 +267,7 @@ class Pipeline {
     const ResponseSurfaceStage& cfg = spec_.response_surface;
     StageResult stage;
     stage.kind = "response_surface";
-    stage.dir = options_.out_dir / fmt::format("{}-response-surface", stages_.size() + 1);
+    stage.dir = next_folder("response-surface");
     const auto factors = active_codings();
     if (cfg.design == "central_composite") {
       stage.design = central_composite(factors, cfg.alpha, cfg.centre_points);
@@ -272,7 +281,7 @@ class Pipeline {
       add_centre_points(stage.design, cfg.centre_points);
       stage.title = fmt::format("Response surface: {}-level factorial, {} runs", cfg.levels, stage.design.runs());
     }
-    stage.results = sweep(stage, static_cast<int>(stages_.size()));
+    stage.results = sweep(stage, folder_index());
     stage.fit = fit(stage, cfg.model);
     OptimizationRequest request;
     request.target = spec_.target;
@@ -287,17 +296,21 @@ class Pipeline {
       stage.notes.push_back("the target is not reached inside the region: the verification runs at the closest point");
     }
     stage.plots = write_fit_plots(*stage.fit, stage.dir / "plots", spec_.target, optimization_->level_set.nearest);
+    surface_stage_ = stages_.size();
     stages_.push_back(std::move(stage));
   }
 
-  // The replicates at the calibrated settings: at the scene as it is, or at each of verify.conditions (each in
-  // its own folder of the stage, with the same seeds), each against its own target.
-  void verify() {
-    // copied: the stages pushed below may move the last stage's fit
-    const auto factors = stages_.back().fit->fit.data.factors;
-    const std::vector<double> solution = real_settings(*stages_.back().fit, optimization_->level_set.nearest);
-    const int stage_index = static_cast<int>(stages_.size());
-    const auto stage_dir = options_.out_dir / fmt::format("{}-verification", stages_.size() + 1);
+  // The replicates at coded settings of the last response-surface stage (the chain's solution, or the curve
+  // fit's): at the scene as it is, or at each of verify.conditions (each in its own folder of the stage, with the
+  // same seeds), each against its own target. `what` names the settings in titles ("" for the chain's own).
+  VerificationResult verify_at(const Eigen::VectorXd& coded, const std::string& what) {
+    const StageResult& surface_stage = stages_[surface_stage_];
+    // copied: the stages pushed below may move the surface stage's fit
+    const auto factors = surface_stage.fit->fit.data.factors;
+    const std::vector<double> solution = real_settings(*surface_stage.fit, coded);
+    const auto stage_dir = next_folder(what.empty() ? "verification" : "curve-fit-verification");
+    const int stage_index = folder_index();
+    const std::string settings = what.empty() ? "the calibrated settings" : "the " + what + "'s settings";
     std::vector<VerifyCondition> conditions = spec_.verify_conditions;
     const bool named = !conditions.empty();
     if (!named) conditions.push_back({"", {}, spec_.target});
@@ -305,13 +318,12 @@ class Pipeline {
     for (const VerifyCondition& condition : conditions) {
       StageResult stage;
       stage.kind = "verification";
-      stage.title = named ? fmt::format("Verification at {}: {} runs at the calibrated settings", condition.name,
-                                        spec_.verify_replicates)
-                          : fmt::format("Verification: {} runs at the calibrated settings", spec_.verify_replicates);
+      stage.title = named ? fmt::format("Verification at {}: {} runs at {}", condition.name, spec_.verify_replicates, settings)
+                          : fmt::format("Verification: {} runs at {}", spec_.verify_replicates, settings);
       stage.dir = named ? stage_dir / condition.name : stage_dir;
       stage.design.kind = "verification";
       stage.design.factors = factors;
-      stage.design.coded = optimization_->level_set.nearest.transpose().replicate(spec_.verify_replicates, 1);
+      stage.design.coded = coded.transpose().replicate(spec_.verify_replicates, 1);
       stage.design.point_type.assign(static_cast<std::size_t>(spec_.verify_replicates), "verification");
       set_standard_order(stage.design);
       stage.results = sweep(stage, stage_index, condition.sets);
@@ -335,7 +347,102 @@ class Pipeline {
     v.relative_error_pct = 100.0 * (v.mean - spec_.target) / spec_.target;
     std::size_t next = 0;
     for (std::size_t f = 0; f < codings_.size(); ++f) v.settings.push_back(active_[f] ? solution[next++] : codings_[f].centre);
-    verification_ = v;
+    return v;
+  }
+
+  // Beyond the paper: every measured point of the curve (spec.curve_points) read from the response-surface
+  // stage's runs, a quadratic surface for each, and the settings that minimise their weighted misses together.
+  void fit_whole_curve(const Eigen::VectorXd& chain_solution) {
+    const StageResult& surface_stage = stages_[surface_stage_];
+    StageResult stage;
+    stage.kind = "curve_fit";
+    stage.title = fmt::format("Whole-curve fit: {} measured points by weighted least squares on the response surfaces",
+                              spec_.curve_points.size());
+    stage.dir = next_folder("curve-fit");
+    std::filesystem::create_directories(stage.dir);
+    stage.design = surface_stage.design;
+    stage.results = surface_stage.results;
+    // every point's value from each run's summary.json, as a column of the stage's table
+    const std::size_t run_column = stage.results.column("run");
+    for (const CurvePoint& point : spec_.curve_points) {
+      stage.results.header.push_back(point.name);
+      for (std::size_t r = 0; r < stage.results.row_count(); ++r) {
+        const auto run = static_cast<int>(stage.results.number(r, run_column));
+        const auto summary_path =
+            surface_stage.dir / "sweep" / "runs" / fmt::format("row-{:04d}", run) / "summary.json";
+        const double value = lookup_response(read_summary(summary_path), point.key, summary_path.string());
+        stage.results.rows[r].push_back(CsvCell{format_number(value), 0, 0});
+      }
+    }
+    {
+      std::vector<std::vector<std::string>> rows;
+      for (const auto& row : stage.results.rows) {
+        rows.emplace_back();
+        for (const CsvCell& cell : row) rows.back().push_back(cell.text);
+      }
+      write_file_atomically(stage.dir / "results.csv", csv_text(stage.results.header, rows));
+    }
+    std::vector<std::string> names;
+    std::map<std::string, FactorCoding> codings;
+    for (const auto& f : stage.design.factors) {
+      names.push_back(f.name);
+      codings[f.name] = f;
+    }
+    CurveFitRequest request;
+    request.lower = optimization_->lower;
+    request.upper = optimization_->upper;
+    CurveCalibration curve;
+    for (const CurvePoint& point : spec_.curve_points) {
+      FitDataSource source = fit_data_from_table(stage.results, point.name, names, codings);
+      FitReport report = make_fit_report(fit_response_surface(std::move(source.data), spec_.response_surface.model),
+                                         std::move(source.coding_sources));
+      write_file_atomically(stage.dir / ("fit_" + point.name + ".json"), fit_report_json(report).dump(2) + "\n");
+      write_file_atomically(stage.dir / ("fit_" + point.name + ".txt"), fit_report_text(report));
+      CurvePointFit fitted;
+      fitted.point = point;
+      fitted.r2 = report.statistics.r2;
+      fitted.adj_r2 = report.statistics.adj_r2;
+      fitted.pred_r2 = report.statistics.pred_r2;
+      fitted.at_level_set = report.fit.surface().value(chain_solution);
+      curve.points.push_back(fitted);
+      request.surfaces.push_back(report.fit.surface());
+      request.targets.push_back(point.target);
+      request.sd.push_back(point.sd);
+    }
+    const CurveFitResult minimum = fit_curve(request);
+    curve.coded = minimum.coded;
+    curve.objective = minimum.objective;
+    curve.rms_miss = minimum.rms_miss;
+    curve.at_bound = minimum.at_bound;
+    double ss = 0.0;
+    for (std::size_t i = 0; i < curve.points.size(); ++i) {
+      curve.points[i].at_curve_fit = minimum.predicted[i];
+      ss += std::pow(curve.points[i].at_level_set - curve.points[i].point.target, 2);
+    }
+    curve.rms_miss_level_set = std::sqrt(ss / static_cast<double>(curve.points.size()));
+    const std::vector<double> solution = real_settings(*surface_stage.fit, curve.coded);
+    std::size_t next = 0;
+    for (std::size_t f = 0; f < codings_.size(); ++f) curve.settings.push_back(active_[f] ? solution[next++] : codings_[f].centre);
+    for (std::size_t f = 0, a = 0; f < codings_.size(); ++f)
+      if (active_[f] && curve.at_bound[a++])
+        stage.notes.push_back(fmt::format("the minimum lies on the search region's bound in {}: the curve asks for "
+                                          "more than the region holds", spec_.factors[f].name));
+    write_file_atomically(stage.dir / "curve_fit.json", curve_json(curve).dump(2) + "\n");
+    curve_ = std::move(curve);
+    stages_.push_back(std::move(stage));
+  }
+
+  nlohmann::ordered_json curve_json(const CurveCalibration& c) const {
+    nlohmann::ordered_json j;
+    j["objective"] = c.objective;
+    j["rms_miss"] = c.rms_miss;
+    j["rms_miss_at_level_set_solution"] = c.rms_miss_level_set;
+    for (std::size_t f = 0; f < spec_.factors.size(); ++f) j["settings"][spec_.factors[f].name] = c.settings[f];
+    for (const CurvePointFit& p : c.points)
+      j["points"].push_back({{"key", p.point.key}, {"name", p.point.name}, {"target", p.point.target}, {"sd", p.point.sd},
+                             {"r2", p.r2}, {"adj_r2", p.adj_r2}, {"pred_r2", p.pred_r2},
+                             {"at_level_set_solution", p.at_level_set}, {"at_curve_fit", p.at_curve_fit}});
+    return j;
   }
 
   // sample mean and SD (n - 1)
@@ -355,6 +462,16 @@ class Pipeline {
   std::vector<StageResult> stages_;
   std::optional<OptimizationReport> optimization_;
   std::optional<VerificationResult> verification_;
+  std::optional<CurveCalibration> curve_;
+  std::optional<VerificationResult> curve_verification_;
+  std::size_t surface_stage_ = 0;  // index in stages_ of the response-surface stage
+  // Each stage's folder is numbered in the order run (a verification with conditions is one folder of several
+  // stages); the folder's number less one is also its block of seeds.
+  int folders_ = 0;
+  std::filesystem::path next_folder(const std::string& name) {
+    return options_.out_dir / fmt::format("{}-{}", ++folders_, name);
+  }
+  int folder_index() const { return folders_ - 1; }
 };
 
 }  // namespace

@@ -58,6 +58,25 @@ struct VerificationResult {
   std::vector<ConditionVerification> conditions;  // one per spec.verify_conditions, in their order
 };
 
+// The whole-curve fit (spec.curve_points): one quadratic surface per measured point over the last stage's runs,
+// and the settings minimising sum ((f_i - y_i) / sd_i)^2 in the same region (calibration/curve_fit.h).
+struct CurvePointFit {
+  CurvePoint point;
+  double r2 = 0.0, adj_r2 = 0.0, pred_r2 = 0.0;  // of its surface
+  double at_level_set = 0.0;    // predicted at the chain's own solution (the single target's)
+  double at_curve_fit = 0.0;    // predicted at the curve's minimum
+};
+
+struct CurveCalibration {
+  std::vector<CurvePointFit> points;
+  Eigen::VectorXd coded;           // the minimum, coded as the last stage
+  std::vector<double> settings;    // real units, every factor (inactive ones at their centre)
+  std::vector<bool> at_bound;      // per active factor
+  double objective = 0.0;          // S at the minimum
+  double rms_miss = 0.0;           // sqrt(mean (f_i - y_i)^2) there, predicted
+  double rms_miss_level_set = 0.0; // the same at the chain's own solution
+};
+
 struct CalibrationResult {
   CalibrationSpec spec;
   std::vector<StageResult> stages;
@@ -65,6 +84,8 @@ struct CalibrationResult {
   std::vector<bool> active;
   std::optional<OptimizationReport> optimization;  // of the last stage's fit
   std::optional<VerificationResult> verification;
+  std::optional<CurveCalibration> curve;                  // with spec.curve_points
+  std::optional<VerificationResult> curve_verification;   // the verification repeated at the curve's minimum
   std::filesystem::path report;
 };
 

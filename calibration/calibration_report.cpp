@@ -50,6 +50,44 @@ std::string fit_section(const FitReport& fit) {
   return md;
 }
 
+std::string curve_section(const CalibrationSpec& spec, const CurveCalibration& c) {
+  std::string md = "Each measured point has its own quadratic surface over the response-surface stage's runs (its "
+                   "ANOVA in `fit_<column>.txt`); the settings below minimise sum ((f_i - y_i) / sd_i)^2 over the same "
+                   "region. Predicted values, at the single target's solution and at the curve's minimum:\n\n";
+  TextTable points;
+  points.header = {"point", "measured", "sd", "R^2", "pred R^2", "at the level-set solution", "at the curve fit"};
+  for (const CurvePointFit& p : c.points)
+    points.rows.push_back({"`" + p.point.key + "`", format_significant(p.point.target, 6), format_significant(p.point.sd, 3),
+                           format_fixed(p.r2, 4), format_fixed(p.pred_r2, 4), format_significant(p.at_level_set, 5),
+                           format_significant(p.at_curve_fit, 5)});
+  md += points.markdown() + "\n";
+  md += fmt::format("Predicted RMS miss over the points: {} at the level-set solution, {} at the curve fit (S = {}).\n\n",
+                    format_significant(c.rms_miss_level_set, 4), format_significant(c.rms_miss, 4),
+                    format_significant(c.objective, 4));
+  TextTable settings;
+  settings.header = {"Factor", "curve-fit value"};
+  for (std::size_t f = 0; f < spec.factors.size(); ++f)
+    settings.rows.push_back({spec.factors[f].name, format_significant(c.settings[f], 6)});
+  md += settings.markdown() + "\n";
+  return md;
+}
+
+// A verification's pooled figure and, with conditions, its Table 12.
+std::string verification_text(const CalibrationSpec& spec, const VerificationResult& v) {
+  std::string md = fmt::format("Verification: {} = {} (SD {}, {} runs) against the target {}: relative error {} %.\n",
+                               spec.response_name, format_significant(v.mean, 6), format_significant(v.sd, 3),
+                               v.responses.size(), spec.target, format_fixed(v.relative_error_pct, 1));
+  if (!v.conditions.empty()) {
+    TextTable table;  // the paper's Table 12: each condition against its own measurement
+    table.header = {"condition", "runs", spec.response_name + " mean", "SD", "target", "relative error %"};
+    for (const ConditionVerification& c : v.conditions)
+      table.rows.push_back({c.name, std::to_string(c.responses.size()), format_significant(c.mean, 6),
+                            format_significant(c.sd, 3), format_significant(c.target, 6), format_fixed(c.relative_error_pct, 1)});
+    md += "\n" + table.markdown();
+  }
+  return md;
+}
+
 }  // namespace
 
 std::string calibration_report_markdown(const CalibrationResult& r) {
@@ -76,7 +114,11 @@ std::string calibration_report_markdown(const CalibrationResult& r) {
   int number = 0;
   for (const StageResult& stage : r.stages) {
     md += fmt::format("## {}. {}\n\n", ++number, stage.title);
-    md += fmt::format("Runs in `{}`.\n\n", (stage.dir.lexically_relative(base) / "sweep" / "runs").generic_string());
+    if (stage.kind == "curve_fit")
+      md += fmt::format("The response-surface stage's runs, with every measured point's value from their summaries "
+                        "(`{}`).\n\n", (stage.dir.lexically_relative(base) / "results.csv").generic_string());
+    else
+      md += fmt::format("Runs in `{}`.\n\n", (stage.dir.lexically_relative(base) / "sweep" / "runs").generic_string());
     md += results_table(stage).markdown() + "\n";
     if (stage.kind == "steepest_ascent") {
       TextTable errors;
@@ -93,6 +135,7 @@ std::string calibration_report_markdown(const CalibrationResult& r) {
     if (!stage.notes.empty()) md += "\n";
     for (const auto& plot : stage.plots) md += fmt::format("![{}]({})\n", plot, relative_path(stage, base, plot));
     if (!stage.plots.empty()) md += "\n";
+    if (stage.kind == "curve_fit" && r.curve) md += curve_section(spec, *r.curve);
     if (stage.kind == "response_surface" && r.optimization && stage.fit) {
       const OptimizationTables tables = optimization_tables(*stage.fit, *r.optimization);
       md += fmt::format("### Settings that hit the target {} = {}\n\n", spec.response_name, spec.target);
@@ -118,18 +161,15 @@ std::string calibration_report_markdown(const CalibrationResult& r) {
       result.rows.push_back({spec.factors[f].name, format_significant(v.settings[f], 6)});
     }
     md += result.markdown() + "\n";
-    md += fmt::format("Verification: {} = {} (SD {}, {} runs) against the target {}: relative error {} %.\n",
-                      spec.response_name, format_significant(v.mean, 6), format_significant(v.sd, 3), v.responses.size(),
-                      spec.target, format_fixed(v.relative_error_pct, 1));
-    if (!v.conditions.empty()) {
-      TextTable table;  // the paper's Table 12: each condition against its own measurement
-      table.header = {"condition", "runs", spec.response_name + " mean", "SD", "target", "relative error %"};
-      for (const ConditionVerification& c : v.conditions)
-        table.rows.push_back({c.name, std::to_string(c.responses.size()), format_significant(c.mean, 6),
-                              format_significant(c.sd, 3), format_significant(c.target, 6),
-                              format_fixed(c.relative_error_pct, 1)});
-      md += "\n" + table.markdown();
-    }
+    md += verification_text(spec, v);
+  }
+  if (r.curve_verification) {
+    md += "\n## Result of the whole-curve fit\n\n";
+    TextTable result;
+    result.header = {"Factor", "curve-fit value"};
+    for (std::size_t f = 0; f < spec.factors.size(); ++f)
+      result.rows.push_back({spec.factors[f].name, format_significant(r.curve_verification->settings[f], 6)});
+    md += result.markdown() + "\n" + verification_text(spec, *r.curve_verification);
   }
   return md;
 }

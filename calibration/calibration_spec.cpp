@@ -74,7 +74,7 @@ CalibrationSpec read_calibration_spec(const std::filesystem::path& path) {
   const YAML::Node root = load_yaml_file(file, "CAL file");
   const Section top(root, file, "",
                     {"name", "description", "scene", "response", "target", "set", "seed", "jobs", "factors", "screening",
-                     "steepest_ascent", "response_surface", "optimize", "verify", "bootstrap"});
+                     "steepest_ascent", "response_surface", "optimize", "verify", "curve", "bootstrap"});
   CalibrationSpec spec;
   spec.file = path;
   const auto folder = path.parent_path();
@@ -170,6 +170,27 @@ CalibrationSpec read_calibration_spec(const std::filesystem::path& path) {
         condition.target = c.get<double>("target");
         spec.verify_conditions.push_back(std::move(condition));
       }
+    }
+  }
+  if (top.has("curve")) {
+    const Section curve = top.child("curve", {"points"});
+    const YAML::Node points = curve.node("points");
+    if (!points || !points.IsSequence() || points.size() == 0)
+      curve.fail(points ? points : top.node("curve"), "curve.points must be a non-empty list of {key, target, sd}");
+    std::set<std::string> columns{spec.response_name};
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Section c(points[i], file, fmt::format("curve.points[{}]", i), {"key", "name", "target", "sd"});
+      CurvePoint point;
+      point.key = c.get<std::string>("key");
+      std::string default_column = "curve_" + point.key;
+      for (char& ch : default_column)
+        if (ch == '.' || ch == '/') ch = '_';
+      point.name = c.get<std::string>("name", default_column);
+      point.target = c.get<double>("target");
+      point.sd = c.get<double>("sd", 1.0);
+      if (!(point.sd > 0.0)) c.fail(c.node("sd"), "sd must be positive");
+      if (!columns.insert(point.name).second) c.fail(points[i], fmt::format("column '{}' is named twice", point.name));
+      spec.curve_points.push_back(std::move(point));
     }
   }
   if (top.has("bootstrap")) {

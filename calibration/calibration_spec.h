@@ -55,6 +55,15 @@ struct VerifyCondition {
   double target = 0.0;
 };
 
+// One measured point of a curve the calibration also fits as a whole (beyond the paper: every depth of
+// Table 2, not only 30 mm): a response key of the runs, its measured value and the scale of its weight.
+struct CurvePoint {
+  std::string key;      // in summary.json, e.g. lab.firmness_kPa_at_depth_mm.10
+  std::string name;     // column name (default: the key with '.' -> '_')
+  double target = 0.0;
+  double sd = 1.0;      // residuals are divided by it (response units): equal sd is least squares in those units
+};
+
 struct CalibrationSpec {
   std::filesystem::path file;              // the CAL file (paths below are relative to its folder)
   std::string name;
@@ -76,6 +85,7 @@ struct CalibrationSpec {
   int alternatives = 5;
   int verify_replicates = 3;
   std::vector<VerifyCondition> verify_conditions;  // empty: the scene as it is, against target
+  std::vector<CurvePoint> curve_points;  // empty: no whole-curve fit
   int bootstrap_replicates = 1000;
   std::uint64_t bootstrap_seed = 1;
 };

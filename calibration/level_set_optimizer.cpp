@@ -1,5 +1,7 @@
 #include "calibration/level_set_optimizer.h"
 
+#include "calibration/halton_points.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -104,18 +106,6 @@ Eigen::VectorXd push_coordinate(const PolynomialSurface& f, const LevelSetOption
   return x;
 }
 
-// Halton points: low-discrepancy, deterministic, and as even in 7 dimensions as in 2.
-double radical_inverse(std::uint64_t index, std::uint64_t base) {
-  double inverse = 1.0 / static_cast<double>(base);
-  double value = 0.0;
-  double scale = inverse;
-  while (index > 0) {
-    value += static_cast<double>(index % base) * scale;
-    index /= base;
-    scale *= inverse;
-  }
-  return value;
-}
 
 }  // namespace
 
@@ -139,8 +129,7 @@ LevelSetResult solve_level_set(const PolynomialSurface& f, const LevelSetOptions
   const Eigen::Index k = o.lower.size();
   if (k == 0 || o.upper.size() != k) throw InputError("optimize: the search region has no factors");
   if (((o.upper - o.lower).array() <= 0.0).any()) throw InputError("optimize: the search region is empty");
-  static constexpr std::array<std::uint64_t, 12> primes{2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37};
-  if (k > static_cast<Eigen::Index>(primes.size())) throw InputError("optimize: at most 12 factors");
+  if (k > 12) throw InputError("optimize: at most 12 factors");
   const int samples = o.samples > 0 ? o.samples : static_cast<int>(500 * k);
 
   LevelSetResult result;
@@ -149,10 +138,7 @@ LevelSetResult solve_level_set(const PolynomialSurface& f, const LevelSetOptions
   Eigen::VectorXd closest;
   double closest_miss = std::numeric_limits<double>::infinity();
   for (int s = 0; s < samples; ++s) {
-    Eigen::VectorXd x(k);
-    for (Eigen::Index i = 0; i < k; ++i) {
-      x(i) = o.lower(i) + (o.upper(i) - o.lower(i)) * radical_inverse(static_cast<std::uint64_t>(s) + 1, primes[static_cast<std::size_t>(i)]);
-    }
+    const Eigen::VectorXd x = halton_point(static_cast<std::uint64_t>(s) + 1, o.lower, o.upper);
     const double value = f.value(x);
     result.sampled_min = std::min(result.sampled_min, value);
     result.sampled_max = std::max(result.sampled_max, value);

@@ -308,6 +308,16 @@ State place_soil_bed(const SoilBedRequest& q, const SoilBedPlan& plan, ClodTempl
       add_clod(state, t, centre, random_rotation(rng), q.material, q.density_kg_m3, body++, id, q.clod_kind);
       id += static_cast<ParticleId>(t.size());
     }
+    if (q.one_clod && state.particles.size() > 0) {
+      // the sample lies on its plate, as the lab sets it down: lowered until its lowest sphere touches the floor,
+      // rather than dropped from a random height (a stiff bonded clod dropped by a few millimetres hops on
+      // the plate for seconds: its spheres' contact damping acts on their own mass, not the clod's)
+      double lowest = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < state.particles.size(); ++i)
+        lowest = std::min(lowest, state.particles.position[i].z() - state.particles.radius[i]);
+      for (auto& x : state.particles.position) x.z() -= lowest;
+      for (auto& x : state.clumps.position) x.z() -= lowest;  // a rigid clod's centre with its members
+    }
     if (loose_height) *loose_height = height;
     return state;
   }

@@ -1,5 +1,7 @@
 #include "lab/penetrometer.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <map>
@@ -147,6 +149,17 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
   std::map<dem::ParticleId, Vec3> start_position;
   for (std::size_t i = 0; i < sim.state().particles.size(); ++i)
     start_position[sim.state().particles.id[i]] = sim.state().particles.position[i];
+  {
+    const dem::Particles& q = sim.state().particles;
+    double mass = 0.0;
+    Vec3 momentum = Vec3::Zero();
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      mass += q.mass[i];
+      momentum += q.mass[i] * q.velocity[i];
+      out.max_speed_at_push_m_s = std::max(out.max_speed_at_push_m_s, q.velocity[i].norm());
+    }
+    out.bulk_speed_at_push_m_s = mass > 0 ? momentum.norm() / mass : 0.0;
+  }
   std::optional<double> contact_z;
   for (std::int64_t k = 0; k < push_steps; k += steps_per_sample) {
     sim.advance(std::min(steps_per_sample, push_steps - k));
@@ -159,6 +172,12 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
     if (contact_z && tip <= *contact_z - s.depth_m) break;
   }
   out.steps = sim.state().step;
+  if (!contact_z)
+    throw std::runtime_error(fmt::format(
+        "penetrometer: the needle at ({:.4f}, {:.4f}) m went {:.1f} mm down and met no soil: the sample moved from "
+        "under it (its centre of mass moved at {:.3g} m/s when the push started, its fastest sphere at {:.3g} m/s); "
+        "let it come to rest before the test (a longer time.duration_s, or time.stop_when with rms_speed_below_m_s)",
+        s.x_m, s.y_m, 1e3 * travel, out.bulk_speed_at_push_m_s, out.max_speed_at_push_m_s));
   {
     const auto bonds_after = bond_ids();
     std::set<dem::ParticleId> present;

@@ -57,10 +57,15 @@ struct PenetrometerResult {
   };
   std::size_t bonds_at_push = 0;
   std::vector<BrokenBond> broken_bonds;
+  // How still the column was when the push started: the speed of its centre of mass and the fastest sphere's.
+  // The lab tests a sample at rest; a clod still hopping or rolling on its plate moves from under the needle.
+  double bulk_speed_at_push_m_s = 0.0;
+  double max_speed_at_push_m_s = 0.0;
 };
 
 // progress(fraction in [0, 1]) every sample. Throws std::invalid_argument for a material that is not in the
-// model, a probe point with no soil under it, or non-positive settings.
+// model, a probe point with no soil under it, or non-positive settings; std::runtime_error when the needle's
+// whole travel met no soil (the sample moved away from under it: nothing was measured).
 PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::State& bed, const PenetrometerSettings& settings,
                                     const std::function<void(double)>& progress = {});
 

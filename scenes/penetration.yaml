@@ -19,7 +19,9 @@ seed: 2024
 # turns at 0.193 T_R's limit, and the push blew up at 0.2 T_R), or 0.2 T_R where the bonds are softer
 time:
   step_s: auto
-  duration_s: 0.3
+  # the clod is set down on the plate and the test starts once it is at rest: its spheres' RMS speed below a
+  # tenth of the needle's (whatever its size); a stiff bonded clod rings on its few plate contacts for a while
+  stop_when: {rms_speed_below_m_s: 0.001, check_every_s: 0.01, min_time_s: 0.05, max_time_s: 3.0}
 
 # The clod lies alone on the plate, as in the paper (no side walls: measure.penetrometer.side_walls auto); a piece
 # the needle breaks off may roll away across the plate, and one that leaves this room is removed, as EDEM does.

@@ -47,6 +47,16 @@ void add_calibrate_command(CLI::App& root) {
           std::cout << fmt::format("  at {}: {} = {:.6g} (SD {:.3g}, {} runs) against {} ({:+.1f} %)\n", c.name,
                                    spec.response_name, c.mean, c.sd, c.responses.size(), c.target, c.relative_error_pct);
       }
+      if (result.curve)
+        std::cout << fmt::format("whole-curve fit of {} points: predicted RMS miss {:.4g} (the level-set solution's {:.4g})\n",
+                                 result.curve->points.size(), result.curve->rms_miss, result.curve->rms_miss_level_set);
+      if (result.curve_verification) {
+        std::cout << fmt::format("  its verification {} = {:.6g} against the target {} ({:+.1f} %)\n", spec.response_name,
+                                 result.curve_verification->mean, spec.target, result.curve_verification->relative_error_pct);
+        for (const auto& c : result.curve_verification->conditions)
+          std::cout << fmt::format("  at {}: {} = {:.6g} (SD {:.3g}, {} runs) against {} ({:+.1f} %)\n", c.name,
+                                   spec.response_name, c.mean, c.sd, c.responses.size(), c.target, c.relative_error_pct);
+      }
       std::cout << "report: " << result.report.string() << "\n";
     });
   });

@@ -42,4 +42,14 @@ verify:
     - {name: clod_50mm, set: {"particles[0].soil_bed.classes[0].clod.diameter_m": 0.05}, target: 202.9}
     - {name: clod_90mm, set: {"particles[0].soil_bed.classes[0].clod.diameter_m": 0.09}, target: 195.4}
     - {name: clod_130mm, set: {"particles[0].soil_bed.classes[0].clod.diameter_m": 0.13}, target: 206.5}
+# Beyond the paper: the whole measured curve (Table 2's average over the three clods, as the target 201.6 kPa is),
+# each depth its own quadratic surface over the Box-Behnken runs, the settings minimising the sum of squared
+# misses in kPa (equal sd: the RMSE), then the same verification at those settings.
+curve:
+  points:
+    - {key: lab.firmness_kPa_at_depth_mm.5, target: 91.1}
+    - {key: lab.firmness_kPa_at_depth_mm.10, target: 128.5}
+    - {key: lab.firmness_kPa_at_depth_mm.20, target: 178.0}
+    - {key: lab.firmness_kPa_at_depth_mm.30, target: 201.6}
+    - {key: lab.firmness_kPa_at_depth_mm.50, target: 283.9}
 bootstrap: {replicates: 1000, seed: 1}

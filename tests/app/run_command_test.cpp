@@ -188,6 +188,33 @@ TEST_F(RunCommand, StopsWhenTheBedIsAtRest) {
   EXPECT_GT(s["contacts_per_particle"].get<double>(), 2.0);
 }
 
+// The size-free rest criterion: the spheres' RMS speed sqrt(sum m v^2 / sum m) below 1 mm/s, checked every 5 ms;
+// the state it stopped in (the last snapshot) has it.
+TEST_F(RunCommand, StopsWhenTheSpheresRmsSpeedIsBelowTheThreshold) {
+  const json s = run(tiny_scene({{5, "  stop_when: {rms_speed_below_m_s: 0.001, check_every_s: 0.005, "
+                                     "min_time_s: 0.02, max_time_s: 2.0}"}}),
+                     "out");
+  EXPECT_EQ(s["stop_reason"], "rms_speed_below");
+  const double t = s["simulated_time_s"].get<double>();
+  EXPECT_GT(t, 0.1);
+  EXPECT_LT(t, 2.0);
+  EXPECT_NEAR(std::remainder(t, 0.005), 0.0, 1e-9);
+  // the last snapshot is the state it stopped in: equal spheres, so the RMS speed is sqrt(mean v^2)
+  const auto file = dir_ / "out" / "run.h5";
+  const auto last = dem::io::read_particle_snapshot(file, dem::io::snapshot_count(file) - 1);
+  ASSERT_EQ(last.velocity_m_s.size(), 120u);
+  double v2 = 0.0;
+  for (const double v : last.velocity_m_s) v2 += v * v / 40.0;
+  EXPECT_LT(std::sqrt(v2), 0.001);
+  EXPECT_GT(std::sqrt(v2), 0.0);
+  // exactly one of the two criteria
+  write_text(dir_ / "both.yaml", tiny_scene({{5, "  stop_when: {rms_speed_below_m_s: 0.001, kinetic_energy_below_J: 1e-8, "
+                                                 "max_time_s: 2.0}"}}));
+  const CliResult r = run_rollsim({"run", "both.yaml", "-o", "both"}, dir_.path());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("rms_speed_below_m_s"), std::string::npos) << r.output;
+}
+
 TEST_F(RunCommand, StopsAtMaxTimeWhenNeverAtRest) {
   const json s = run(tiny_scene({{5, "  stop_when: {kinetic_energy_below_J: 1.0e-30, max_time_s: 0.003}"}}), "out");
   EXPECT_EQ(s["stop_reason"], "max_time");

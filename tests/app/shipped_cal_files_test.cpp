@@ -66,12 +66,12 @@ output: {series_interval_s: 0.05}
 )";
 
 // firmness_bonded.cal.yaml's keys: interactions.0 = [soil, soil] with a bond; writes lab.firmness_kPa_at_depth_mm.30.
-// One bonded 50 mm clod of 10 mm spheres (tests/app/one_clod_scene.h), the needle 32 mm into it at 0.1 m/s.
+// One bonded 50 mm clod of 10 mm spheres (tests/app/one_clod_scene.h), the needle 52 mm into it at 0.1 m/s.
 std::string firmness_scene() {
   OneClodScene scene;
   scene.time = "{step_s: auto, duration_s: 0.05}";
   scene.needle_speed_m_s = 0.1;
-  scene.needle_depth_m = 0.032;
+  scene.needle_depth_m = 0.052;  // the curve's deepest point is 50 mm
   scene.template_cache_dir = "templates";
   scene.one_clod = true;  // the CAL file's verification conditions select the clod by its diameter
   return scene.text();
@@ -129,6 +129,10 @@ TEST(ShippedCalFiles, TheFirmnessCalibrationRunsEndToEnd) {
   }
   const std::string report = read_text(dir / "out" / "report.md");
   EXPECT_NE(report.find("| clod_130mm | 4 |"), std::string::npos) << r.output;
+  // the whole-curve fit and its own verification on the three clods
+  EXPECT_TRUE(fs::exists(dir / "out" / "5-curve-fit" / "curve_fit.json")) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "out" / "6-curve-fit-verification" / "clod_90mm" / "sweep" / "results.csv")) << r.output;
+  EXPECT_NE(report.find("Result of the whole-curve fit"), std::string::npos);
 }
 
 }  // namespace

@@ -148,6 +148,39 @@ TEST_F(Calibrate, VerificationAtEachConditionAgainstItsOwnTarget) {
   }
 }
 
+// Beyond the paper: every point of a measured curve fitted at once. The second point is the first plus 50, so
+// targets 201.6 and 251.6 can both be met: the curve's minimum misses by little more than the noise, and its
+// verification lands on the target as the single-target chain does; the stages follow in their folders.
+TEST_F(Calibrate, TheWholeCurveIsFittedByWeightedLeastSquaresAndVerified) {
+  scene({{"needle.firmness_kPa", firmness}, {"needle.deeper_kPa", std::string(firmness) + " + 50"}}, 0.0, 2.0);
+  std::string text = cal_file("scene.yaml");
+  text += "curve:\n  points:\n    - {key: needle.firmness_kPa, target: 201.6, sd: 2}\n"
+          "    - {key: needle.deeper_kPa, target: 251.6, sd: 2}\n";
+  write("curve.cal.yaml", text);
+  const CalibrationSpec spec = read_calibration_spec(path("curve.cal.yaml"));
+  ASSERT_EQ(spec.curve_points.size(), 2u);
+  EXPECT_EQ(spec.curve_points[1].name, "curve_needle_deeper_kPa");
+  CalibrationRunOptions options;
+  options.out_dir = path("out");
+  options.runner = sweep_testing::fake_runner();
+  const CalibrationResult result = run_calibration(spec, options);
+  ASSERT_TRUE(result.curve.has_value());
+  ASSERT_EQ(result.curve->points.size(), 2u);
+  EXPECT_GT(result.curve->points[1].r2, 0.99);
+  EXPECT_LT(result.curve->rms_miss, 2.0);
+  EXPECT_NEAR(result.curve->points[1].at_curve_fit - result.curve->points[0].at_curve_fit, 50.0, 2.0);
+  ASSERT_TRUE(result.curve_verification.has_value());
+  EXPECT_EQ(result.curve_verification->responses.size(), 3u);
+  EXPECT_NEAR(result.curve_verification->mean, 201.6, 6.0);
+  EXPECT_EQ(result.stages[4].kind, "curve_fit");
+  EXPECT_TRUE(std::filesystem::exists(path("out") / "5-curve-fit" / "curve_fit.json"));
+  EXPECT_TRUE(std::filesystem::exists(path("out") / "5-curve-fit" / "fit_curve_needle_deeper_kPa.txt"));
+  EXPECT_TRUE(std::filesystem::exists(path("out") / "6-curve-fit-verification" / "sweep" / "results.csv"));
+  const std::string report = read_text_file(result.report);
+  EXPECT_NE(report.find("Result of the whole-curve fit"), std::string::npos);
+  EXPECT_NE(report.find("`needle.deeper_kPa`"), std::string::npos);
+}
+
 TEST_F(Calibrate, UnknownKeyInTheCalFileIsAnErrorWithFileLineAndColumn) {
   write("bad.cal.yaml", cal_file("scene.yaml") + "verify: {replicates: 3}\n");
   EXPECT_THROW(read_calibration_spec(path("bad.cal.yaml")), InputError);  // "verify" twice

@@ -88,6 +88,30 @@ TEST(SoilBed, VolumeFractionsFollowTable1) {
               static_cast<long long>(clods), height);
 }
 
+// The penetrometer's sample (soil_bed.one_clod): whatever bin and solid fraction say, one clod, set down on the
+// floor (its lowest sphere touching z = 0) rather than dropped, so that it starts at rest on its plate.
+TEST(SoilBed, OneClodIsOneClodSetDownOnTheFloor) {
+  SoilBedRequest q;
+  q.bin_m = Vec3(0.14, 0.14, 0.09);
+  q.bed_solid_fraction = 0.05;  // 0.3 clods' worth: rounding alone would place none
+  q.classes = {{"clod", 1.0, 0.09}};
+  q.templates_per_class = 1;
+  q.one_clod = true;
+  ClodTemplateCache cache;
+  const SoilBedPlan plan = plan_soil_bed(q, cache);
+  ASSERT_EQ(plan.classes.size(), 1u);
+  EXPECT_EQ(plan.classes[0].clods, 1);
+  const State loose = place_soil_bed(q, plan, cache);
+  double lowest = 1.0;
+  for (std::size_t i = 0; i < loose.particles.size(); ++i) {
+    EXPECT_EQ(loose.particles.body[i], 0);
+    lowest = std::min(lowest, loose.particles.position[i].z() - loose.particles.radius[i]);
+  }
+  EXPECT_NEAR(lowest, 0.0, 1e-15);
+  q.classes = {{"fines", 0.5, 0.0}, {"clod", 0.5, 0.09}};
+  EXPECT_THROW(plan_soil_bed(q, cache), std::invalid_argument);  // one clod means a table of one clod class
+}
+
 TEST(SoilBed, SmallBedSettlesWithARoughTopIsSavedAndGoesOnAtRestWhenReadBack) {
   // a 12 x 12 cm bin, 5 cm deep: 30 and 50 mm bonded clods and fines, the paper's soil
   SoilBedRequest q;

@@ -121,5 +121,30 @@ TEST(Penetrometer, TheColumnKeepsTheSpheresAroundTheProbe) {
   EXPECT_THROW(run_penetrometer(bed.model, bed.state, s), std::invalid_argument);
 }
 
+// A sample that moves from under the needle is not measured: one sphere on a floor without side walls, sliding at
+// 2 m/s when the test starts, is 20 mm away after the rest; the needle goes its whole travel through air and the
+// test says so,
+// with the sample's speed, rather than returning an empty curve.
+TEST(Penetrometer, ANeedleThatMeetsNoSoilIsAnError) {
+  omp_set_num_threads(1);
+  Bed bed = settled_bed(1.2e6);
+  bed.model.walls.resize(1);  // the floor only: nothing sends the sphere back under the needle
+  bed.model.domain_lo = Vec3(-1, -1, -0.01);
+  bed.model.domain_hi = Vec3(2, 2, 0.5);
+  bed.model.finalize();
+  State one;
+  one.particles.add(0, Vec3(0.06, 0.06, 0.005), 0.005, 2680.0, 0, -1);
+  one.particles.velocity[0] = Vec3(2.0, 0.0, 0.0);
+  PenetrometerSettings s = needle_at_centre();
+  s.at_highest_point = true;
+  try {
+    run_penetrometer(bed.model, one, s);
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("met no soil"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("moved at 1.95 m/s"), std::string::npos) << e.what();  // friction on the floor
+  }
+}
+
 }  // namespace
 }  // namespace rollsim::lab
