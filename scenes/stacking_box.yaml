@@ -35,6 +35,14 @@ time:
 # run that stops on a sphere outside the domain is lost, so one that gets out is removed. The cell grid covers
 # only the spheres' bounding box: the room costs nothing until a sphere goes far (its cells then grow, within 64
 # cells per sphere: 11 mm still with one 4 m off).
+# The Verlet skin: half a sphere diameter. The default (a fifth of the radius, 1 mm) rebuilt the neighbour lists every
+# 4 steps while the fill fell in and every 23 steps over a whole run (6658 rebuilds in 152 356 steps), and the
+# rebuild was 39 % of the time (perf, 1 thread): with few contacts per sphere (0.3 to 0.4: most are inside their
+# clods) listing pairs costs more than evaluating them. Measured on the first 0.4 s (5058 steps, 1 thread, with the
+# calibration running on the other core): skin 1 / 2 / 4 / 6 / 8 mm, 1231 / 656 / 338 / 228 / 173 rebuilds, 28.1 /
+# 19.2 / 14.3 / 13.7 / 14.6 s of CPU. A larger skin lists more pairs but loses none: the physics is the same.
+neighbor: {skin_m: 0.005}
+
 domain: {lo: [-3.0, -3.0, -0.02], hi: [4.0, 3.35, 1.1], outside: remove}   # a sphere that gets out is removed, as in EDEM
 
 # A rigid clod of the paper's soft soil (G = 1.2 MPa) weighs up to 1.3 kg on 10 mm spheres: a fine caught
