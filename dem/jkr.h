@@ -39,8 +39,10 @@ inline double jkr_overlap(double E_star, double R_star, double gamma, double a) 
 }
 
 // Contact radius where d delta / d a = 0: the end of the stable branch, a_c^3 = pi gamma R*^2 / (4 E*)   [m]
+// (positive_cbrt: the force loop asks for it at every listed pair within reach and every step, EDEM's form
+// attracting from delta_c on approach; std::cbrt there was 7.5 % of the stacking box's step, with its scalbn)
 inline double jkr_critical_contact_radius(double E_star, double R_star, double gamma) {
-  return std::cbrt(std::numbers::pi * gamma * R_star * R_star / (4.0 * E_star));
+  return positive_cbrt(std::numbers::pi * gamma * R_star * R_star / (4.0 * E_star));
 }
 
 // The negative overlap at which a contact breaks, delta_c = -3 a_c^2 / R* (0 without adhesion)   [m]
