@@ -597,7 +597,7 @@ double contact_range_extra_m(const Model& model, const Particles& particles) {
   return extra;
 }
 
-void compute_forces(const Model& model, State& s, double kick_dt) {
+void compute_forces(const Model& model, State& s, double kick_dt, double* bond_seconds) {
   if (s.bonds.empty()) {
     if (kick_dt > 0.0) s.bonds.broken_last = 0;
     dispatch_contact_law(model.law, [&](auto law) { compute_forces_with<decltype(law)>(model, s, kick_dt); });
@@ -605,8 +605,10 @@ void compute_forces(const Model& model, State& s, double kick_dt) {
   }
   // with bonds the closing half kick waits for the bond forces (one more sweep over the particles)
   dispatch_contact_law(model.law, [&](auto law) { compute_forces_with<decltype(law)>(model, s, 0.0); });
+  const double t0 = bond_seconds ? omp_get_wtime() : 0.0;
   add_bond_forces(model, s.particles, s.bonds, /*advance=*/kick_dt > 0.0);
   if (kick_dt > 0.0) half_kick(s.particles, kick_dt);
+  if (bond_seconds) *bond_seconds += omp_get_wtime() - t0;
 }
 
 }  // namespace rollsim::dem

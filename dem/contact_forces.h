@@ -8,7 +8,8 @@ namespace rollsim::dem {
 
 // kick_dt > 0 also applies the closing half kick of velocity Verlet (v += kick_dt/2 F/m) in the same
 // pass over the particles, which saves a sweep over memory per step.
-void compute_forces(const Model& model, State& state, double kick_dt = 0.0);
+// bond_seconds, when given, receives the wall-clock seconds of the bonds' part (dem/step_profile.h).
+void compute_forces(const Model& model, State& state, double kick_dt = 0.0, double* bond_seconds = nullptr);
 
 // How far beyond touching a contact can hold (m): with JKR cohesion the largest |delta_c| over the material
 // pairs with a surface energy, for the largest particle radius (a wall contact, R* = r, holds longest);

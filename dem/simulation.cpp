@@ -1,6 +1,7 @@
 #include "dem/simulation.h"
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -82,6 +83,15 @@ void Simulation::refresh_forces() {
 
 void Simulation::step() {
   const double dt = model_.time_step_s;
+  // the profile's clock: read only when a profile is set (one branch per part otherwise)
+  StepProfile* const prof = profile_;
+  double mark = prof ? omp_get_wtime() : 0.0;
+  auto lap = [&](double StepProfile::*part) {
+    if (!prof) return;
+    const double now = omp_get_wtime();
+    prof->*part += now - mark;
+    mark = now;
+  };
   // bonds inside clods form once, unstressed, at the bond formation time
   if (model_.law.bond == BondPart::ParallelBond && !state_.bonds.formed &&
       state_.time_s >= model_.law.bond_formation_time_s)
@@ -89,18 +99,34 @@ void Simulation::step() {
   // opening half kick and drift, measuring how far particles moved since the neighbour list was built
   double max_sq = kick_drift(state_.particles, dt, neighbors_.build_positions(), state_.force_loop_blocks,
                              state_.pairs.row_start);
+  lap(&StepProfile::kick_drift_s);
   // rigid clumps move their members (which the sphere kick above moved too, to be overwritten here)
   if (!state_.clumps.empty())
     max_sq = std::max(max_sq, clump_kick_drift(state_.clumps, state_.particles, dt, neighbors_.build_positions()));
+  lap(&StepProfile::clump_kick_drift_s);
   ++state_.step;
   state_.time_s = start_time_s_ + static_cast<double>(state_.step - start_step_) * dt;
   update_walls(state_.time_s);
+  lap(&StepProfile::walls_s);
+  const std::int64_t rebuilds_before = neighbors_.stats().rebuilds;
   rebuild_if_needed(false, std::sqrt(max_sq));
+  lap(&StepProfile::neighbor_s);
   // forces at the new positions, and the closing half kick in the same pass
-  compute_forces(model_, state_, dt);
+  double bond_s = 0.0;
+  compute_forces(model_, state_, dt, prof ? &bond_s : nullptr);
+  if (prof) {
+    lap(&StepProfile::contacts_s);
+    prof->contacts_s -= bond_s;
+    prof->bonds_s += bond_s;
+  }
   if (!state_.clumps.empty()) {
     gather_clump_forces(state_.clumps, state_.particles);
     clump_kick(state_.clumps, state_.particles, dt);
+  }
+  lap(&StepProfile::clump_forces_s);
+  if (prof) {
+    ++prof->steps;
+    prof->neighbor_rebuilds += neighbors_.stats().rebuilds - rebuilds_before;
   }
 }
 

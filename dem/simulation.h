@@ -8,6 +8,7 @@
 #include "dem/model.h"
 #include "dem/neighbor_search.h"
 #include "dem/state.h"
+#include "dem/step_profile.h"
 
 namespace rollsim::dem {
 
@@ -31,6 +32,9 @@ class Simulation {
   const State& state() const { return state_; }
   State& state() { return state_; }
   const NeighborSearch& neighbors() const { return neighbors_; }
+
+  // Every later step adds its parts' wall-clock seconds to *profile (dem/step_profile.h); nullptr stops it.
+  void set_profile(StepProfile* profile) { profile_ = profile; }
 
   // Called with the particle permutation (new k <- old order[k]) after every neighbour rebuild, so that
   // state kept outside the particle arrays can follow.
@@ -69,6 +73,7 @@ class Simulation {
   double start_time_s_;
   std::int64_t start_step_;
   std::vector<std::function<void(const std::vector<ParticleIndex>&)>> reorder_callbacks_;
+  StepProfile* profile_ = nullptr;
 };
 
 }  // namespace rollsim::dem

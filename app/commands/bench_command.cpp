@@ -1,9 +1,11 @@
 // rollsim bench settled-bed --init FILE.data [--settle-steps N] [--steps N] [--threads T]
+// rollsim bench scene SCENE.yaml [--steps N] [--warmup-steps N] [--threads T] [--from-state FILE] [--set KEY=VALUE]
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 
 #include "app/command_registry.h"
+#include "app/scene_benchmark.h"
 #include "app/settled_bed_benchmark.h"
 
 namespace {
@@ -25,6 +27,21 @@ void add_bench_command(CLI::App& root) {
   bed->callback([options] {
     const auto result = rollsim::app::run_settled_bed_benchmark(*options);
     std::cout << rollsim::app::format_benchmark(result) << std::flush;
+  });
+
+  auto* scene = bench->add_subcommand("scene", "N steps of any scene, timed part by part (README: Where a scene's time goes)");
+  auto scene_options = std::make_shared<rollsim::app::SceneBenchmarkOptions>();
+  scene->add_option("scene", scene_options->scene, "Scene file")->required()->check(CLI::ExistingFile);
+  scene->add_option("--steps", scene_options->timed_steps, "timed steps")->capture_default_str();
+  scene->add_option("--warmup-steps", scene_options->warmup_steps, "untimed steps first")->capture_default_str();
+  scene->add_option("--threads", scene_options->threads, "OpenMP threads (0: default)")->capture_default_str();
+  scene->add_option("--from-state", scene_options->from_state,
+                    "particles, bonds and clumps from this state file (a run's output.state_file) instead of the scene's")
+      ->check(CLI::ExistingFile);
+  scene->add_option("--set", scene_options->overrides, "KEY=VALUE, as rollsim run --set (repeatable)");
+  scene->callback([scene_options] {
+    const auto result = rollsim::app::run_scene_benchmark(*scene_options);
+    std::cout << rollsim::app::format_scene_benchmark(result) << std::flush;
   });
 }
 
