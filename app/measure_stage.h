@@ -9,6 +9,7 @@
 #include "dem/bonds.h"
 #include "dem/model.h"
 #include "dem/particles.h"
+#include "dem/state.h"
 
 namespace rollsim::app {
 
@@ -16,7 +17,11 @@ namespace rollsim::app {
 // written); calibration::InputError for a measured-firmness CSV without its columns.
 // bonds: the bed's bonds as the run left them (their particle indices those of `bed`), or nullptr; the
 // penetrometer keeps them, and forms the bed's bonds afresh without them.
+// contacts: the run's state whose particles `bed` are (same indexing), or nullptr: its contact histories and wall
+// contacts go with a sample the penetrometer takes whole (a lone clod), which then does not start again from
+// fresh contacts.
 nlohmann::json run_measure_stage(const MeasureSectionSpec& measure, const dem::Model& model, const dem::Particles& bed,
-                                 const dem::BondList* bonds, const std::filesystem::path& output_dir);
+                                 const dem::BondList* bonds, const std::filesystem::path& output_dir,
+                                 const dem::State* contacts = nullptr);
 
 }  // namespace rollsim::app

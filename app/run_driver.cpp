@@ -213,9 +213,17 @@ class RunLoop {
       const double t = state.time_s;
       if (series_.due(t, dt)) write_series();
       if (snapshots_.due(t, dt)) write_snapshot();
-      if (checks_.due(t, dt) && t >= time.stop_when->min_time_s - 0.5 * dt && released(state) && at_rest(state)) {
-        stop_reason_ = time.stop_when->kinetic_energy_below_J > 0 ? "kinetic_energy_below" : "rms_speed_below";
-        break;
+      if (checks_.due(t, dt)) {
+        // at rest at this check; a stop once it has been at every check for hold_s
+        if (t >= time.stop_when->min_time_s - 0.5 * dt && released(state) && at_rest(state)) {
+          if (at_rest_since_s_ < 0) at_rest_since_s_ = t;
+        } else {
+          at_rest_since_s_ = -1.0;
+        }
+        if (at_rest_since_s_ >= 0 && t - at_rest_since_s_ >= time.stop_when->hold_s - 0.5 * dt) {
+          stop_reason_ = time.stop_when->kinetic_energy_below_J > 0 ? "kinetic_energy_below" : "rms_speed_below";
+          break;
+        }
       }
       const int stop_signal = StopRequest::signal();
       if (checkpoints_.due(t, dt) || wall_clock_checkpoint_due() || stop_signal != 0) write_checkpoint();
@@ -314,6 +322,7 @@ class RunLoop {
     j["schedules"] = {{"snapshots", snapshots_.next()}, {"series", series_.next()}, {"stop_checks", checks_.next()},
                       {"checkpoints", checkpoints_.next()}};
     j["last_snapshot_step"] = last_snapshot_step_;
+    j["at_rest_since_s"] = at_rest_since_s_;
     j["last_series_step"] = last_series_step_;
     j["wall_sums"] = wall_sums_.saved();
     json rows = json::object();
@@ -337,6 +346,7 @@ class RunLoop {
     checks_.restore(j.at("schedules").at("stop_checks").get<std::int64_t>());
     checkpoints_.restore(j.at("schedules").at("checkpoints").get<std::int64_t>());
     last_snapshot_step_ = j.at("last_snapshot_step").get<std::int64_t>();
+    at_rest_since_s_ = j.value("at_rest_since_s", -1.0);  // a checkpoint from before hold_s: not at rest yet
     last_series_step_ = j.at("last_series_step").get<std::int64_t>();
     series_rows_ = j.at("run_file").at("series_rows").at("energy").get<std::int64_t>();
     wall_sums_.restore(j.at("wall_sums"));
@@ -411,6 +421,7 @@ class RunLoop {
   std::int64_t max_steps_ = 0;
   std::int32_t released_by_wall_ = -1;  // stop_when.released_by_wall's index in the model's walls; -1: none
   std::int64_t last_snapshot_step_ = -1, last_series_step_ = -1;
+  double at_rest_since_s_ = -1.0;  // stop_when: the first check of the current stretch at rest (s), -1 when moving
   std::int64_t series_rows_ = 0;  // rows of each series written (one per write_series)
   std::string stop_reason_;
   bool finished_ = false;  // run() has ended the bed's stage
@@ -614,7 +625,7 @@ RunResult run_scene(const RunOptions& given) {
   // after a machine's pass the bed the pass left is measured; its bonds are formed afresh by the penetrometer
   if (spec.measure)
     lab = run_measure_stage(*spec.measure, sim.model(), pass ? after_pass : sim.state().particles,
-                            pass ? nullptr : &sim.state().bonds, dir);
+                            pass ? nullptr : &sim.state().bonds, dir, pass ? nullptr : &sim.state());
   writer.close();
 
   json& s = result.summary;

@@ -164,7 +164,7 @@ TimeSpec read_time(const YamlSection& root) {
   } else {
     const YamlSection stop = time.section("stop_when");
     expect_keys(stop, {"kinetic_energy_below_J", "rms_speed_below_m_s", "check_every_s", "min_time_s", "max_time_s",
-                       "released_by_wall"});
+                       "hold_s", "released_by_wall"});
     StopWhenSpec s;
     if (one_of(stop, "kinetic_energy_below_J", "rms_speed_below_m_s"))
       s.kinetic_energy_below_J = stop.required<double>("kinetic_energy_below_J", Range::positive());
@@ -173,6 +173,7 @@ TimeSpec read_time(const YamlSection& root) {
     s.check_every_s = stop.optional<double>("check_every_s", 0.01, Range::positive());
     s.min_time_s = stop.optional<double>("min_time_s", 0.0, Range::non_negative());
     s.max_time_s = stop.required<double>("max_time_s", Range::positive());
+    s.hold_s = stop.optional<double>("hold_s", 0.0, Range::non_negative());
     if (!(s.max_time_s > s.min_time_s))
       stop.fail("max_time_s", "must be greater than min_time_s (" + std::to_string(s.min_time_s) + " s)");
     s.released_by_wall = stop.optional<std::string>("released_by_wall", "");

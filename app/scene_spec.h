@@ -134,6 +134,9 @@ struct StopWhenSpec {
   double check_every_s = 0.01;          // simulated seconds between checks
   double min_time_s = 0.0;              // never stop before this
   double max_time_s = 0.0;              // stop here even if still moving
+  // the criterion must hold at every check for this long (0: the first check below stops): a clod ringing on its
+  // plate passes through slow moments, at its turning points, without being at rest
+  double hold_s = 0.0;
   // Never stop while this wall (by name) touches a particle: a lifted baffle has released the soil only once
   // nothing rests on it, whatever height the fill stands at. Empty: no such condition.
   std::string released_by_wall;

@@ -20,8 +20,9 @@ seed: 2024
 time:
   step_s: auto
   # the clod is set down on the plate and the test starts once it is at rest: its spheres' RMS speed below a
-  # tenth of the needle's (whatever its size); a stiff bonded clod rings on its few plate contacts for a while
-  stop_when: {rms_speed_below_m_s: 0.001, check_every_s: 0.01, min_time_s: 0.05, max_time_s: 3.0}
+  # tenth of the needle's (whatever its size) at every check for 0.05 s; a stiff bonded clod rings on its few
+  # plate contacts for a while, and passes through slow moments at its turning points
+  stop_when: {rms_speed_below_m_s: 0.001, check_every_s: 0.005, hold_s: 0.05, min_time_s: 0.05, max_time_s: 3.0}
 
 # The clod lies alone on the plate, as in the paper (no side walls: measure.penetrometer.side_walls auto); a piece
 # the needle breaks off may roll away across the plate, and one that leaves this room is removed, as EDEM does.

@@ -207,6 +207,12 @@ TEST_F(RunCommand, StopsWhenTheSpheresRmsSpeedIsBelowTheThreshold) {
   for (const double v : last.velocity_m_s) v2 += v * v / 40.0;
   EXPECT_LT(std::sqrt(v2), 0.001);
   EXPECT_GT(std::sqrt(v2), 0.0);
+  // with hold_s the spheres must stay below it at every check for 0.02 s: the stop comes at least that much later
+  const json held = run(tiny_scene({{5, "  stop_when: {rms_speed_below_m_s: 0.001, check_every_s: 0.005, hold_s: 0.02, "
+                                        "min_time_s: 0.02, max_time_s: 2.0}"}}),
+                        "held");
+  EXPECT_EQ(held["stop_reason"], "rms_speed_below");
+  EXPECT_GE(held["simulated_time_s"].get<double>(), t + 0.02 - 1e-9);
   // exactly one of the two criteria
   write_text(dir_ / "both.yaml", tiny_scene({{5, "  stop_when: {rms_speed_below_m_s: 0.001, kinetic_energy_below_J: 1e-8, "
                                                  "max_time_s: 2.0}"}}));
