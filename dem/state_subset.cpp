@@ -71,6 +71,52 @@ State state_subset(const State& s, const std::vector<ParticleIndex>& keep) {
   nb.broken_total = b.broken_total;
   nb.index(q.size());
 
+  // the contacts between kept particles and their histories (tangential springs, JKR contacts held), and the kept
+  // particles' wall contacts: the part goes on from them rather than from fresh contacts. Kept indices increase
+  // with the old ones, so each row stays sorted by partner.
+  const PairList& pl = s.pairs;
+  if (pl.row_start.size() == p.size() + 1) {
+    PairList& np = out.pairs;
+    np.row_start.assign(q.size() + 1, 0);
+    for (size_t k = 0; k < keep.size(); ++k) {
+      const auto i = static_cast<size_t>(keep[k]);
+      for (auto e = pl.row_start[i]; e < pl.row_start[i + 1]; ++e) {
+        const ParticleIndex j = new_index[static_cast<size_t>(pl.partner[static_cast<size_t>(e)])];
+        if (j < 0) continue;
+        const auto ee = static_cast<size_t>(e);
+        np.partner.push_back(j);
+        np.r_star.push_back(pl.r_star[ee]);
+        np.m_star.push_back(pl.m_star[ee]);
+        np.history.push_back(pl.history[ee]);
+        np.touching.push_back(pl.touching[ee]);
+      }
+      np.row_start[k + 1] = static_cast<std::int32_t>(np.partner.size());
+    }
+    np.force_on_i.assign(np.partner.size(), Vec3::Zero());
+    np.torque_on_i.assign(np.partner.size(), Vec3::Zero());
+    np.torque_on_j.assign(np.partner.size(), Vec3::Zero());
+    np.build_columns(q.size());
+  }
+  const WallContactList& wc = s.wall_contacts;
+  if (wc.row_start.size() == p.size() + 1) {
+    WallContactList& nw = out.wall_contacts;
+    nw.row_start.assign(q.size() + 1, 0);
+    for (size_t k = 0; k < keep.size(); ++k) {
+      const auto i = static_cast<size_t>(keep[k]);
+      for (auto e = wc.row_start[i]; e < wc.row_start[i + 1]; ++e) {
+        const auto ee = static_cast<size_t>(e);
+        nw.wall.push_back(wc.wall[ee]);
+        nw.feature.push_back(wc.feature[ee]);
+        nw.history.push_back(wc.history[ee]);
+        nw.touching.push_back(wc.touching[ee]);
+      }
+      nw.row_start[k + 1] = static_cast<std::int32_t>(nw.wall.size());
+    }
+    nw.force_on_wall.assign(nw.wall.size(), Vec3::Zero());
+    nw.contact_point.assign(nw.wall.size(), Vec3::Zero());
+    nw.couple_on_wall.assign(nw.wall.size(), Vec3::Zero());
+  }
+
   // clumps whose members are all kept
   const ClumpList& c = s.clumps;
   ClumpList& nc = out.clumps;

@@ -2,8 +2,10 @@
 // A part of a state as a state of its own: the chosen particles (in their order), the bonds between two of
 // them with their carried forces and moments, and the rigid clumps all of whose members are chosen. What a
 // local test needs from a large bed (the penetrometer's column): a clod is kept whole when the caller keeps
-// every member of it. Walls, wall contacts and particle-pair histories are not carried: the new state runs
-// in its own walls and its first neighbour build finds the contacts again.
+// every member of it. The pairs between kept particles go with their contact histories, and the kept particles'
+// wall contacts with theirs (by wall index: the new state's walls must start with the old ones, as the
+// penetrometer's model adds its walls after the bed's), so that the part goes on from its contacts rather than
+// from fresh ones; wall states are not carried (the new state's Simulation places its walls).
 #include <vector>
 
 #include "dem/state.h"

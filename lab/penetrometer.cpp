@@ -68,13 +68,11 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
   }
   if (!std::isfinite(out.surface_z_m))
     throw std::invalid_argument("penetrometer: no soil under the probe point");
-  // The whole bed under the needle (a lone clod): taken as it is, with its contact histories (tangential springs,
-  // JKR contacts held) and wall contacts, so that the sample does not start again from fresh contacts: cut loose
-  // from them, a clod at rest on its plate slipped and rang (its centre of mass at 2 to 10 mm/s when the push
-  // started, after a settle that ended below 1 mm/s). A column cut from a bed starts its contacts afresh.
-  const std::vector<dem::ParticleIndex> kept_indices = dem::with_whole_bodies(p, inside);
-  const bool whole_bed = kept_indices.size() == p.size();
-  dem::State column = whole_bed ? bed : dem::state_subset(bed, kept_indices);
+  // The column with its contact histories (tangential springs, JKR contacts held) and wall contacts, when the bed
+  // brings them: the sample goes on from its contacts rather than from fresh ones. Cut loose from them, a clod at
+  // rest on its plate slipped and rang (its centre of mass at 2 to 10 mm/s when the push started, after a settle
+  // that ended below 1 mm/s).
+  dem::State column = dem::state_subset(bed, dem::with_whole_bodies(p, inside));
   column.time_s = 0.0;
   column.step = 0;
   out.particles = column.particles.size();

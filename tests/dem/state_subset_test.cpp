@@ -48,3 +48,34 @@ TEST(StateSubset, WholeBodiesAndClumps) {
   EXPECT_THROW(state_subset(s, {0, 1, 3}), std::invalid_argument);  // the clump 2-3 would be cut
   EXPECT_THROW(state_subset(s, {1, 0}), std::invalid_argument);
 }
+
+// The contacts go with the part: a pair between two kept particles keeps its history (the tangential spring) and
+// its touching flag under the new indices, a pair with a dropped particle goes, and a kept particle's wall contact
+// keeps its wall index and history.
+TEST(StateSubset, ContactsBetweenKeptParticlesAndWallContactsGoWithTheirHistories) {
+  State s = four_in_a_row();
+  PairList& pl = s.pairs;
+  pl.row_start = {0, 1, 3, 3, 3};  // pairs 0-1, 1-2, 1-3
+  pl.resize_pairs(3);
+  pl.partner = {1, 2, 3};
+  for (int e = 0; e < 3; ++e) {
+    pl.history[static_cast<size_t>(e)].tangential_displacement = Vec3(e + 1.0, 0, 0);
+    pl.touching[static_cast<size_t>(e)] = 1;
+  }
+  pl.build_columns(4);
+  WallContactList& wc = s.wall_contacts;
+  wc.row_start = {0, 0, 0, 0, 1};  // particle 3 touches wall 2
+  wc.resize_entries(1);
+  wc.wall[0] = 2;
+  wc.history[0].tangential_displacement = Vec3(0, 7.0, 0);
+  wc.touching[0] = 1;
+  const State t = state_subset(s, {0, 1, 3});
+  ASSERT_EQ(t.pairs.row_start, (std::vector<std::int32_t>{0, 1, 2, 2}));
+  ASSERT_EQ(t.pairs.partner, (std::vector<ParticleIndex>{1, 2}));  // 0-1, and 1-3 as 1-2; 1-2 went with particle 2
+  EXPECT_EQ(t.pairs.history[1].tangential_displacement.x(), 3.0);
+  EXPECT_EQ(t.pairs.touching[1], 1);
+  EXPECT_EQ(t.pairs.col_start.size(), 4u);
+  ASSERT_EQ(t.wall_contacts.row_start, (std::vector<std::int32_t>{0, 0, 0, 1}));
+  EXPECT_EQ(t.wall_contacts.wall[0], 2);
+  EXPECT_EQ(t.wall_contacts.history[0].tangential_displacement.y(), 7.0);
+}
