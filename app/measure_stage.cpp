@@ -132,14 +132,23 @@ json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, co
   };
   json at_depth = at_depths(r.curve);
   // the bonds the push broke, and how many of them within two needle radii of the axis (at the tip's path)
-  std::string broken = "x_m,y_m,z_m,from_axis_m,below_surface_m\n";
-  std::size_t near_axis = 0;
+  std::string broken = "x_m,y_m,z_m,from_axis_m,below_surface_m,broken_by_30mm\n";
+  std::size_t near_axis = 0, by_30mm = 0;
+  std::vector<double> from_axis, below_surface;
+  std::vector<bool> early;
   for (const auto& b : r.broken_bonds) {
-    broken += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", b.centre_m.x(), b.centre_m.y(), b.centre_m.z(),
-                          b.from_axis_m, b.below_surface_m);
+    broken += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{}\n", b.centre_m.x(), b.centre_m.y(), b.centre_m.z(),
+                          b.from_axis_m, b.below_surface_m, b.by_30mm ? 1 : 0);
     if (b.from_axis_m <= 2.0 * s.needle_radius_m) ++near_axis;
+    by_30mm += b.by_30mm;
+    from_axis.push_back(b.from_axis_m);
+    below_surface.push_back(b.below_surface_m);
+    early.push_back(b.by_30mm);
   }
   write_text(dir / "broken_bonds.csv", broken);
+  if (r.bonds_at_push > 0)
+    write_text(dir / "broken_bonds.svg",
+               lab::broken_bonds_svg(from_axis, below_surface, early, "bonds broken by the needle, where they were"));
   // a sample not at rest: the needle's speed is the scale (the paper's 0.01 m/s); a tenth of it moves the sample
   // by a tenth of the depth during the push
   if (r.bulk_speed_at_push_m_s > 0.1 * s.speed_m_s)
@@ -149,6 +158,8 @@ json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, co
   if (r.bonds_at_push > 0)
     spdlog::info("penetrometer: {} of {} bonds broken, {} within two needle radii of the axis", r.broken_bonds.size(),
                  r.bonds_at_push, near_axis);
+  json files = json::array({"lab/penetration.csv", "lab/firmness_curve.svg", "lab/broken_bonds.csv"});
+  if (r.bonds_at_push > 0) files.push_back("lab/broken_bonds.svg");
   json out;
   if (m.block_diameter_mm) out["block_diameter_mm"] = *m.block_diameter_mm;
   out["firmness_kPa_at_depth_mm"] = at_depth;
@@ -171,9 +182,10 @@ json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, co
                          {"bonds_at_push", r.bonds_at_push},
                          {"bonds_broken", r.broken_bonds.size()},
                          {"bonds_broken_within_two_needle_radii", near_axis},
+                         {"bonds_broken_by_30mm", by_30mm},
                          {"bulk_speed_at_push_m_s", r.bulk_speed_at_push_m_s},
                          {"max_speed_at_push_m_s", r.max_speed_at_push_m_s},
-                         {"files", {"lab/penetration.csv", "lab/firmness_curve.svg", "lab/broken_bonds.csv"}}};
+                         {"files", files}};
   return out;
 }
 

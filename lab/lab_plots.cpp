@@ -69,6 +69,24 @@ std::string firmness_curve_svg(const FirmnessCurve& curve, const std::vector<std
   return xy_plot_svg(p);
 }
 
+std::string broken_bonds_svg(const std::vector<double>& from_axis_m, const std::vector<double>& below_surface_m,
+                             const std::vector<bool>& by_30mm, const std::string& title) {
+  XyPlot p;
+  p.title = title;
+  p.x_label = "distance from the needle's axis (mm)";
+  p.y_label = "depth below the surface (mm)";
+  XySeries early{"broken by 30 mm", {}, {}, "#d62728", false, 3.0}, late{"broken later", {}, {}, "#7f7f7f", false, 2.0};
+  for (std::size_t k = 0; k < from_axis_m.size(); ++k) {
+    XySeries& s = by_30mm[k] ? early : late;
+    s.x.push_back(1e3 * from_axis_m[k]);
+    s.y.push_back(1e3 * below_surface_m[k]);
+  }
+  if (!early.x.empty()) p.series.push_back(early);
+  if (!late.x.empty()) p.series.push_back(late);
+  if (p.series.empty()) p.series.push_back({"no bond broken", {0.0}, {0.0}, "#ffffff", false, 0.0});
+  return xy_plot_svg(p);
+}
+
 std::string stress_strain_svg(const CompressionResult& r, const std::string& title) {
   XyPlot p;
   p.title = title;

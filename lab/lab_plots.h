@@ -23,6 +23,11 @@ std::string pile_side_view_svg(const PileAngle& pile, std::span<const Vec3> posi
 std::string firmness_curve_svg(const FirmnessCurve& curve, const std::vector<std::pair<double, double>>& measured,
                                const std::string& title);
 
+// The bonds the needle broke, where they were in the clod: distance from the needle's axis (mm) against depth
+// below the surface (mm), those broken by the time the tip was 30 mm in apart from the later ones.
+std::string broken_bonds_svg(const std::vector<double>& from_axis_m, const std::vector<double>& below_surface_m,
+                             const std::vector<bool>& by_30mm, const std::string& title);
+
 // Stress (kPa) against strain (%) of a compression test: loading and unloading as two lines.
 std::string stress_strain_svg(const CompressionResult& r, const std::string& title);
 

@@ -165,11 +165,14 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
     out.bulk_speed_at_push_m_s = mass > 0 ? momentum.norm() / mass : 0.0;
   }
   std::optional<double> contact_z;
+  // the bonds still whole when the tip passes 30 mm below first contact: the break map at the calibration's depth
+  std::optional<std::set<std::pair<dem::ParticleId, dem::ParticleId>>> bonds_at_30mm;
   for (std::int64_t k = 0; k < push_steps; k += steps_per_sample) {
     sim.advance(std::min(steps_per_sample, push_steps - k));
     const auto& ws = sim.state().walls;
     const double tip = ws[cone_wall].position.z(), force = ws[cone_wall].force.z() + ws[cone_wall + 1].force.z();
     if (!contact_z && force > kContactThreshold_N) contact_z = out.tip_z_m.empty() ? tip : out.tip_z_m.back();
+    if (contact_z && !bonds_at_30mm && tip <= *contact_z - 0.030) bonds_at_30mm = bond_ids();
     out.tip_z_m.push_back(tip);
     out.force_N.push_back(force);
     if (progress) progress(std::min(1.0, static_cast<double>(k + steps_per_sample) / static_cast<double>(push_steps)));
@@ -193,6 +196,7 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
       b.centre_m = 0.5 * (start_position.at(a) + start_position.at(c));
       b.from_axis_m = std::hypot(b.centre_m.x() - s.x_m, b.centre_m.y() - s.y_m);
       b.below_surface_m = out.surface_z_m - b.centre_m.z();
+      b.by_30mm = bonds_at_30mm && bonds_at_30mm->count({a, c}) == 0;
       out.broken_bonds.push_back(b);
     }
   }

@@ -54,6 +54,7 @@ struct PenetrometerResult {
   struct BrokenBond {
     dem::Vec3 centre_m;
     double from_axis_m = 0.0, below_surface_m = 0.0;
+    bool by_30mm = false;  // already broken when the tip was 30 mm below first contact (the calibration's depth)
   };
   std::size_t bonds_at_push = 0;
   std::vector<BrokenBond> broken_bonds;

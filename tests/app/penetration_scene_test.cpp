@@ -145,6 +145,13 @@ TEST(PenetrationScene, TheNeedleBreaksBondsThatCanBreakAlongItsPath) {
   // a point anywhere in a 25 mm ball lies on average 3 pi R / 16 = 14.7 mm from an axis through its centre (the
   // needle enters at the top sphere, near it): the broken bonds are nearer the needle's path (9.3 mm measured)
   EXPECT_LT(mean_from_axis, 3 * std::numbers::pi * 0.025 / 16);
+  // the break map at the calibration's depth: the needle went 30 mm in, so every bond it broke broke by then (the
+  // snapshot is taken as the tip passes 30 mm, at the push's last sample), and the map is drawn
+  std::size_t by_30mm = 0;
+  for (std::size_t row = 0; row < t.row_count(); ++row) by_30mm += t.number(row, t.column("broken_by_30mm")) == 1.0;
+  EXPECT_EQ(w.at("bonds_broken_by_30mm").get<std::size_t>(), by_30mm);
+  EXPECT_GT(by_30mm, 0u);
+  EXPECT_TRUE(std::filesystem::exists(dir / "weak" / "lab" / "broken_bonds.svg"));
 }
 
 }  // namespace
