@@ -110,8 +110,14 @@ template <class Law>
       if (was_touching || model.law.jkr_convention == JkrConvention::Edem) {
         gamma = contact_surface_energy(model, p, i, j);
         const PairConstants& c = model.pair_constants[pair_ij];
-        holds = gamma > 0.0 &&
-                rsum - std::sqrt(dist2) > kernels::jkr_critical_overlap(c.E_star, pl.r_star[kk], gamma);
+        // apart by gap = dist - (r_i + r_j) >= 0; it holds while gap < -delta_c = 3 a_c^2 / R*, i.e. (both sides
+        // positive) gap^3 < 27 a_c^6 / R*^3 = 27 (pi gamma / (4 E*))^2 R*: no cube root for the many listed pairs
+        // that are only near
+        if (gamma > 0.0) {
+          const double gap = std::sqrt(dist2) - rsum;
+          const double k = std::numbers::pi * gamma / (4.0 * c.E_star);
+          holds = gap * gap * gap < 27.0 * k * k * pl.r_star[kk];
+        }
       }
     }
     if (!holds) {
