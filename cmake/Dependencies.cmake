@@ -58,5 +58,10 @@ function(rollsim_test_folder name)
   target_compile_definitions(${name} PRIVATE
     ROLLSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ROLLSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
   rollsim_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+  # the tests named in ROLLSIM_SLOW_TESTS (tests/CMakeLists.txt) labelled slow, the others fast
+  string(JOIN ":" slow_filter ${ROLLSIM_SLOW_TESTS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${slow_filter}"
+                       PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" LABELS fast)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${slow_filter}"
+                       PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" LABELS slow)
 endfunction()

@@ -1,3 +1,47 @@
+# ctest labels: `fast` for every test that took 2 s or less on a 2-core machine (457 tests, about a minute in all
+# with -j 2), `slow` for those below (37 tests, about 400 s: whole scenes through the executable, calibration chains,
+# the discrepancy loop). `ctest --test-dir build -L fast` is the quick check while coding. A new test is fast
+# unless it is named here; measured with the suite's own timings (ctest's "Passed ... sec").
+set(ROLLSIM_SLOW_TESTS
+  BlowUpRun.TheMachinesPassIsWatchedToo
+  CheckpointResume.KilledWithSigkillAfterACheckpointResumesToTheSameRun
+  CheckpointResume.StoppedWithSigtermWritesACheckpointAndResumesToTheSameRun
+  ClodBreakage.NinetyMillimetreClodStaysWholeBelowAThresholdHeightAndBreaksAbove
+  ClodBreakage.WithThePapersBondValuesAClodSurvivesATwoMetreDrop
+  DesignStudy.RadiusByBallastGridGivesOneTableAndResponseSurfaces
+  DrivenRoller.MeanMotorPowerEqualsTheMeanRateOfWorkOnTheSoil
+  MachinePass.ReducedSeedbedFinishingPassWritesEverySeries
+  MachineScene.ReducedSeedbedFinishingRunsFromTheCommandLineAndWritesEveryOutput
+  PaperBedScene.ReducedBedHoldsTable1sClodsAndFinesAndSettlesToItsDepth
+  PassCheckpoint.CheckpointsDoNotChangeThePass
+  PassCheckpoint.KilledWithSigkillInThePassResumesToTheSameRun
+  PassCheckpoint.StoppedWithSigtermInThePassWritesACheckpointAndResumesToTheSameRun
+  PenetrationScene.FirmnessGrowsWithDepthAndWithBondStiffness
+  PenetrationScene.TheNeedleBreaksBondsThatCanBreakAlongItsPath
+  Penetrometer.AStifferSoilIsFirmer
+  Penetrometer.FirmnessGrowsWithDepthInASettledBed
+  Penetrometer.TheColumnKeepsTheSpheresAroundTheProbe
+  RigidClod.DroppedFlatOnSteelReboundsWithThePairsRestitution
+  RigidClod.RoundClodOnATiltedPlateStaysBelowTheRollingFrictionAndRollsAbove
+  RollerOnBed.HeavierRollersSinkDeeperAndWiderRollersLess
+  RollerOnBed.SinkageConvergesWithTheCouplingInterval
+  SceneCompiler.OneKeySelectsThePenetrometersClod
+  ShippedCalFiles.TheFirmnessCalibrationRunsEndToEnd
+  ShippedCalFiles.TheStackingCalibrationRunsEndToEnd
+  SlurmSweep.SubmitsTheUnfinishedRowsAsAJobArrayAndGathersThemThroughTheResumeLogic
+  SoilBed.OneClodIsOneClodSetDownOnTheFloor
+  SoilBed.SmallBedSettlesWithARoughTopIsSavedAndGoesOnAtRestWhenReadBack
+  SoilBed.VolumeFractionsFollowTable1
+  StackingScene.PileAngleRisesWithSlidingAndRollingFriction
+  StackingScene.TheStopWaitsUntilTheBaffleHasReleasedTheSoil
+  TemplateCacheScene.AFileThatDoesNotReadIsPackedAgain
+  UndeclaredEffect.ConfinementIsNamedAndHalvesTheHeldOutError
+  UndeclaredEffect.DataFromTheBaselineItselfHaveNoMissingEffect
+  UndeclaredEffect.LoadingRateIsNamedAndHalvesTheHeldOutError
+  UndeclaredEffect.MoistureIsNamedAndHalvesTheHeldOutError
+  UndeclaredEffect.PlasticCompactionIsNamedAndHalvesTheHeldOutError
+)
+
 # Tests mirror the source tree: tests/<folder>/ tests <folder>/.
 add_subdirectory(dem)
 add_subdirectory(mbd)
