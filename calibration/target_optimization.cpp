@@ -20,7 +20,8 @@ OptimizationReport optimize_fit(const FitReport& report, const OptimizationReque
     result.upper = report.fit.data.coded.colwise().maxCoeff().transpose();
   }
   for (const auto& [name, range] : request.limits) {
-    const auto found = std::find_if(factors.begin(), factors.end(), [&](const auto& f) { return f.name == name; });
+    const std::string& wanted = name;  // a structured binding is not captured by clang before 16
+    const auto found = std::find_if(factors.begin(), factors.end(), [&](const auto& f) { return f.name == wanted; });
     if (found == factors.end()) throw InputError(fmt::format("--limits {}: no such factor in the fit", name));
     const auto i = found - factors.begin();
     result.lower(i) = found->to_coded(range.first);
