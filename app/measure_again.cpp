@@ -82,7 +82,7 @@ json measure_again(const MeasureAgainOptions& options) {
   const CompiledScene compiled = compile(spec);  // the model (materials, laws, walls) the measurements use
   spdlog::info("measuring {} again: {} spheres from {}, the measure section of {}", options.run_dir.string(),
                state.particles.size(), state_file.string(), scene_file.string());
-  json lab = run_measure_stage(*spec.measure, compiled.model, state.particles, &state.bonds, options.run_dir, &state);
+  json lab = run_measure_stage(*spec.measure, compiled.model, state, options.run_dir);
   if (summary.contains("lab") && !summary.contains("lab_before_measured_again"))
     summary["lab_before_measured_again"] = summary["lab"];  // the run's own figures, kept once
   summary["lab"] = lab;

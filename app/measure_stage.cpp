@@ -78,27 +78,17 @@ json stacking_stage(const lab::PileAngleOptions& o, const dem::Particles& bed, c
   return out;
 }
 
-json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, const dem::Particles& bed,
-                        const dem::BondList* bonds, const fs::path& dir, const dem::State* contacts) {
+json penetrometer_stage(const MeasureSectionSpec& m, const dem::Model& model, const dem::State& bed, const fs::path& dir) {
   const lab::PenetrometerSettings& s = *m.penetrometer;
   if (s.at_highest_point)
     spdlog::info("penetrometer under the highest sphere: {} mm below first contact at {} m/s", s.depth_m * 1e3, s.speed_m_s);
   else
     spdlog::info("penetrometer at ({:.3f}, {:.3f}) m: {} mm below first contact at {} m/s", s.x_m, s.y_m, s.depth_m * 1e3,
                  s.speed_m_s);
-  dem::State state;
-  state.particles = bed;
-  // the bonds as the run left them (a clod broken before the needle stays broken); a bed without them forms
-  // its bonds afresh when the needle's run starts, as the compression test does
-  if (bonds && bonds->formed) state.bonds = *bonds;
-  if (contacts && contacts->particles.size() == bed.size()) {
-    state.pairs = contacts->pairs;
-    state.wall_contacts = contacts->wall_contacts;
-  }
   const double most_s = (s.start_above_m + s.depth_m + s.max_extra_travel_m) / s.speed_m_s;
   const auto samples = static_cast<std::int64_t>(std::ceil(most_s / s.sample_interval_s));
   ProgressBar bar(std::cerr, 0, samples, most_s, progress_options_for_stderr());
-  const lab::PenetrometerResult r = lab::run_penetrometer(model, state, s, [&](double f) {
+  const lab::PenetrometerResult r = lab::run_penetrometer(model, bed, s, [&](double f) {
     bar.update(static_cast<std::int64_t>(f * static_cast<double>(samples)), f * most_s);
   });
   bar.finish(static_cast<std::int64_t>(r.tip_z_m.size()), static_cast<double>(r.tip_z_m.size()) * s.sample_interval_s);
@@ -232,16 +222,16 @@ json compression_stage(const lab::CompressionSettings& s, const dem::Model& mode
 
 }  // namespace
 
-json run_measure_stage(const MeasureSectionSpec& m, const dem::Model& model, const dem::Particles& bed,
-                       const dem::BondList* bonds, const fs::path& output_dir, const dem::State* contacts) {
+json run_measure_stage(const MeasureSectionSpec& m, const dem::Model& model, const dem::State& bed,
+                       const fs::path& output_dir) {
   const fs::path dir = output_dir / "lab";
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw dem::io::OutputError(dir, "cannot create: " + ec.message());
   json out = json::object();
-  if (m.stacking_angle) out.update(stacking_stage(*m.stacking_angle, bed, dir));
-  if (m.penetrometer) out.update(penetrometer_stage(m, model, bed, bonds, dir, contacts));
-  if (m.compression) out.update(compression_stage(*m.compression, model, bed, dir));
+  if (m.stacking_angle) out.update(stacking_stage(*m.stacking_angle, bed.particles, dir));
+  if (m.penetrometer) out.update(penetrometer_stage(m, model, bed, dir));
+  if (m.compression) out.update(compression_stage(*m.compression, model, bed.particles, dir));
   return out;
 }
 

@@ -6,22 +6,18 @@
 #include <nlohmann/json.hpp>
 
 #include "app/measure_section.h"
-#include "dem/bonds.h"
 #include "dem/model.h"
-#include "dem/particles.h"
 #include "dem/state.h"
 
 namespace rollsim::app {
 
 // Throws std::invalid_argument (no soil under the probe) and dem::io::OutputError (a file that cannot be
 // written); calibration::InputError for a measured-firmness CSV without its columns.
-// bonds: the bed's bonds as the run left them (their particle indices those of `bed`), or nullptr; the
-// penetrometer keeps them, and forms the bed's bonds afresh without them.
-// contacts: the run's state whose particles `bed` are (same indexing), or nullptr: its contact histories and wall
-// contacts go with a sample the penetrometer takes whole (a lone clod), which then does not start again from
-// fresh contacts.
-nlohmann::json run_measure_stage(const MeasureSectionSpec& measure, const dem::Model& model, const dem::Particles& bed,
-                                 const dem::BondList* bonds, const std::filesystem::path& output_dir,
-                                 const dem::State* contacts = nullptr);
+// bed: the state the run left: the penetrometer keeps its bonds (a clod broken before the needle stays broken; a
+// state whose bonds have not formed forms them afresh, as the compression test does), its clumps and its contact
+// histories and wall contacts (the sample goes on from its contacts rather than from fresh ones); the pile's
+// measurement and the compression test take its particles.
+nlohmann::json run_measure_stage(const MeasureSectionSpec& measure, const dem::Model& model, const dem::State& bed,
+                                 const std::filesystem::path& output_dir);
 
 }  // namespace rollsim::app

@@ -622,10 +622,13 @@ RunResult run_scene(const RunOptions& given) {
                                   spec.measure ? &after_pass : nullptr, &checkpointing);
     }
   }
-  // after a machine's pass the bed the pass left is measured; its bonds are formed afresh by the penetrometer
-  if (spec.measure)
-    lab = run_measure_stage(*spec.measure, sim.model(), pass ? after_pass : sim.state().particles,
-                            pass ? nullptr : &sim.state().bonds, dir, pass ? nullptr : &sim.state());
+  // after a machine's pass the bed the pass left is measured (its particles: the penetrometer forms its bonds
+  // afresh and finds its contacts again); without one, the run's own state
+  if (spec.measure) {
+    dem::State passed;
+    if (pass) passed.particles = after_pass;
+    lab = run_measure_stage(*spec.measure, sim.model(), pass ? passed : sim.state(), dir);
+  }
   writer.close();
 
   json& s = result.summary;

@@ -1,5 +1,6 @@
 #include "calibration/calibration_pipeline.h"
 
+#include <boost/math/statistics/univariate_statistics.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
@@ -105,18 +106,30 @@ class Pipeline {
     return read_csv(summary.results);
   }
 
-  FitReport fit(const StageResult& stage, ModelOrder order) const {
+  // The stage's `response` column (default: the calibration's) fitted on its design's factors, written as
+  // <stem>.json and <stem>.txt in the stage's folder.
+  FitReport fit(const StageResult& stage, ModelOrder order, const std::string& response = "",
+                const std::string& stem = "fit") const {
     std::vector<std::string> names;
     std::map<std::string, FactorCoding> codings;
     for (const auto& f : stage.design.factors) {
       names.push_back(f.name);
       codings[f.name] = f;
     }
-    FitDataSource source = fit_data_from_table(stage.results, spec_.response_name, names, codings);
+    FitDataSource source =
+        fit_data_from_table(stage.results, response.empty() ? spec_.response_name : response, names, codings);
     FitReport report = make_fit_report(fit_response_surface(std::move(source.data), order), std::move(source.coding_sources));
-    write_file_atomically(stage.dir / "fit.json", fit_report_json(report).dump(2) + "\n");
-    write_file_atomically(stage.dir / "fit.txt", fit_report_text(report));
+    write_file_atomically(stage.dir / (stem + ".json"), fit_report_json(report).dump(2) + "\n");
+    write_file_atomically(stage.dir / (stem + ".txt"), fit_report_text(report));
     return report;
+  }
+
+  // A solution in the active factors' real units, with the inactive factors at their centre: every factor's value.
+  std::vector<double> every_factor(const std::vector<double>& active_solution) const {
+    std::vector<double> out;
+    std::size_t next = 0;
+    for (std::size_t f = 0; f < codings_.size(); ++f) out.push_back(active_[f] ? active_solution[next++] : codings_[f].centre);
+    return out;
   }
 
   void screen() {
@@ -345,8 +358,7 @@ class Pipeline {
     }
     mean_sd(v.responses, v.mean, v.sd);
     v.relative_error_pct = 100.0 * (v.mean - spec_.target) / spec_.target;
-    std::size_t next = 0;
-    for (std::size_t f = 0; f < codings_.size(); ++f) v.settings.push_back(active_[f] ? solution[next++] : codings_[f].centre);
+    v.settings = every_factor(solution);
     return v;
   }
 
@@ -382,22 +394,12 @@ class Pipeline {
       }
       write_file_atomically(stage.dir / "results.csv", csv_text(stage.results.header, rows));
     }
-    std::vector<std::string> names;
-    std::map<std::string, FactorCoding> codings;
-    for (const auto& f : stage.design.factors) {
-      names.push_back(f.name);
-      codings[f.name] = f;
-    }
     CurveFitRequest request;
     request.lower = optimization_->lower;
     request.upper = optimization_->upper;
     CurveCalibration curve;
     for (const CurvePoint& point : spec_.curve_points) {
-      FitDataSource source = fit_data_from_table(stage.results, point.name, names, codings);
-      FitReport report = make_fit_report(fit_response_surface(std::move(source.data), spec_.response_surface.model),
-                                         std::move(source.coding_sources));
-      write_file_atomically(stage.dir / ("fit_" + point.name + ".json"), fit_report_json(report).dump(2) + "\n");
-      write_file_atomically(stage.dir / ("fit_" + point.name + ".txt"), fit_report_text(report));
+      const FitReport report = fit(stage, spec_.response_surface.model, point.name, "fit_" + point.name);
       CurvePointFit fitted;
       fitted.point = point;
       fitted.r2 = report.statistics.r2;
@@ -420,9 +422,7 @@ class Pipeline {
       ss += std::pow(curve.points[i].at_level_set - curve.points[i].point.target, 2);
     }
     curve.rms_miss_level_set = std::sqrt(ss / static_cast<double>(curve.points.size()));
-    const std::vector<double> solution = real_settings(*surface_stage.fit, curve.coded);
-    std::size_t next = 0;
-    for (std::size_t f = 0; f < codings_.size(); ++f) curve.settings.push_back(active_[f] ? solution[next++] : codings_[f].centre);
+    curve.settings = every_factor(real_settings(*surface_stage.fit, curve.coded));
     for (std::size_t f = 0, a = 0; f < codings_.size(); ++f)
       if (active_[f] && curve.at_bound[a++])
         stage.notes.push_back(fmt::format("the minimum lies on the search region's bound in {}: the curve asks for "
@@ -445,14 +445,11 @@ class Pipeline {
     return j;
   }
 
-  // sample mean and SD (n - 1)
+  // sample mean and SD (n - 1; 0 for one run)
   static void mean_sd(const std::vector<double>& x, double& mean, double& sd) {
-    const auto n = static_cast<double>(x.size());
-    mean = 0.0;
-    sd = 0.0;
-    for (const double r : x) mean += r / n;
-    for (const double r : x) sd += (r - mean) * (r - mean) / std::max(1.0, n - 1.0);
-    sd = std::sqrt(sd);
+    namespace stats = boost::math::statistics;
+    mean = x.empty() ? 0.0 : stats::mean(x);
+    sd = x.size() > 1 ? std::sqrt(stats::sample_variance(x)) : 0.0;
   }
 
   const CalibrationSpec& spec_;

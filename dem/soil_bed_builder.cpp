@@ -131,10 +131,8 @@ SoilBedPlan plan_soil_bed(const SoilBedRequest& q, ClodTemplateCache& cache) {
       double v_mean = 0.0;
       for (const ClodTemplate* t : cc.templates) v_mean += t->solid_volume_m3() / static_cast<double>(cc.templates.size());
       cc.estimate = sc.volume_fraction * plan.target_solid_volume_m3 / v_mean;
-      // one clod: floor(1.5) = 1, and with one class every count gives the class its whole share, so the first
-      // combination tried (rounding down) is kept
-      if (q.one_clod) {
-        cc.estimate = 1.5;
+      if (q.one_clod) {  // the sample: one clod, whatever the bin's volume would hold
+        cc.estimate = 1.0;
         plan.target_solid_volume_m3 = v_mean;
       }
       clod_classes.push_back(cc);
@@ -180,6 +178,10 @@ SoilBedPlan plan_soil_bed(const SoilBedRequest& q, ClodTemplateCache& cache) {
     }
     return worst;
   };
+  if (q.one_clod) {  // exactly the estimate's one clod, no rounding to choose
+    evaluate({0}, plan);
+    return plan;
+  }
   // every combination for up to 12 clod classes (a table has a handful), plain rounding beyond
   const size_t nc = clod_classes.size();
   const size_t combinations = nc <= 12 ? size_t{1} << nc : 1;

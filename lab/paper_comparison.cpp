@@ -1,5 +1,6 @@
 #include "lab/paper_comparison.h"
 
+#include <boost/math/statistics/univariate_statistics.hpp>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -60,22 +61,27 @@ std::vector<ComparisonRow> paper_rows(const std::filesystem::path& dir) {
   return rows;
 }
 
+namespace {
+
+// The row's simulated value from repeated runs: their mean, count and (two or more) sample SD.
+void set_repeats(ComparisonRow& row, const std::vector<double>& runs) {
+  namespace stats = boost::math::statistics;
+  row.simulated = stats::mean(runs);
+  row.simulated_runs = runs.size();
+  if (runs.size() > 1) row.simulated_sd = std::sqrt(stats::sample_variance(runs));
+}
+
+}  // namespace
+
 void fill_simulated(std::vector<ComparisonRow>& rows, const SimulatedValues& v) {
   for (ComparisonRow& row : rows) {
     if (row.table == "stacking" && !v.stacking_angles_deg.empty()) {
       const auto& a = v.stacking_angles_deg;
-      const double n = static_cast<double>(a.size());
-      double mean = 0.0;
-      for (double x : a) mean += x / n;
-      row.simulated = mean;
-      row.simulated_runs = a.size();
-      if (a.size() > 1) {  // the sample standard deviation over the repeated seeds, and the range
-        double ss = 0.0;
-        for (double x : a) ss += (x - mean) * (x - mean);
-        row.simulated_sd = std::sqrt(ss / (n - 1.0));
+      set_repeats(row, a);
+      if (a.size() > 1) {  // the repeated seeds' spread in the condition too
         const auto [lo, hi] = std::minmax_element(a.begin(), a.end());
-        row.condition = fmt::format("mean of {} runs, sd {:.2f} deg, range {:.1f}-{:.1f}", a.size(),
-                                    std::sqrt(ss / (n - 1.0)), *lo, *hi);
+        row.condition = fmt::format("mean of {} runs, sd {:.2f} deg, range {:.1f}-{:.1f}", a.size(), *row.simulated_sd,
+                                    *lo, *hi);
       }
     }
     std::vector<double> repeats;  // every run's value for this row
@@ -84,15 +90,7 @@ void fill_simulated(std::vector<ComparisonRow>& rows, const SimulatedValues& v) 
         if (row.table == "table2" && row.condition == depth_condition(block, depth)) repeats.push_back(kPa);
         if (row.table == "table12" && depth == 30 && row.condition == block_condition(block)) repeats.push_back(kPa);
       }
-    if (!repeats.empty()) {
-      const double n = static_cast<double>(repeats.size());
-      double mean = 0.0, ss = 0.0;
-      for (double x : repeats) mean += x / n;
-      for (double x : repeats) ss += (x - mean) * (x - mean);
-      row.simulated = mean;
-      row.simulated_runs = repeats.size();
-      if (repeats.size() > 1) row.simulated_sd = std::sqrt(ss / (n - 1.0));
-    }
+    if (!repeats.empty()) set_repeats(row, repeats);
     if (row.table == "table13") {
       if (row.quantity == "flatness_unleveled_seedbed_mm") row.simulated = v.flatness_before_mm;
       if (row.quantity == "flatness_after_finishing_mm") row.simulated = v.flatness_after_mm;

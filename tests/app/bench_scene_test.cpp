@@ -53,10 +53,13 @@ TEST(BenchScene, PrintsTheFiguresAndTheStepsParts) {
   EXPECT_EQ(f.at("particles"), 40.0);
   EXPECT_EQ(f.at("timed_steps"), 30.0);
   EXPECT_GT(f.at("peak_memory_bytes_per_particle"), 0.0);
-  double share = 0.0;
+  // the parts lie within the timed steps, each counted once: their seconds add up to no more than the timed wall
+  // time (each printed to 4 significant digits), and the contacts take some
+  double parts_s = 0.0;
   for (const char* part : {"kick_drift", "clump_kick_drift", "walls", "neighbor", "contacts", "bonds", "clump_forces"})
-    share += f.at(std::string("time_") + part + "_s_pct");
-  EXPECT_NEAR(share, 100.0, 0.5);  // printed to 0.1 % each
+    parts_s += f.at(std::string("time_") + part + "_s");
+  EXPECT_LE(parts_s, f.at("timed_wall_s") * (1 + 2e-3));
+  EXPECT_GT(f.at("time_contacts_s"), 0.0);
   EXPECT_EQ(f.at("time_bonds_s"), 0.0);
   // both printed to 4 and 6 significant digits
   EXPECT_NEAR(f.at("particle_steps_per_s"), 40.0 * 30.0 / f.at("timed_wall_s"), 1e-3 * f.at("particle_steps_per_s"));
