@@ -27,7 +27,7 @@ void read_pivot(const YamlSection& machine, MachineSectionSpec& out) {
 std::optional<MachineSectionSpec> read_machine_section(const YamlSection& root) {
   const auto machine = root.optional_section("machine");
   if (!machine) return std::nullopt;
-  expect_keys(*machine, {"file", "set", "pivot_m", "clearance_m", "duration_s", "substeps", "stability",
+  expect_keys(*machine, {"file", "set", "pivot_m", "clearance_m", "place_on", "bekker_sinkage_exponent", "duration_s", "substeps", "stability",
                          "series_interval_s", "steady_from_s", "profiles", "profile_pitch_m", "pin_radius_m"});
   MachineSectionSpec s;
   s.at = *machine;
@@ -37,6 +37,10 @@ std::optional<MachineSectionSpec> read_machine_section(const YamlSection& root) 
   }
   read_pivot(*machine, s);
   s.pass.clearance_m = machine->optional<double>("clearance_m", s.pass.clearance_m, Range::non_negative());
+  static constexpr std::string_view kPlaceOn[] = {"mean_surface", "clear_of_soil"};  // PlaceOn's order
+  s.pass.place_on = static_cast<coupling::MachinePassSettings::PlaceOn>(machine->optional_choice("place_on", kPlaceOn, 0));
+  s.pass.bekker_sinkage_exponent =
+      machine->optional<double>("bekker_sinkage_exponent", s.pass.bekker_sinkage_exponent, Range::closed_open(0, 3));
   s.pass.duration_s = machine->required<double>("duration_s", Range::positive());
   s.pass.coupling.substeps = machine->optional<int>("substeps", s.pass.coupling.substeps, Range::closed(1, 1000));
   if (const auto stability = machine->optional_section("stability")) {

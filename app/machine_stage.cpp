@@ -15,6 +15,7 @@
 #include "app/run_driver.h"
 #include "app/schedule.h"
 #include "app/stop_request.h"
+#include "dem/beds/fragment_size_classes.h"
 #include "dem/blowup_monitor.h"
 #include "support/atomic_file.h"
 #include "lab/lab_plots.h"
@@ -83,20 +84,25 @@ std::unique_ptr<coupling::MachinePass> resumed_pass(const coupling::MachinePassS
 
 PlannedKeys planned_machine_keys(const coupling::MachinePassSettings& settings) {
   PlannedKeys out;
-  add_keys(out, "machine", {"start_time_s", "duration_s", "coupling_steps", "substeps", "wall_time_s", "surface_z_m",
+  add_keys(out, "machine", {"start_time_s", "duration_s", "coupling_steps", "substeps", "wall_time_s", "surface_z_m", "placement_lift_m",
                             "steady_from_s"});
   for (const auto& roller : settings.machine.rollers)  // the coupled bodies are the rollers (coupling/cosimulation.h)
     add_keys(out, "machine.bodies." + roller.name,
              {"mean_sinkage_m", "max_sinkage_m", "mean_draft_N", "mean_vertical_N", "mean_drive_torque_N_m",
-              "mean_drive_power_W", "mean_slip", "mean_soil_power_W", "max_frequency_ratio", "max_added_mass_ratio"});
+              "mean_drive_power_W", "mean_slip", "mean_soil_power_W", "max_frequency_ratio", "max_added_mass_ratio",
+              "bekker_compaction_resistance_N"});
   for (const auto& line : settings.profiles)
     add_keys(out, "machine.profiles." + line.name, {"flatness_before_m", "flatness_after_m"});
+  add_keys(out, "machine.soil", {"bonds_before", "bonds_after", "bonds_broken"});
+  for (std::string_view label : dem::FragmentSizeClasses::kLabels)
+    add_keys(out, "machine.soil.size_classes." + std::string(label),
+             {"count_before", "count_after", "mass_fraction_before", "mass_fraction_after"});
   return out;
 }
 
 json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSettings& settings, const dem::Simulation& bed,
                        dem::io::Hdf5RunWriter& writer, const std::filesystem::path& output_dir, double rayleigh_time_s,
-                       dem::Particles* finished, const PassCheckpointing* checkpointing) {
+                       dem::State* finished, const PassCheckpointing* checkpointing) {
   const double bed_time_s = bed.state().time_s;
   const double coupling_step_s = settings.coupling.substeps * bed.model().time_step_s;
   const auto steps = static_cast<std::int64_t>(std::llround(settings.duration_s / coupling_step_s));
@@ -223,7 +229,7 @@ json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSetting
   }
   coupling::MachinePassResult r = pass->finish();
   bar.finish(stage.done, r.simulated_s);
-  if (finished) *finished = r.final_particles;
+  if (finished) *finished = r.final_bed;
 
   for (std::size_t c = 0; c < r.series.size(); ++c) {
     bool first = true;
@@ -258,6 +264,7 @@ json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSetting
   out["substeps"] = settings.coupling.substeps;
   out["wall_time_s"] = r.wall_s;
   out["surface_z_m"] = r.surface_z_m;
+  out["placement_lift_m"] = r.placement_lift_m;
   out["steady_from_s"] = settings.steady_from_s;
   json bodies = json::object();
   for (const coupling::BodySummary& b : r.summaries)
@@ -265,13 +272,26 @@ json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSetting
                       {"mean_draft_N", b.mean_draft_N},           {"mean_vertical_N", b.mean_vertical_N},
                       {"mean_drive_torque_N_m", b.mean_drive_torque_N_m}, {"mean_drive_power_W", b.mean_drive_power_W},
                       {"mean_slip", b.mean_slip},                 {"mean_soil_power_W", b.mean_soil_power_W},
-                      {"max_frequency_ratio", b.max_frequency_ratio}, {"max_added_mass_ratio", b.max_added_mass_ratio}};
+                      {"max_frequency_ratio", b.max_frequency_ratio}, {"max_added_mass_ratio", b.max_added_mass_ratio},
+                      {"bekker_compaction_resistance_N", b.bekker_compaction_resistance_N}};
   out["bodies"] = bodies;
   json profiles = json::object();
   for (std::size_t l = 0; l < settings.profiles.size(); ++l)
     profiles[settings.profiles[l].name] = {{"flatness_before_m", r.flatness_before_m[l]},
                                            {"flatness_after_m", r.flatness_after_m[l]}};
   out["profiles"] = profiles;
+  // the clods the pass broke: the soil in Table 1's size classes before and after it (dem/beds/fragment_size_classes.h)
+  const dem::FragmentSizeClasses before = dem::fragment_size_classes(bed.state().particles, bed.state().bonds);
+  const dem::FragmentSizeClasses after = dem::fragment_size_classes(r.final_bed.particles, r.final_bed.bonds);
+  json soil = {{"bonds_before", before.bonds}, {"bonds_after", after.bonds}, {"bonds_broken", before.bonds - after.bonds}};
+  for (std::size_t c = 0; c < dem::FragmentSizeClasses::kLabels.size(); ++c)
+    soil["size_classes"][std::string(dem::FragmentSizeClasses::kLabels[c])] = {
+        {"count_before", before.count[c]}, {"count_after", after.count[c]},
+        {"mass_fraction_before", before.mass_fraction[c]}, {"mass_fraction_after", after.mass_fraction[c]}};
+  out["soil"] = soil;
+  if (before.bonds > 0)
+    spdlog::info("the pass broke {} of {} bonds; pieces of 110 mm and more {} -> {}, of 70 to 109 mm {} -> {}",
+                 before.bonds - after.bonds, before.bonds, before.count[4], after.count[4], before.count[3], after.count[3]);
   out["files"] = {{"directory", "machine"}, {"summary", "machine/machine_summary.csv"}, {"profiles", "machine/profiles.csv"}};
   return out;
 }

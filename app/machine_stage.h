@@ -45,6 +45,6 @@ PlannedKeys planned_machine_keys(const coupling::MachinePassSettings& settings);
 nlohmann::json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSettings& settings,
                                  const dem::Simulation& bed, dem::io::Hdf5RunWriter& writer,
                                  const std::filesystem::path& output_dir, double rayleigh_time_s,
-                                 dem::Particles* finished = nullptr, const PassCheckpointing* checkpointing = nullptr);
+                                 dem::State* finished = nullptr, const PassCheckpointing* checkpointing = nullptr);
 
 }  // namespace rollsim::app

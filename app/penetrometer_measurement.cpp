@@ -1,6 +1,7 @@
 // measure.penetrometer: the cone penetrometer pushed into the bed (lab/penetrometer.h): the force record against
 // three datums and two sections, the firmness at Table 2's depths, the bonds the push broke and where.
 #include <fmt/format.h>
+#include <boost/math/statistics/univariate_statistics.hpp>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -29,11 +30,13 @@ constexpr int kFirmnessDepthsMm[] = {5, 10, 20, 30, 50};
 
 // measure.penetrometer: where and how the needle goes into the bed (lab/penetrometer.h).
 lab::PenetrometerSettings read_settings(const YamlSection& probe) {
-  expect_keys(probe, {"at_m", "material", "needle_radius_m", "cone_half_angle_deg", "speed_m_s", "depth_m",
+  expect_keys(probe, {"at_m", "points_m", "material", "needle_radius_m", "cone_half_angle_deg", "speed_m_s", "depth_m",
                       "start_above_m", "crop_half_width_m", "side_walls", "rest_s", "sample_interval_s"});
   lab::PenetrometerSettings p;
   // [x, y], or "highest": under the bed's highest sphere (a single clod that may have rolled on its plate)
-  if (probe.has("at_m") && probe.value_text("at_m") == "highest") {
+  if (probe.has("points_m")) {  // several probe points: read by read_points, the first one here
+    if (probe.has("at_m")) probe.fail("points_m", "give either at_m (one point) or points_m (several), not both");
+  } else if (probe.has("at_m") && probe.value_text("at_m") == "highest") {
     p.at_highest_point = true;
   } else {
     const auto at = probe.required<std::vector<double>>("at_m");
@@ -54,15 +57,32 @@ lab::PenetrometerSettings read_settings(const YamlSection& probe) {
   p.sample_interval_s = probe.optional<double>("sample_interval_s", p.sample_interval_s, Range::positive());
   return p;
 }
+
+// measure.penetrometer.points_m: [[x, y], ...], the probe points of a bed read at several places (the field's
+// firmness at several points of the finished surface); empty without the key.
+std::vector<std::pair<double, double>> read_points(const YamlSection& probe) {
+  std::vector<std::pair<double, double>> points;
+  if (!probe.has("points_m")) return points;
+  for (const auto& xy : probe.required<std::vector<std::vector<double>>>("points_m")) {
+    if (xy.size() != 2)
+      probe.fail("points_m", "each point must be [x, y], got " + std::to_string(xy.size()) + " numbers");
+    points.emplace_back(xy[0], xy[1]);
+  }
+  if (points.empty()) probe.fail("points_m", "must list at least one [x, y]");
+  return points;
+}
+
 class PenetrometerMeasurement final : public Measurement {
  public:
-  explicit PenetrometerMeasurement(lab::PenetrometerSettings settings) : settings_(std::move(settings)) {}
+  PenetrometerMeasurement(lab::PenetrometerSettings settings, std::vector<std::pair<double, double>> points)
+      : settings_(std::move(settings)), points_(std::move(points)) {}
   std::string_view key() const override { return "penetrometer"; }
   std::string_view summary_entry() const override { return "penetrometer"; }
   bool steps_the_model() const override { return true; }
   double stepped_time_s(const dem::State&) const override {
     const lab::PenetrometerSettings& s = settings_;
-    return s.rest_s + (s.start_above_m + s.depth_m + s.max_extra_travel_m) / s.speed_m_s;
+    return static_cast<double>(std::max<std::size_t>(1, points_.size())) *
+           (s.rest_s + (s.start_above_m + s.depth_m + s.max_extra_travel_m) / s.speed_m_s);
   }
   PlannedKeys planned_keys(const MeasureSectionSpec& m) const override {
     PlannedKeys out;
@@ -79,6 +99,15 @@ class PenetrometerMeasurement final : public Measurement {
       for (int depth_mm : kFirmnessDepthsMm)
         if (depth_mm <= 1e3 * reach_m + 1e-9) out.push_back({std::string(curve) + "." + std::to_string(depth_mm), false});
     if (s.depth_m >= 0.05 - 1e-12) add_keys(out, "lab", {"firmness_50mm_kPa"}, false);
+    if (!points_.empty()) {  // several points: the curves above are their means, with these beside them
+      for (int depth_mm : kFirmnessDepthsMm)
+        if (depth_mm <= 1e3 * s.depth_m + 1e-9)
+          out.push_back({"lab.firmness_kPa_sd_at_depth_mm." + std::to_string(depth_mm), false});
+      if (s.depth_m >= 0.05 - 1e-12) add_keys(out, "lab", {"firmness_50mm_kPa_sd", "firmness_50mm_kPa_points"}, false);
+      add_keys(out, "lab.penetrometer", {"points", "particles", "steps", "wall_time_s", "bonds_at_push", "bonds_broken",
+                                         "bonds_broken_within_two_needle_radii", "bonds_broken_by_30mm"});
+      return out;
+    }
     add_keys(out, "lab.penetrometer",
              {"x_m", "y_m", "surface_z_m", "contact_z_m", "start_z_m", "contact_below_surface_m", "particles", "steps",
               "wall_time_s", "bonds_at_push", "bonds_broken", "bonds_broken_within_two_needle_radii",
@@ -92,11 +121,63 @@ class PenetrometerMeasurement final : public Measurement {
   json run(const MeasureContext& context, LabOutput& out) const override;
 
  private:
+  // one push at the settings' point; its files named with `prefix` ("" for a single point, "point_2_")
+  json run_one(const MeasureContext& context, const lab::PenetrometerSettings& s, LabOutput& out,
+               const std::string& prefix) const;
   lab::PenetrometerSettings settings_;
+  std::vector<std::pair<double, double>> points_;
 };
 
 json PenetrometerMeasurement::run(const MeasureContext& context, LabOutput& out) const {
-  const lab::PenetrometerSettings& s = settings_;
+  if (points_.empty()) return run_one(context, settings_, out, "");
+  // several points, each pushed into the same bed as the run left it (each its own column): the curves are the
+  // means over the points that reached a depth, with their sample SD
+  json per_point = json::array();
+  for (std::size_t k = 0; k < points_.size(); ++k) {
+    lab::PenetrometerSettings s = settings_;
+    s.x_m = points_[k].first;
+    s.y_m = points_[k].second;
+    json one = run_one(context, s, out, fmt::format("point_{}_", k + 1));
+    per_point.push_back(std::move(one));
+  }
+  namespace stats = boost::math::statistics;
+  auto mean_sd = [](const std::vector<double>& v) {
+    const double m = stats::mean(v);
+    return std::pair<double, double>{m, v.size() > 1 ? std::sqrt(stats::sample_variance(v)) : 0.0};
+  };
+  json result;
+  json curve = json::object(), curve_sd = json::object();
+  for (int depth_mm : kFirmnessDepthsMm) {
+    std::vector<double> at;
+    for (const json& one : per_point)
+      if (one["firmness_kPa_at_depth_mm"].contains(std::to_string(depth_mm)))
+        at.push_back(one["firmness_kPa_at_depth_mm"][std::to_string(depth_mm)].get<double>());
+    if (at.empty()) continue;
+    const auto [m, sd] = mean_sd(at);
+    curve[std::to_string(depth_mm)] = m;
+    curve_sd[std::to_string(depth_mm)] = sd;
+    if (depth_mm == 50) {
+      result["firmness_50mm_kPa"] = m;
+      result["firmness_50mm_kPa_sd"] = sd;
+      result["firmness_50mm_kPa_points"] = at.size();
+    }
+  }
+  result["firmness_kPa_at_depth_mm"] = curve;
+  result["firmness_kPa_sd_at_depth_mm"] = curve_sd;
+  json total = {{"points", points_.size()}};
+  for (const char* key : {"particles", "steps", "wall_time_s", "bonds_at_push", "bonds_broken",
+                          "bonds_broken_within_two_needle_radii", "bonds_broken_by_30mm"}) {
+    double sum = 0.0;
+    for (const json& one : per_point) sum += one["penetrometer"][key].get<double>();
+    total[key] = sum;
+  }
+  total["at"] = per_point;
+  result["penetrometer"] = total;
+  return result;
+}
+
+json PenetrometerMeasurement::run_one(const MeasureContext& context, const lab::PenetrometerSettings& s,
+                                      LabOutput& out, const std::string& prefix) const {
   const MeasureSectionSpec& m = context.section;
   const dem::Model& model = context.model;
   const dem::State& bed = context.bed;
@@ -124,14 +205,14 @@ json PenetrometerMeasurement::run(const MeasureContext& context, LabOutput& out)
                        r.surface_z_m - r.tip_z_m[k], r.start_z_m - r.tip_z_m[k], r.force_N[k] / area / 1e3, wetted,
                        wetted > 0 ? fmt::format("{:.9g}", r.force_N[k] / wetted / 1e3) : std::string());
   }
-  out.write("penetration.csv", csv);
+  out.write(prefix + "penetration.csv", csv);
   std::vector<std::pair<double, double>> measured;
   if (m.measured_file) {
     const support::CsvTable t = support::read_csv(*m.measured_file);
     const std::size_t depth = t.column("depth_mm"), value = t.column(m.measured_column);
     for (std::size_t row = 0; row < t.row_count(); ++row) measured.emplace_back(t.number(row, depth), t.number(row, value));
   }
-  out.write("firmness_curve.svg", lab::firmness_curve_svg(r.curve, measured, "cone penetrometer: firmness against depth"));
+  out.write(prefix + "firmness_curve.svg", lab::firmness_curve_svg(r.curve, measured, "cone penetrometer: firmness against depth"));
   auto at_depths = [](const lab::FirmnessCurve& c) {
     json at = json::object();
     for (int depth_mm : kFirmnessDepthsMm) {
@@ -155,9 +236,9 @@ json PenetrometerMeasurement::run(const MeasureContext& context, LabOutput& out)
     below_surface.push_back(b.below_surface_m);
     early.push_back(b.by_30mm);
   }
-  out.write("broken_bonds.csv", broken);
+  out.write(prefix + "broken_bonds.csv", broken);
   if (r.bonds_at_push > 0)
-    out.write("broken_bonds.svg",
+    out.write(prefix + "broken_bonds.svg",
                lab::broken_bonds_svg(from_axis, below_surface, early, "bonds broken by the needle, where they were"));
   // a sample not at rest: the needle's speed is the scale (the paper's 0.01 m/s); a tenth of it moves the sample
   // by a tenth of the depth during the push
@@ -199,7 +280,7 @@ json PenetrometerMeasurement::run(const MeasureContext& context, LabOutput& out)
 }  // namespace
 
 std::shared_ptr<const Measurement> read_penetrometer_measurement(const YamlSection& section) {
-  return std::make_shared<PenetrometerMeasurement>(read_settings(section));
+  return std::make_shared<PenetrometerMeasurement>(read_settings(section), read_points(section));
 }
 
 }  // namespace rollsim::app

@@ -542,7 +542,7 @@ RunResult run_scene(const RunOptions& given) {
   if (resume) context.resumed = &resume->bed_loop();
   RunLoop loop(spec, sim, writer, context);
   json machine, lab;
-  dem::Particles after_pass;
+  dem::State after_pass;
   {
     // SIGINT/SIGTERM write a checkpoint and stop, in the bed's stepping and in the machine's pass
     const StopRequest stop_request;
@@ -561,13 +561,9 @@ RunResult run_scene(const RunOptions& given) {
                                   spec.measure ? &after_pass : nullptr, &checkpointing);
     }
   }
-  // after a machine's pass the bed the pass left is measured (its particles: the penetrometer forms its bonds
-  // afresh and finds its contacts again); without one, the run's own state
-  if (spec.measure) {
-    dem::State passed;
-    if (pass) passed.particles = after_pass;
-    lab = run_measure_stage(*spec.measure, sim.model(), pass ? passed : sim.state(), dir);
-  }
+  // after a machine's pass the bed the pass left is measured (with the bonds the pass did not break and its
+  // contacts, the rollers' taken away); without one, the run's own state
+  if (spec.measure) lab = run_measure_stage(*spec.measure, sim.model(), pass ? after_pass : sim.state(), dir);
   writer.close();
 
   json& s = result.summary;

@@ -1,12 +1,15 @@
 #include "coupling/machine_pass.h"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
+
+#include "dem/state_subset.h"
 
 namespace rollsim::coupling {
 
@@ -25,6 +28,38 @@ ProfileLine footprint(const BuiltMachine& built, std::size_t r) {
   }
   x /= static_cast<double>(vertices.size());
   return {built.spec.rollers[r].body.name, Vec3(x, y_lo, 0), Vec3(x, y_hi, 0)};
+}
+
+// How far a roller must rise so that no sphere under it reaches within clearance of its surface: over the spheres
+// whose centre lies under the roller, the sphere's top plus clearance minus the roller surface's lowest point above
+// that centre (where a vertical line through it first meets the closed mesh from below), m; 0 or more.
+double lift_to_clear(const BodyGeometry& g, const mbd::Pose& pose, const dem::Particles& p, double clearance) {
+  std::vector<Vec3> w;
+  w.reserve(g.mesh.vertices().size());
+  Vec3 lo = Vec3::Constant(INFINITY), hi = -lo;
+  for (const auto& v : g.mesh.vertices()) {
+    w.push_back(pose.apply(v));
+    lo = lo.cwiseMin(w.back());
+    hi = hi.cwiseMax(w.back());
+  }
+  double lift = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3& c = p.position[i];
+    if (c.x() < lo.x() || c.x() > hi.x() || c.y() < lo.y() || c.y() > hi.y()) continue;
+    double bottom = INFINITY;  // the lowest point of the surface above (x, y)
+    for (const auto& t : g.mesh.triangles()) {
+      const Vec3 &a = w[static_cast<std::size_t>(t[0])], &b = w[static_cast<std::size_t>(t[1])],
+                 &d = w[static_cast<std::size_t>(t[2])];
+      const double det = (b.x() - a.x()) * (d.y() - a.y()) - (d.x() - a.x()) * (b.y() - a.y());
+      if (det == 0.0) continue;
+      const double u = ((c.x() - a.x()) * (d.y() - a.y()) - (d.x() - a.x()) * (c.y() - a.y())) / det;
+      const double v = ((b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y())) / det;
+      if (u < 0.0 || v < 0.0 || u + v > 1.0) continue;
+      bottom = std::min(bottom, a.z() + u * (b.z() - a.z()) + v * (d.z() - a.z()));
+    }
+    if (std::isfinite(bottom)) lift = std::max(lift, c.z() + p.radius[i] + clearance - bottom);
+  }
+  return lift;
 }
 
 double lowest_z(const BodyGeometry& g, const mbd::Pose& pose) {
@@ -84,6 +119,17 @@ MachinePass::MachinePass(dem::Model model, dem::State settled, const MachinePass
   }
   out_.surface_z_m = surface;
   pivot_z_m_ = settings_.pivot_z_m ? *settings_.pivot_z_m : surface + settings_.clearance_m - lowest;
+  if (!settings_.pivot_z_m && settings_.place_on == MachinePassSettings::PlaceOn::clear_of_soil) {
+    // the machine at the mean surface, then raised by what its most deeply buried roller needs
+    const BuiltMachine placed = build_machine(settings_.machine, Vec3(settings_.pivot_m.x(), settings_.pivot_m.y(), pivot_z_m_), model);
+    double lift = 0.0;
+    for (std::size_t r = 0; r < placed.rollers.size(); ++r)
+      lift = std::max(lift, lift_to_clear(placed.rollers[r], placed.spec.rollers[r].shape_pose, settled.particles,
+                                          settings_.clearance_m));
+    pivot_z_m_ += lift;
+    out_.placement_lift_m = lift;
+    spdlog::info("machine placed clear of the soil: {:.1f} mm above the mean surface under its rollers", 1e3 * lift);
+  }
   for (const auto& line : settings_.profiles) {
     out_.before.push_back(
         pin_profile(settled.particles, line.start_m, line.end_m, settings_.profile_pitch_m, settings_.pin_radius_m));
@@ -113,6 +159,7 @@ MachinePass::MachinePass(dem::Model model, dem::State pass_state, const MachineP
 }
 
 void MachinePass::start(dem::Model model, dem::State state) {
+  scene_wall_count_ = model.walls.size();
   built_ = build_machine(settings_.machine, Vec3(settings_.pivot_m.x(), settings_.pivot_m.y(), pivot_z_m_), model);
   cosim_ = std::make_unique<CoSimulation>(std::move(model), std::move(state), built_.spec, settings_.world,
                                           built_.coupled, settings_.coupling);
@@ -183,6 +230,8 @@ MachinePassResult MachinePass::finish() {
   const CoSimulation& cosim = *cosim_;
   out.simulated_s = cosim.time_s();
   out.final_particles = cosim.dem().state().particles;
+  out.final_bed = cosim.dem().state();
+  dem::keep_first_walls(out.final_bed, scene_wall_count_);
   for (const auto& line : settings_.profiles) {
     out.after.push_back(pin_profile(cosim.dem().state().particles, line.start_m, line.end_m, settings_.profile_pitch_m,
                                     settings_.pin_radius_m));
@@ -192,6 +241,9 @@ MachinePassResult MachinePass::finish() {
     BodySummary s = summarize(out.body_names[c], out.series[c], settings_.steady_from_s);
     s.max_frequency_ratio = cosim.stability(c).max_frequency_ratio;
     s.max_added_mass_ratio = cosim.stability(c).max_added_mass_ratio;
+    const double n = settings_.bekker_sinkage_exponent, D = 2.0 * built_.rollers[c].max_radius_m;
+    s.bekker_compaction_resistance_N =
+        s.mean_vertical_N * 3.0 * std::sqrt(std::max(0.0, s.mean_sinkage_m) / D) / ((3.0 - n) * (n + 1.0));
     out.summaries.push_back(s);
   }
   out.wall_s = wall_s();
@@ -237,11 +289,12 @@ void MachinePassResult::write_csv(const std::filesystem::path& dir) const {
   }
   std::ofstream f = open("machine_summary.csv");
   f << "body,mean_sinkage_m,max_sinkage_m,mean_draft_N,mean_vertical_N,mean_drive_torque_N_m,mean_drive_power_W,"
-       "mean_slip,mean_soil_power_W,max_frequency_ratio,max_added_mass_ratio\n";
+       "mean_slip,mean_soil_power_W,max_frequency_ratio,max_added_mass_ratio,bekker_compaction_resistance_N\n";
   for (const auto& s : summaries)
     f << s.name << ',' << s.mean_sinkage_m << ',' << s.max_sinkage_m << ',' << s.mean_draft_N << ',' << s.mean_vertical_N
       << ',' << s.mean_drive_torque_N_m << ',' << s.mean_drive_power_W << ',' << s.mean_slip << ','
-      << s.mean_soil_power_W << ',' << s.max_frequency_ratio << ',' << s.max_added_mass_ratio << '\n';
+      << s.mean_soil_power_W << ',' << s.max_frequency_ratio << ',' << s.max_added_mass_ratio << ','
+      << s.bekker_compaction_resistance_N << '\n';
 }
 
 }  // namespace rollsim::coupling

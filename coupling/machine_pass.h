@@ -38,6 +38,10 @@ struct BodySummary {
   double mean_sinkage_m = 0, max_sinkage_m = 0, mean_draft_N = 0, mean_vertical_N = 0, mean_drive_torque_N_m = 0,
          mean_drive_power_W = 0, mean_slip = 0, mean_soil_power_W = 0;
   double max_frequency_ratio = 0, max_added_mass_ratio = 0;  // stability figures, worst over the pass
+  // Bekker's compaction resistance of a rigid roller beside the draft, N: R_c = W 3 sqrt(z / D) / ((3 - n)(n + 1)),
+  // W the mean vertical force, z the mean sinkage (0 if negative), D the roller's largest diameter, n the soil's
+  // sinkage exponent (MachinePassSettings::bekker_sinkage_exponent)
+  double bekker_compaction_resistance_N = 0;
 };
 
 struct ProfileLine {
@@ -52,6 +56,15 @@ struct MachinePassSettings {
   Vec3 pivot_m = Vec3::Zero();
   std::optional<double> pivot_z_m;
   double clearance_m = 0.002;
+  // mean_surface: the lowest roller point clearance_m above the mean pin height under the rollers (a level bed);
+  // clear_of_soil: and then raised until no sphere under a roller reaches within clearance_m of its surface (a
+  // rough bed, clods standing out: placed at the mean, a roller would start inside them). The sinkage is measured
+  // from the mean surface either way.
+  enum class PlaceOn { mean_surface, clear_of_soil };
+  // the sinkage exponent n of Bekker's pressure-sinkage law p = k z^n for the terramechanics estimate of each roller's
+  // compaction resistance (BodySummary); the paper gives none: 1 is a pressure growing linearly with sinkage
+  double bekker_sinkage_exponent = 1.0;
+  PlaceOn place_on = PlaceOn::mean_surface;
   double duration_s = 1.0;
   CouplingSettings coupling;
   double series_interval_s = 0.005;  // a row at the first coupling step at or past each multiple
@@ -66,11 +79,15 @@ struct MachinePassResult {
   std::vector<std::vector<BodySample>> series;  // per coupled body
   std::vector<BodySummary> summaries;
   double surface_z_m = 0.0;                     // the reference surface of the sinkage
+  double placement_lift_m = 0.0;                // how far clear_of_soil raised the machine above the mean surface
   std::vector<SurfaceProfile> before, after;    // per settings.profiles entry
   std::vector<double> flatness_before_m, flatness_after_m;
   double simulated_s = 0.0, wall_s = 0.0;
   std::int64_t coupling_steps = 0;
   dem::Particles final_particles;               // the bed as the pass left it (for a penetrometer after it)
+  // the same bed with its bonds (those the pass broke are gone), its pairs' contact histories and its contacts
+  // with the scene's own walls: the rollers' walls and contacts left out, so the state fits the scene's model
+  dem::State final_bed;
 
   // <dir>/body_<name>.csv (one row per sample, a header naming each column with its unit),
   // <dir>/profiles.csv (line, distance, height before, height after) and <dir>/machine_summary.csv.
@@ -123,6 +140,7 @@ class MachinePass {
   double wall_before_s_ = 0.0;
   double pivot_z_m_ = 0.0;
   BuiltMachine built_;
+  std::size_t scene_wall_count_ = 0;  // the scene's walls come first in the pass's DEM model, the rollers after
   std::unique_ptr<CoSimulation> cosim_;
   MachinePassResult out_;
   double next_row_s_ = 0.0;

@@ -151,4 +151,27 @@ State state_subset(const State& s, const std::vector<ParticleIndex>& keep) {
   return out;
 }
 
+void keep_first_walls(State& s, std::size_t wall_count) {
+  if (s.walls.size() > wall_count) s.walls.resize(wall_count);
+  WallContactList& wc = s.wall_contacts;
+  if (wc.row_start.empty()) return;
+  WallContactList kept;
+  kept.row_start.assign(wc.row_start.size(), 0);
+  for (size_t i = 0; i + 1 < wc.row_start.size(); ++i) {
+    for (auto e = wc.row_start[i]; e < wc.row_start[i + 1]; ++e) {
+      const auto ee = static_cast<size_t>(e);
+      if (static_cast<std::size_t>(wc.wall[ee]) >= wall_count) continue;
+      kept.wall.push_back(wc.wall[ee]);
+      kept.feature.push_back(wc.feature[ee]);
+      kept.history.push_back(wc.history[ee]);
+      kept.touching.push_back(wc.touching[ee]);
+    }
+    kept.row_start[i + 1] = static_cast<std::int32_t>(kept.wall.size());
+  }
+  kept.force_on_wall.assign(kept.wall.size(), Vec3::Zero());
+  kept.contact_point.assign(kept.wall.size(), Vec3::Zero());
+  kept.couple_on_wall.assign(kept.wall.size(), Vec3::Zero());
+  wc = std::move(kept);
+}
+
 }  // namespace rollsim::dem

@@ -16,6 +16,10 @@ namespace rollsim::dem {
 // or when a kept particle's clump has a member that is not kept.
 State state_subset(const State& state, const std::vector<ParticleIndex>& keep);
 
+// The state's walls cut to the first wall_count (a machine's pass appends its rollers to the scene's walls): the
+// wall states after them and every wall contact with them removed, the other contacts kept with their histories.
+void keep_first_walls(State& state, std::size_t wall_count);
+
 // keep extended to whole bodies: every particle of a body (Particles::body >= 0) one of whose particles is
 // in `keep`; increasing.
 std::vector<ParticleIndex> with_whole_bodies(const Particles& particles, const std::vector<ParticleIndex>& keep);

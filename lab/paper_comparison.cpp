@@ -91,9 +91,11 @@ void fill_simulated(std::vector<ComparisonRow>& rows, const SimulatedValues& v) 
       }
     if (!repeats.empty()) set_repeats(row, repeats);
     if (row.table == "table13") {
-      if (row.quantity == "flatness_unleveled_seedbed_mm") row.simulated = v.flatness_before_mm;
-      if (row.quantity == "flatness_after_finishing_mm") row.simulated = v.flatness_after_mm;
-      if (row.quantity == "firmness_at_50mm_kPa") row.simulated = v.firmness_50mm_kPa;
+      const std::vector<double>* runs = nullptr;
+      if (row.quantity == "flatness_unleveled_seedbed_mm") runs = &v.flatness_before_mm;
+      if (row.quantity == "flatness_after_finishing_mm") runs = &v.flatness_after_mm;
+      if (row.quantity == "firmness_at_50mm_kPa") runs = &v.firmness_50mm_kPa;
+      if (runs && !runs->empty()) set_repeats(row, *runs);
     }
   }
 }

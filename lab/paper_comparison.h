@@ -49,7 +49,9 @@ struct SimulatedValues {
   // one entry per penetration run: (block_mm, [(depth_mm, kPa)]); runs of the same block are repeats, and
   // each row gets their mean and SD
   std::vector<std::pair<int, std::vector<std::pair<int, double>>>> firmness_kPa;
-  std::optional<double> flatness_before_mm, flatness_after_mm, firmness_50mm_kPa;  // the field run
+  // the field run, one value per run (repeated bed seeds: each row gets their mean and SD); a run's flatness is the
+  // mean over its pin-board lines, its firmness the mean over its penetrometer points
+  std::vector<double> flatness_before_mm, flatness_after_mm, firmness_50mm_kPa;
 };
 void fill_simulated(std::vector<ComparisonRow>& rows, const SimulatedValues& values);
 

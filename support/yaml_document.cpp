@@ -322,6 +322,7 @@ ROLLSIM_YAML_VALUE_TYPE(Eigen::Vector3d)
 ROLLSIM_YAML_VALUE_TYPE(std::vector<double>)
 ROLLSIM_YAML_VALUE_TYPE(std::vector<int>)
 ROLLSIM_YAML_VALUE_TYPE(std::vector<std::string>)
+ROLLSIM_YAML_VALUE_TYPE(std::vector<std::vector<double>>)
 #undef ROLLSIM_YAML_VALUE_TYPE
 
 bool YamlSection::has(std::string_view key) const { return lookup(*document_, path_, *node_, key).has_value(); }

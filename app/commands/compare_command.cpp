@@ -1,10 +1,12 @@
-// rollsim compare [--paper-data DIR] [--stacking RUN ...] [--penetration RUN ...] [--seedbed RUN] [--profile LINE]
+// rollsim compare [--paper-data DIR] [--stacking RUN ...] [--penetration RUN ...] [--seedbed RUN ...] [--profile LINE ...]
 // [--csv FILE]: simulated against measured for every row of the paper's Tables 2, 12 and 13 and its
 // stacking angle (lab/paper_comparison.h), with this tool's values read from the runs' summary.json:
 //   stacking run     lab.stacking_angle_deg (several runs: their mean, with the spread in the condition)
 //   penetration run  lab.block_diameter_mm and lab.firmness_kPa_at_depth_mm.{5,10,20,30,50} (runs of one size:
 //                    their mean and SD, and the curve's RMSE, f(30)/f(10) and f(50) per size)
-//   seedbed run      machine.profiles.<LINE>.flatness_before_m / flatness_after_m, lab.firmness_50mm_kPa
+//   seedbed run      machine.profiles.<LINE>.flatness_before_m / flatness_after_m (the mean over the run's lines, or
+//                    over the --profile lines), lab.firmness_50mm_kPa (the mean over its penetrometer points); several
+//                    runs (bed seeds) are repeats, with mean and SD
 // Rows without a run print "-". Keys and the error definition: docs/lab.md.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -27,8 +29,8 @@ struct CompareOptions {
   std::string paper_data = "data/paper";  // the repository's copy, from the repository root
   std::vector<std::string> stacking;
   std::vector<std::string> penetration;
-  std::string seedbed;
-  std::string profile;
+  std::vector<std::string> seedbed;
+  std::vector<std::string> profile;
   std::string csv;
 };
 
@@ -59,8 +61,10 @@ void add_compare_command(CLI::App& root) {
   cmd->add_option("--stacking", o->stacking, "Run folder of a stacking-box run (repeatable: seeds, mean and spread)");
   cmd->add_option("--penetration", o->penetration,
                   "Run folder of a penetration run (repeatable: runs of one clod size are repeats, with mean and SD)");
-  cmd->add_option("--seedbed", o->seedbed, "Run folder of a seedbed-finishing run");
-  cmd->add_option("--profile", o->profile, "Pin-board line of the seedbed run for flatness (default: its first)");
+  cmd->add_option("--seedbed", o->seedbed,
+                  "Run folder of a seedbed-finishing run (repeatable: bed seeds are repeats, with mean and SD)");
+  cmd->add_option("--profile", o->profile,
+                  "Pin-board line of the seedbed runs for flatness (repeatable; default: every line of the run, their mean)");
   cmd->add_option("--csv", o->csv, "Also write the rows as CSV");
   cmd->callback([o] {
     std::vector<rollsim::lab::ComparisonRow> rows;
@@ -83,21 +87,32 @@ void add_compare_command(CLI::App& root) {
       }
       v.firmness_kPa.emplace_back(block, by_depth);
     }
-    if (!o->seedbed.empty()) {
-      const json s = read_summary(o->seedbed);
+    for (const std::string& run : o->seedbed) {
+      const json s = read_summary(run);
       const json::json_pointer profiles("/machine/profiles");
       if (!s.contains(profiles) || s.at(profiles).empty())
         throw rollsim::app::CommandFailure{fmt::format("{}/summary.json: no machine.profiles (a run with a machine "
-                                                       "section and pin-board lines?)", o->seedbed)};
-      const std::string line = o->profile.empty() ? s.at(profiles).begin().key() : o->profile;
-      v.flatness_before_mm = 1e3 * number_at(s, o->seedbed, "/machine/profiles/" + line + "/flatness_before_m");
-      v.flatness_after_mm = 1e3 * number_at(s, o->seedbed, "/machine/profiles/" + line + "/flatness_after_m");
+                                                       "section and pin-board lines?)", run)};
+      std::vector<std::string> lines = o->profile;
+      if (lines.empty())
+        for (auto it = s.at(profiles).begin(); it != s.at(profiles).end(); ++it) lines.push_back(it.key());
+      double before = 0.0, after = 0.0;
+      for (const std::string& line : lines) {
+        before += 1e3 * number_at(s, run, "/machine/profiles/" + line + "/flatness_before_m");
+        after += 1e3 * number_at(s, run, "/machine/profiles/" + line + "/flatness_after_m");
+      }
+      v.flatness_before_mm.push_back(before / static_cast<double>(lines.size()));
+      v.flatness_after_mm.push_back(after / static_cast<double>(lines.size()));
       if (s.contains(json::json_pointer("/lab/firmness_50mm_kPa")))
-        v.firmness_50mm_kPa = number_at(s, o->seedbed, "/lab/firmness_50mm_kPa");
+        v.firmness_50mm_kPa.push_back(number_at(s, run, "/lab/firmness_50mm_kPa"));
     }
     rollsim::lab::fill_simulated(rows, v);
     std::cout << rollsim::lab::comparison_table(rows);
     std::cout << rollsim::lab::firmness_curve_checks_text(rollsim::lab::firmness_curve_checks(rows));
+    if (!o->seedbed.empty())
+      std::cout << "Table 13's unlevelled flatness (270.7 mm measured, 300.5 the paper's simulation) cannot be an S_d of "
+                   "the paper's pin board of 350 mm pins (at most about 176 mm; docs/lab.md): rollsim's row is the S_d of "
+                   "the bed before the pass, the same measure as after it, not the same quantity as the paper's\n";
     if (!o->csv.empty()) {
       namespace support = rollsim::support;
       auto cell = [](const std::optional<double>& x) { return x ? support::format_number(*x) : std::string(); };

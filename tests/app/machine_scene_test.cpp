@@ -122,6 +122,21 @@ TEST_F(MachineSceneErrors, APenetrometerPointIsXAndY) {
                  "measure.penetrometer.at_m", "must be [x, y]");
 }
 
+TEST_F(MachineSceneErrors, EveryPenetrometerPointIsXAndY) {
+  expect_refused({{36, "measure: {penetrometer: {points_m: [[0.1, 0.06], [0.2, 0.06, 0.0]], material: steel}}"}},
+                 "scene.yaml:36:", "measure.penetrometer.points_m", "each point must be [x, y]");
+}
+
+TEST_F(MachineSceneErrors, OnePenetrometerPointOrSeveralNotBoth) {
+  expect_refused({{36, "measure: {penetrometer: {at_m: [0.1, 0.06], points_m: [[0.2, 0.06]], material: steel}}"}},
+                 "scene.yaml:36:", "measure.penetrometer.points_m", "either at_m");
+}
+
+TEST_F(MachineSceneErrors, APlacementThatIsNotOneOfTheTwo) {
+  expect_refused({{29, "  pivot_m: [0.86, 0.06, auto]\n  place_on: highest"}}, "scene.yaml:30:", "machine.place_on",
+                 "clear_of_soil");
+}
+
 TEST_F(MachineSceneErrors, ARollerMaterialTheSceneLacks) {
   // the rollers are steel: a scene without steel cannot run them
   expect_refused({{7, "  iron: {density_kg_m3: 7850, shear_modulus_Pa: 7.0e10, poisson_ratio: 0.3}"},

@@ -79,3 +79,27 @@ TEST(StateSubset, ContactsBetweenKeptParticlesAndWallContactsGoWithTheirHistorie
   EXPECT_EQ(t.wall_contacts.wall[0], 2);
   EXPECT_EQ(t.wall_contacts.history[0].tangential_displacement.y(), 7.0);
 }
+
+// A machine's pass appends its rollers' walls after the scene's: the bed it leaves keeps its contacts with the
+// scene's walls (with their histories) and loses those with the rollers, so it fits the scene's model.
+TEST(StateSubset, KeepFirstWallsDropsTheLaterWallsAndTheirContacts) {
+  State s = four_in_a_row();
+  s.walls.resize(4);
+  WallContactList& wc = s.wall_contacts;
+  wc.row_start = {0, 2, 2, 3, 4};  // particle 0: walls 0 and 3; particle 2: wall 2; particle 3: wall 1
+  wc.resize_entries(4);
+  wc.wall = {0, 3, 2, 1};
+  for (int e = 0; e < 4; ++e) {
+    wc.history[static_cast<size_t>(e)].tangential_displacement = Vec3(e + 1.0, 0, 0);
+    wc.touching[static_cast<size_t>(e)] = 1;
+  }
+  keep_first_walls(s, 2);
+  EXPECT_EQ(s.walls.size(), 2u);
+  ASSERT_EQ(s.wall_contacts.row_start, (std::vector<std::int32_t>{0, 1, 1, 1, 2}));
+  ASSERT_EQ(s.wall_contacts.wall, (std::vector<std::int32_t>{0, 1}));
+  EXPECT_EQ(s.wall_contacts.history[0].tangential_displacement.x(), 1.0);
+  EXPECT_EQ(s.wall_contacts.history[1].tangential_displacement.x(), 4.0);
+  EXPECT_EQ(s.wall_contacts.touching.size(), 2u);
+  EXPECT_EQ(s.wall_contacts.force_on_wall.size(), 2u);
+  EXPECT_EQ(s.bonds.size(), 3u);  // the bonds stay
+}

@@ -44,7 +44,7 @@ TEST(PaperComparison, SimulatedValuesLandInTheirRows) {
   SimulatedValues v;
   v.stacking_angles_deg = {40.0};
   v.firmness_kPa = {{90, {{30, 190.0}, {5, 95.0}}}};
-  v.flatness_after_mm = 15.0;
+  v.flatness_after_mm = {15.0};
   fill_simulated(rows, v);
   int filled = 0;
   for (const auto& r : rows) {
