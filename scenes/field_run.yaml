@@ -67,13 +67,18 @@ machine:
     - {name: across_0.52, start_m: [0.52, 0.01, 0], end_m: [0.52, 0.35, 0]}
     - {name: across_0.56, start_m: [0.56, 0.01, 0], end_m: [0.56, 0.35, 0]}
 
-# firmness of the finished bed: the paper's needle (6 mm, 0.01 m/s) at four points of the pressed track
+# firmness of the finished bed: the paper's needle (6 mm, 0.01 m/s) at four points of the pressed track. Each push
+# takes the column within 30 mm of its point with every clod reaching into it whole (3500 to 4600 spheres; 6500 to
+# 8400 within the default 50 mm, a push of 13 min on 2 cores), at rest for 0.15 s first: the pass has just left and
+# the soil it threw is still landing (the column's centre of mass at 0.11 m/s, its fastest sphere at 0.9 m/s)
 measure:
   penetrometer:
     points_m: [[0.42, 0.12], [0.42, 0.24], [0.52, 0.12], [0.52, 0.24]]
     material: steel
     speed_m_s: 0.01
     depth_m: 0.055
+    crop_half_width_m: 0.03
+    rest_s: 0.15
 
 output:
   snapshot_interval_s: 0.1

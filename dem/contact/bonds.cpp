@@ -181,16 +181,23 @@ BondStress bond_stress(double R, double normal_force, const Vec3& shear_force, d
 
 namespace {
 
+// The pair's mean spin over the step about the bond axis, as its cosine and sine: taken once per bond for both
+// carried vectors (the two calls of sin and cos per vector were 14 % of a settled bonded bed's step).
+struct Spin {
+  double angle, cos, sin;
+  explicit Spin(double a) : angle(a), cos(a != 0.0 ? std::cos(a) : 1.0), sin(a != 0.0 ? std::sin(a) : 0.0) {}
+};
+
 // A vector of the old bond plane, brought into the current one: projected with its length kept, then turned
 // about the axis by the pair's mean spin over the step (so the state turns with a pair that spins as a whole).
-inline Vec3 carry_into_plane(const Vec3& v, const Vec3& n, double spin_angle) {
+inline Vec3 carry_into_plane(const Vec3& v, const Vec3& n, const Spin& spin) {
   const double len2 = v.squaredNorm();
   if (len2 == 0.0) return v;
   Vec3 u = v - n * n.dot(v);
   const double new2 = u.squaredNorm();
   if (new2 == 0.0) return Vec3::Zero();
   if (new2 != len2) u *= std::sqrt(len2 / new2);
-  if (spin_angle != 0.0) u = u * std::cos(spin_angle) + n.cross(u) * std::sin(spin_angle);
+  if (spin.angle != 0.0) u = u * spin.cos + n.cross(u) * spin.sin;
   return u;
 }
 
@@ -217,7 +224,7 @@ void add_bond_forces(const Model& model, Particles& p, BondList& bl, bool advanc
     if (advance) {
       const Vec3& wi = p.angular_velocity[i];
       const Vec3& wj = p.angular_velocity[j];
-      const double spin = 0.5 * (wi + wj).dot(n) * dt;
+      const Spin spin(0.5 * (wi + wj).dot(n) * dt);
       ft = carry_into_plane(ft, n, spin);
       mt = carry_into_plane(mt, n, spin);
       const Vec3 v = p.velocity[i] - p.velocity[j] - (arm_i * wi + arm_j * wj).cross(n);
