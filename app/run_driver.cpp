@@ -558,7 +558,7 @@ RunResult run_scene(const RunOptions& given) {
         checkpointing.resumed_checkpoint = resume->checkpoint;
       }
       machine = run_machine_stage(spec, *pass, sim, writer, dir, limits.rayleigh_time_s,
-                                  spec.measure ? &after_pass : nullptr, &checkpointing);
+                                  &after_pass, &checkpointing);
     }
   }
   // after a machine's pass the bed the pass left is measured (with the bonds the pass did not break and its
@@ -587,7 +587,9 @@ RunResult run_scene(const RunOptions& given) {
   if (pass) s["machine"] = machine;
   if (!lab.is_null()) s["lab"] = lab;
   s["files"] = {{"hdf5", "run.h5"}, {"xdmf", dem::io::xdmf_path_for("run.h5").string()}};
-  write_final_state(dir, spec, sim.state(), metadata, s["files"]);
+  // the run's final state: after a machine's pass the bed the pass left (the finished seedbed, for `rollsim measure`
+  // or a second pass), else the bed's
+  write_final_state(dir, spec, pass ? after_pass : sim.state(), metadata, s["files"]);
   s["wall_time_s"] = seconds_since(t0);
   write_file_atomically(dir / "summary.json", s.dump(2) + "\n");
   return result;

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "dem/io/state_file.h"
 #include "tests/app/rollsim_cli.h"
 #include "tests/support/scratch_dir.h"
 
@@ -67,7 +68,8 @@ TEST(FieldRunScene, AReducedBedPassedAndReadAtTwoPointsKeepsWhatThePassBroke) {
        "--set", "measure.penetrometer.points_m=[[0.1, 0.04], [0.1, 0.08]]",
        "--set", "measure.penetrometer.speed_m_s=0.05",
        "--set", "measure.penetrometer.depth_m=0.02",
-       "--set", "output.snapshot_interval_s=1.0"},
+       "--set", "output.snapshot_interval_s=1.0",
+       "--set", "output.state_file=finished.h5"},
       dir.path());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const json s = json::parse(read_text(dir / "run" / "summary.json"));
@@ -89,6 +91,9 @@ TEST(FieldRunScene, AReducedBedPassedAndReadAtTwoPointsKeepsWhatThePassBroke) {
             soil.at("bonds_broken").get<long long>());
   EXPECT_GT(soil["size_classes"]["le10"]["count_after"].get<long long>(),
             soil["size_classes"]["le10"]["count_before"].get<long long>());
+  // the run's state file is the finished bed, not the bed before the pass
+  const dem::State finished = dem::io::read_state_file(dir / "run" / "finished.h5");
+  EXPECT_EQ(static_cast<long long>(finished.bonds.size()), soil.at("bonds_after").get<long long>());
   double share = 0.0;
   for (const auto& [label, c] : soil.at("size_classes").items()) share += c.at("mass_fraction_after").get<double>();
   EXPECT_NEAR(share, 1.0, 1e-9);
