@@ -27,7 +27,7 @@ void read_pivot(const YamlSection& machine, MachineSectionSpec& out) {
 std::optional<MachineSectionSpec> read_machine_section(const YamlSection& root) {
   const auto machine = root.optional_section("machine");
   if (!machine) return std::nullopt;
-  expect_keys(*machine, {"file", "set", "pivot_m", "clearance_m", "place_on", "bekker_sinkage_exponent", "duration_s", "substeps", "stability",
+  expect_keys(*machine, {"file", "set", "pivot_m", "clearance_m", "place_on", "bekker_sinkage_exponent", "settle_after_s", "duration_s", "substeps", "stability",
                          "series_interval_s", "steady_from_s", "profiles", "profile_pitch_m", "pin_radius_m"});
   MachineSectionSpec s;
   s.at = *machine;
@@ -39,6 +39,7 @@ std::optional<MachineSectionSpec> read_machine_section(const YamlSection& root) 
   s.pass.clearance_m = machine->optional<double>("clearance_m", s.pass.clearance_m, Range::non_negative());
   static constexpr std::string_view kPlaceOn[] = {"mean_surface", "clear_of_soil"};  // PlaceOn's order
   s.pass.place_on = static_cast<coupling::MachinePassSettings::PlaceOn>(machine->optional_choice("place_on", kPlaceOn, 0));
+  s.pass.settle_after_s = machine->optional<double>("settle_after_s", s.pass.settle_after_s, Range::non_negative());
   s.pass.bekker_sinkage_exponent =
       machine->optional<double>("bekker_sinkage_exponent", s.pass.bekker_sinkage_exponent, Range::closed_open(0, 3));
   s.pass.duration_s = machine->required<double>("duration_s", Range::positive());

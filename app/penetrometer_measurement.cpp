@@ -31,7 +31,7 @@ constexpr int kFirmnessDepthsMm[] = {5, 10, 20, 30, 50};
 // measure.penetrometer: where and how the needle goes into the bed (lab/penetrometer.h).
 lab::PenetrometerSettings read_settings(const YamlSection& probe) {
   expect_keys(probe, {"at_m", "points_m", "material", "needle_radius_m", "cone_half_angle_deg", "speed_m_s", "depth_m",
-                      "start_above_m", "crop_half_width_m", "side_walls", "rest_s", "sample_interval_s"});
+                      "start_above_m", "crop_half_width_m", "side_walls", "frozen_shell_m", "rest_s", "sample_interval_s"});
   lab::PenetrometerSettings p;
   // [x, y], or "highest": under the bed's highest sphere (a single clod that may have rolled on its plate)
   if (probe.has("points_m")) {  // several probe points: read by read_points, the first one here
@@ -53,6 +53,11 @@ lab::PenetrometerSettings read_settings(const YamlSection& probe) {
   p.crop_half_width_m = probe.optional<double>("crop_half_width_m", *p.crop_half_width_m, Range::positive());
   static constexpr std::string_view kSideWalls[] = {"auto", "on", "off"};  // SideWalls' order
   p.side_walls = static_cast<lab::PenetrometerSettings::SideWalls>(probe.optional_choice("side_walls", kSideWalls, 0));
+  if (probe.has("frozen_shell_m")) {
+    p.frozen_shell_m = probe.required<double>("frozen_shell_m", Range::positive());
+    if (probe.has("side_walls") && p.side_walls == lab::PenetrometerSettings::SideWalls::on)
+      probe.fail("frozen_shell_m", "a frozen shell holds the column instead of side walls: not both");
+  }
   p.rest_s = probe.optional<double>("rest_s", p.rest_s, Range::non_negative());
   p.sample_interval_s = probe.optional<double>("sample_interval_s", p.sample_interval_s, Range::positive());
   return p;
@@ -109,7 +114,8 @@ class PenetrometerMeasurement final : public Measurement {
       return out;
     }
     add_keys(out, "lab.penetrometer",
-             {"x_m", "y_m", "surface_z_m", "contact_z_m", "start_z_m", "contact_below_surface_m", "particles", "steps",
+             {"x_m", "y_m", "surface_z_m", "contact_z_m", "start_z_m", "contact_below_surface_m", "particles",
+              "fixed_particles", "steps",
               "wall_time_s", "bonds_at_push", "bonds_broken", "bonds_broken_within_two_needle_radii",
               "bonds_broken_by_30mm", "bulk_speed_at_push_m_s", "max_speed_at_push_m_s"});
     return out;
@@ -266,6 +272,7 @@ json PenetrometerMeasurement::run_one(const MeasureContext& context, const lab::
                          {"contact_below_surface_m", r.surface_z_m - r.curve.contact_z_m},
                          {"particles", r.particles},
                          {"side_walls", r.side_walls},
+                         {"fixed_particles", r.fixed_particles},
                          {"steps", r.steps},
                          {"wall_time_s", r.wall_s},
                          {"bonds_at_push", r.bonds_at_push},

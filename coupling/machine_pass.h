@@ -64,6 +64,9 @@ struct MachinePassSettings {
   // the sinkage exponent n of Bekker's pressure-sinkage law p = k z^n for the terramechanics estimate of each roller's
   // compaction resistance (BodySummary); the paper gives none: 1 is a pressure growing linearly with sinkage
   double bekker_sinkage_exponent = 1.0;
+  // after the pass the bed steps on without the machine for this long, s, before it is measured and saved (the
+  // soil the roller threw lands; the finished seedbed is read at rest, as in the field); app/run_driver does it
+  double settle_after_s = 0.0;
   PlaceOn place_on = PlaceOn::mean_surface;
   double duration_s = 1.0;
   CouplingSettings coupling;

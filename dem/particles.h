@@ -11,6 +11,13 @@
 
 namespace rollsim::dem {
 
+// The reduced mass m* = 1 / (1/m_i + 1/m_j) of a pair from the inverse masses (a clod member's is its clod's); 0 for
+// two fixed particles (inverse mass 0), whose contact neither moves and is not damped (a penetrometer's frozen shell).
+inline double pair_reduced_mass(double inv_mass_i, double inv_mass_j) {
+  const double inv = inv_mass_i + inv_mass_j;
+  return inv > 0.0 ? 1.0 / inv : 0.0;
+}
+
 struct Particles {
   // hot
   std::vector<Vec3> position;          // m, world frame

@@ -59,10 +59,12 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
   out.y_m = s.y_m;
   out.surface_z_m = -INFINITY;
   std::vector<dem::ParticleIndex> inside;
+  const bool frozen_shell = s.frozen_shell_m && s.crop_half_width_m;
+  const double reach = s.crop_half_width_m ? *s.crop_half_width_m + (frozen_shell ? *s.frozen_shell_m : 0.0) : 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec3& x = p.position[i];
     const double dx = x.x() - s.x_m, dy = x.y() - s.y_m;
-    if (s.crop_half_width_m && (std::abs(dx) > *s.crop_half_width_m || std::abs(dy) > *s.crop_half_width_m)) continue;
+    if (s.crop_half_width_m && (std::abs(dx) > reach || std::abs(dy) > reach)) continue;
     inside.push_back(static_cast<dem::ParticleIndex>(i));
     if (std::hypot(dx, dy) < s.needle_radius_m + p.radius[i]) out.surface_z_m = std::max(out.surface_z_m, x.z() + p.radius[i]);
   }
@@ -72,17 +74,30 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
   // brings them: the sample goes on from its contacts rather than from fresh ones. Cut loose from them, a clod at
   // rest on its plate slipped and rang (its centre of mass at 2 to 10 mm/s when the push started, after a settle
   // that ended below 1 mm/s).
-  dem::State column = dem::state_subset(bed, dem::with_whole_bodies(p, inside));
+  dem::State column = dem::state_subset(bed, frozen_shell ? inside : dem::with_whole_bodies(p, inside));
   column.time_s = 0.0;
   column.step = 0;
   out.particles = column.particles.size();
+  if (frozen_shell) {  // the shell's spheres held where they are
+    dem::Particles& c = column.particles;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const double dx = c.position[i].x() - s.x_m, dy = c.position[i].y() - s.y_m;
+      if (std::abs(dx) <= *s.crop_half_width_m && std::abs(dy) <= *s.crop_half_width_m) continue;
+      c.velocity[i].setZero();
+      c.angular_velocity[i].setZero();
+      c.inv_mass[i] = 0.0;
+      c.inv_inertia[i] = 0.0;
+      ++out.fixed_particles;
+    }
+  }
 
   dem::Model model = bed_model;
   const dem::Particles& kept = column.particles;
   const bool one_clod = kept.size() > 0 && kept.body[0] >= 0 &&
                         std::all_of(kept.body.begin(), kept.body.end(), [&](auto b) { return b == kept.body[0]; });
-  out.side_walls = s.crop_half_width_m && (s.side_walls == PenetrometerSettings::SideWalls::on ||
-                                           (s.side_walls == PenetrometerSettings::SideWalls::automatic && !one_clod));
+  out.side_walls = s.crop_half_width_m && !frozen_shell &&
+                   (s.side_walls == PenetrometerSettings::SideWalls::on ||
+                    (s.side_walls == PenetrometerSettings::SideWalls::automatic && !one_clod));
   if (out.side_walls) {
     // the side walls just outside every kept sphere (whole clods may reach past the crop square), 1 mm clear
     Vec3 lo = Vec3::Constant(INFINITY), hi = -lo;
@@ -158,6 +173,7 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
     double mass = 0.0;
     Vec3 momentum = Vec3::Zero();
     for (std::size_t i = 0; i < q.size(); ++i) {
+      if (q.inv_mass[i] == 0.0) continue;  // a frozen shell's sphere
       mass += q.mass[i];
       momentum += q.mass[i] * q.velocity[i];
       out.max_speed_at_push_m_s = std::max(out.max_speed_at_push_m_s, q.velocity[i].norm());

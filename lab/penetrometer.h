@@ -33,6 +33,13 @@ struct PenetrometerSettings {
   // clod has none. auto: walls unless every kept sphere belongs to one clod.
   enum class SideWalls { automatic, on, off };
   SideWalls side_walls = SideWalls::automatic;
+  // Instead of side walls, a shell this wide around the crop square of spheres held fixed where the bed had them
+  // (nullopt: none). A bed of large clods cut to the crop with its clods kept whole has voids between the crop
+  // square and walls outside those clods, into which the column's loose edge slumps (its centre of mass at 0.1 to
+  // 0.4 m/s when the push started, on the field bed); a shell of the bed's own spheres confines the column as the
+  // soil around it did, with no void and no wall. The column is then exactly the crop square: a clod reaching into
+  // it is held by its spheres in the shell (their bonds kept), not kept whole.
+  std::optional<double> frozen_shell_m;
   double rest_s = 0.01;
   std::string needle_material;        // a material of the model (steel)
   double sample_interval_s = 1e-3;
@@ -46,6 +53,7 @@ struct PenetrometerResult {
   double start_z_m = 0.0;                // the tip's height when the push starts (start_above_m over the surface)
   std::size_t particles = 0;             // in the column
   bool side_walls = false;               // whether the column had side walls
+  std::size_t fixed_particles = 0;       // of them, the frozen shell's (PenetrometerSettings::frozen_shell_m)
   std::int64_t steps = 0;
   double wall_s = 0.0;
   // The bonds of the column when the push starts, and those the push broke: where each was in the soil as the

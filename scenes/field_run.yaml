@@ -59,6 +59,7 @@ machine:
   substeps: 10
   series_interval_s: 0.005
   steady_from_s: 0.4          # the tractor at speed from 0.2 s; the rollers settled into the soil by 0.4 s
+  settle_after_s: 0.2         # then the bed rests without the machine: the soil the roller threw lands
   # five cross-sections of the pin board where the pressure roller has passed at speed (x 0.39 to 0.58 m)
   profiles:
     - {name: across_0.40, start_m: [0.40, 0.01, 0], end_m: [0.40, 0.35, 0]}
@@ -67,19 +68,23 @@ machine:
     - {name: across_0.52, start_m: [0.52, 0.01, 0], end_m: [0.52, 0.35, 0]}
     - {name: across_0.56, start_m: [0.56, 0.01, 0], end_m: [0.56, 0.35, 0]}
 
-# firmness of the finished bed: the paper's needle (6 mm, 0.01 m/s) at four points of the pressed track. Each push
-# takes the column within 30 mm of its point with every clod reaching into it whole (3500 to 4600 spheres; 6500 to
-# 8400 within the default 50 mm, a push of 13 min on 2 cores), at rest for 0.15 s first: the pass has just left and
-# the soil it threw is still landing (the column's centre of mass at 0.11 m/s, its fastest sphere at 0.9 m/s)
+# firmness of the finished bed at rest: the paper's needle (6 mm, 0.01 m/s) at four points of the pressed track, at
+# least 0.12 m behind where the pressure roller stopped. Each push takes the column within 50 mm of its point, held by
+# a 20 mm shell of the bed's own spheres fixed where they lie (no side walls): cut to the crop with its clods kept
+# whole and walled outside them, the column's loose edge slumped into the voids left between (its centre of mass at
+# 0.14 to 0.44 m/s when the push started) and the needle met soil 87 mm below the surface or none. A push of 4200
+# spheres takes 3 min on one core; the boundary is felt: within 30 mm the settled bed read 16 % more at 50 mm
 measure:
   penetrometer:
-    points_m: [[0.42, 0.12], [0.42, 0.24], [0.52, 0.12], [0.52, 0.24]]
+    points_m: [[0.40, 0.12], [0.40, 0.24], [0.46, 0.12], [0.46, 0.24]]
     material: steel
     speed_m_s: 0.01
     depth_m: 0.055
-    crop_half_width_m: 0.03
-    rest_s: 0.15
+    crop_half_width_m: 0.05
+    frozen_shell_m: 0.02
+    rest_s: 0.05
 
 output:
   snapshot_interval_s: 0.1
   series_interval_s: 0.005
+  state_file: finished.h5     # the finished seedbed at rest, to measure again (rollsim measure) or pass over again

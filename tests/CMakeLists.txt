@@ -22,6 +22,7 @@ set(ROLLSIM_SLOW_TESTS
   PassCheckpoint.StoppedWithSigtermInThePassWritesACheckpointAndResumesToTheSameRun
   PenetrationScene.FirmnessGrowsWithDepthAndWithBondStiffness
   PenetrationScene.TheNeedleBreaksBondsThatCanBreakAlongItsPath
+  Penetrometer.AFrozenShellHoldsTheColumnWhereTheBedHadIt
   Penetrometer.AStifferSoilIsFirmer
   Penetrometer.FirmnessGrowsWithDepthInASettledBed
   Penetrometer.TheColumnKeepsTheSpheresAroundTheProbe

@@ -277,7 +277,7 @@ State read_state_file(const std::filesystem::path& file) {
     const auto i = static_cast<size_t>(entries[k].i), j = static_cast<size_t>(entries[k].j);
     pl.partner[k] = entries[k].j;
     pl.r_star[k] = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
-    pl.m_star[k] = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
+    pl.m_star[k] = pair_reduced_mass(p.inv_mass[i], p.inv_mass[j]);
     pl.history[k] = entries[k].h;
     pl.touching[k] = 1;
   }

@@ -243,7 +243,7 @@ void NeighborSearch::build_pairs(const Particles& p, PairList& pairs, const Pair
       pairs.partner[static_cast<size_t>(k)] = j;
       const size_t jj = static_cast<size_t>(j), ii = static_cast<size_t>(i);
       pairs.r_star[static_cast<size_t>(k)] = p.radius[ii] * p.radius[jj] / (p.radius[ii] + p.radius[jj]);
-      pairs.m_star[static_cast<size_t>(k)] = 1.0 / (p.inv_mass[ii] + p.inv_mass[jj]);
+      pairs.m_star[static_cast<size_t>(k)] = pair_reduced_mass(p.inv_mass[ii], p.inv_mass[jj]);
       ContactHistory h;
       std::uint8_t touching = 0;
       if (!old_history(i_old, order[static_cast<size_t>(j)], h, touching)) h = ContactHistory{};

@@ -83,6 +83,8 @@ TEST(FieldRunScene, AReducedBedPassedAndReadAtTwoPointsKeepsWhatThePassBroke) {
               soil["size_classes"]["30_69"]["count_after"].get<long long>(),
               soil["size_classes"]["10_29"]["count_after"].get<long long>(),
               soil["size_classes"]["le10"]["count_after"].get<long long>());
+  // the finished bed rested 0.2 s without the machine before the needle and the state file
+  EXPECT_NEAR(m.at("settled_after_pass_s").get<double>(), 0.2, 1e-3);
   // the clods stand out of the settled bed: placed at the mean surface the rollers would start inside them
   EXPECT_GT(m.at("placement_lift_m").get<double>(), 0.0);
   // the pass broke bonds, and the broken clods gave pieces: more fines than before, the mass shares sum to one
@@ -115,7 +117,10 @@ TEST(FieldRunScene, AReducedBedPassedAndReadAtTwoPointsKeepsWhatThePassBroke) {
                 1e-9 * (1 + a + b));
   }
   // each point's column brought its bonds to the push (the bed as the pass left it, not re-formed)
-  for (const json& p : at) EXPECT_GT(p["penetrometer"]["bonds_at_push"].get<double>(), 0.0);
+  for (const json& p : at) {
+    EXPECT_GT(p["penetrometer"]["bonds_at_push"].get<double>(), 0.0);
+    EXPECT_GT(p["penetrometer"]["fixed_particles"].get<double>(), 0.0);  // held by a frozen shell of the bed
+  }
   EXPECT_TRUE(fs::exists(dir / "run" / "lab" / "point_1_penetration.csv"));
   EXPECT_TRUE(fs::exists(dir / "run" / "lab" / "point_2_firmness_curve.svg"));
   // and `rollsim compare` reads the run as one repeat of Table 13's field run

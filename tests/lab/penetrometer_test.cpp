@@ -121,6 +121,32 @@ TEST(Penetrometer, TheColumnKeepsTheSpheresAroundTheProbe) {
   EXPECT_THROW(run_penetrometer(bed.model, bed.state, s), std::invalid_argument);
 }
 
+// A bed's column held by a frozen shell of its own spheres instead of side walls: the shell's spheres (those within
+// 20 mm outside the crop square) are counted, and the column is at rest when the push starts (the shell's spheres
+// cannot move: tests/dem/pair_reduced_mass_test.cpp); the needle reads a firmness at every depth it reached.
+TEST(Penetrometer, AFrozenShellHoldsTheColumnWhereTheBedHadIt) {
+  omp_set_num_threads(1);
+  const Bed& bed = settled_bed(1.2e6);
+  PenetrometerSettings s = needle_at_centre();
+  s.crop_half_width_m = 0.025;
+  s.frozen_shell_m = 0.02;
+  s.depth_m = 0.01;
+  const PenetrometerResult r = run_penetrometer(bed.model, bed.state, s);
+  std::size_t column = 0, shell = 0;
+  for (const Vec3& x : bed.state.particles.position) {
+    const double d = std::max(std::abs(x.x() - 0.06), std::abs(x.y() - 0.06));
+    column += d <= 0.045;
+    shell += d > 0.025 && d <= 0.045;
+  }
+  EXPECT_EQ(r.particles, column);
+  EXPECT_EQ(r.fixed_particles, shell);
+  EXPECT_GT(shell, 0u);
+  EXPECT_FALSE(r.side_walls);
+  EXPECT_LT(r.bulk_speed_at_push_m_s, 0.1 * s.speed_m_s);  // the measurement's own "at rest"
+  for (double depth : {0.002, 0.005, 0.01}) EXPECT_TRUE(std::isfinite(r.curve.firmness_at_Pa(depth)));
+  EXPECT_GT(r.curve.firmness_at_Pa(0.01), 0.0);
+}
+
 // A sample that moves from under the needle is not measured: one sphere on a floor without side walls, sliding at
 // 2 m/s when the test starts, is 20 mm away after the rest; the needle goes its whole travel through air and the
 // test says so,
