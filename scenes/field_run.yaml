@@ -19,7 +19,9 @@ time:
   safety_fraction: 0.1       # as the bed was settled (scenes/field_bed.yaml)
   duration_s: 0.01           # the bed is at rest: a short step before the pass
 
-domain: {lo_m: [-0.02, -0.02, -0.02], hi_m: [1.22, 0.38, 1.2]}
+# a sphere that leaves it is removed and counted, as EDEM deletes particles leaving its domain: the driven roller
+# throws the odd sphere at 5 m/s, which the first run of bed 2024 lost through the top 0.95 s in
+domain: {lo_m: [-0.02, -0.02, -0.02], hi_m: [1.22, 0.38, 1.2], outside: remove}
 
 contact_law:
   normal: hertz
