@@ -27,8 +27,9 @@ void read_pivot(const YamlSection& machine, MachineSectionSpec& out) {
 std::optional<MachineSectionSpec> read_machine_section(const YamlSection& root) {
   const auto machine = root.optional_section("machine");
   if (!machine) return std::nullopt;
-  expect_keys(*machine, {"file", "set", "pivot_m", "clearance_m", "place_on", "bekker_sinkage_exponent", "settle_after_s", "duration_s", "substeps", "stability",
-                         "series_interval_s", "steady_from_s", "profiles", "profile_pitch_m", "pin_radius_m"});
+  expect_keys(*machine, {"file", "set", "pivot_m", "clearance_m", "place_on", "bekker_sinkage_exponent",
+                         "settle_after_s", "duration_s", "substeps", "stability", "series_interval_s", "steady_from_s",
+                         "profiles", "profile_pitch_m", "pin_radius_m"});
   MachineSectionSpec s;
   s.at = *machine;
   s.file = machine->required_file("file");

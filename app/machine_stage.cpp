@@ -17,7 +17,6 @@
 #include "app/stop_request.h"
 #include "dem/beds/fragment_size_classes.h"
 #include "dem/blowup_monitor.h"
-#include "dem/energy.h"
 #include "support/atomic_file.h"
 #include "lab/lab_plots.h"
 
@@ -85,8 +84,8 @@ std::unique_ptr<coupling::MachinePass> resumed_pass(const coupling::MachinePassS
 
 PlannedKeys planned_machine_keys(const coupling::MachinePassSettings& settings) {
   PlannedKeys out;
-  add_keys(out, "machine", {"start_time_s", "duration_s", "coupling_steps", "substeps", "wall_time_s", "surface_z_m", "placement_lift_m",
-                            "steady_from_s"});
+  add_keys(out, "machine", {"start_time_s", "duration_s", "coupling_steps", "substeps", "wall_time_s", "surface_z_m",
+                            "placement_lift_m", "steady_from_s"});
   for (const auto& roller : settings.machine.rollers)  // the coupled bodies are the rollers (coupling/cosimulation.h)
     add_keys(out, "machine.bodies." + roller.name,
              {"mean_sinkage_m", "max_sinkage_m", "mean_draft_N", "mean_vertical_N", "mean_drive_torque_N_m",
@@ -231,26 +230,6 @@ json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSetting
   }
   coupling::MachinePassResult r = pass->finish();
   bar.finish(stage.done, r.simulated_s);
-  // the finished bed at rest: it steps on without the machine (the scene's model: its walls, not the rollers)
-  json settled;
-  if (settings.settle_after_s > 0.0) {
-    const auto rest_steps = static_cast<std::int64_t>(std::ceil(settings.settle_after_s / bed.model().time_step_s));
-    spdlog::info("the bed left by the pass steps on without the machine for {} s ({} steps)", settings.settle_after_s,
-                 rest_steps);
-    dem::Simulation rest(bed.model(), std::move(r.final_bed));
-    rest.advance(rest_steps);
-    r.final_bed = rest.state();
-    settled["settled_after_pass_s"] = static_cast<double>(rest_steps) * bed.model().time_step_s;
-    settled["kinetic_energy_after_settling_J"] = dem::kinetic_energy(r.final_bed);
-    // the pin board reads the finished bed at rest
-    r.final_particles = r.final_bed.particles;
-    for (std::size_t l = 0; l < settings.profiles.size(); ++l) {
-      const coupling::ProfileLine& line = settings.profiles[l];
-      r.after[l] = coupling::pin_profile(r.final_particles, line.start_m, line.end_m, settings.profile_pitch_m,
-                                         settings.pin_radius_m);
-      r.flatness_after_m[l] = coupling::flatness_m(r.after[l]);
-    }
-  }
   if (finished) *finished = r.final_bed;
 
   for (std::size_t c = 0; c < r.series.size(); ++c) {
@@ -288,7 +267,10 @@ json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSetting
   out["surface_z_m"] = r.surface_z_m;
   out["placement_lift_m"] = r.placement_lift_m;
   out["steady_from_s"] = settings.steady_from_s;
-  for (const auto& [key, value] : settled.items()) out[key] = value;
+  if (settings.settle_after_s > 0.0) {
+    out["settled_after_pass_s"] = r.settled_after_pass_s;
+    out["kinetic_energy_after_settling_J"] = r.kinetic_energy_after_settling_J;
+  }
   json bodies = json::object();
   for (const coupling::BodySummary& b : r.summaries)
     bodies[b.name] = {{"mean_sinkage_m", b.mean_sinkage_m},       {"max_sinkage_m", b.max_sinkage_m},

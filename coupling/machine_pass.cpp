@@ -9,6 +9,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "dem/energy.h"
+#include "dem/simulation.h"
 #include "dem/state_subset.h"
 
 namespace rollsim::coupling {
@@ -159,7 +161,7 @@ MachinePass::MachinePass(dem::Model model, dem::State pass_state, const MachineP
 }
 
 void MachinePass::start(dem::Model model, dem::State state) {
-  scene_wall_count_ = model.walls.size();
+  scene_model_ = model;
   built_ = build_machine(settings_.machine, Vec3(settings_.pivot_m.x(), settings_.pivot_m.y(), pivot_z_m_), model);
   cosim_ = std::make_unique<CoSimulation>(std::move(model), std::move(state), built_.spec, settings_.world,
                                           built_.coupled, settings_.coupling);
@@ -229,11 +231,20 @@ MachinePassResult MachinePass::finish() {
   out_ = {};
   const CoSimulation& cosim = *cosim_;
   out.simulated_s = cosim.time_s();
-  out.final_particles = cosim.dem().state().particles;
   out.final_bed = cosim.dem().state();
-  dem::keep_first_walls(out.final_bed, scene_wall_count_);
+  dem::keep_first_walls(out.final_bed, scene_model_.walls.size());
+  if (settings_.settle_after_s > 0.0) {
+    const auto steps = static_cast<std::int64_t>(std::ceil(settings_.settle_after_s / scene_model_.time_step_s));
+    spdlog::info("the bed left by the pass steps on without the machine for {} s ({} steps)", settings_.settle_after_s,
+                 steps);
+    dem::Simulation rest(scene_model_, std::move(out.final_bed));
+    rest.advance(steps);
+    out.final_bed = rest.state();
+    out.settled_after_pass_s = static_cast<double>(steps) * scene_model_.time_step_s;
+    out.kinetic_energy_after_settling_J = dem::kinetic_energy(out.final_bed);
+  }
   for (const auto& line : settings_.profiles) {
-    out.after.push_back(pin_profile(cosim.dem().state().particles, line.start_m, line.end_m, settings_.profile_pitch_m,
+    out.after.push_back(pin_profile(out.final_bed.particles, line.start_m, line.end_m, settings_.profile_pitch_m,
                                     settings_.pin_radius_m));
     out.flatness_after_m.push_back(flatness_m(out.after.back()));
   }

@@ -61,13 +61,13 @@ struct MachinePassSettings {
   // rough bed, clods standing out: placed at the mean, a roller would start inside them). The sinkage is measured
   // from the mean surface either way.
   enum class PlaceOn { mean_surface, clear_of_soil };
+  PlaceOn place_on = PlaceOn::mean_surface;
   // the sinkage exponent n of Bekker's pressure-sinkage law p = k z^n for the terramechanics estimate of each roller's
   // compaction resistance (BodySummary); the paper gives none: 1 is a pressure growing linearly with sinkage
   double bekker_sinkage_exponent = 1.0;
-  // after the pass the bed steps on without the machine for this long, s, before it is measured and saved (the
-  // soil the roller threw lands; the finished seedbed is read at rest, as in the field); app/run_driver does it
+  // after the pass the bed steps on without the machine (the scene's own walls) for this long, s, before the pin
+  // board reads it and it is handed on (the soil the roller threw lands; the finished seedbed is read at rest)
   double settle_after_s = 0.0;
-  PlaceOn place_on = PlaceOn::mean_surface;
   double duration_s = 1.0;
   CouplingSettings coupling;
   double series_interval_s = 0.005;  // a row at the first coupling step at or past each multiple
@@ -87,10 +87,11 @@ struct MachinePassResult {
   std::vector<double> flatness_before_m, flatness_after_m;
   double simulated_s = 0.0, wall_s = 0.0;
   std::int64_t coupling_steps = 0;
-  dem::Particles final_particles;               // the bed as the pass left it (for a penetrometer after it)
-  // the same bed with its bonds (those the pass broke are gone), its pairs' contact histories and its contacts
-  // with the scene's own walls: the rollers' walls and contacts left out, so the state fits the scene's model
+  // the bed as the pass left it (after settle_after_s without the machine), with its bonds (those the pass broke are
+  // gone), its pairs' contact histories and its contacts with the scene's own walls: the rollers' walls and contacts
+  // left out, so the state fits the scene's model (a penetrometer after the pass, the run's state file)
   dem::State final_bed;
+  double settled_after_pass_s = 0.0, kinetic_energy_after_settling_J = 0.0;  // J; with settle_after_s only
 
   // <dir>/body_<name>.csv (one row per sample, a header naming each column with its unit),
   // <dir>/profiles.csv (line, distance, height before, height after) and <dir>/machine_summary.csv.
@@ -130,7 +131,7 @@ class MachinePass {
   const CoSimulation& cosim() const { return *cosim_; }
   CoSimulation& cosim() { return *cosim_; }
   MachinePassState save_state() const;
-  // The profiles after, the summaries and the final particles.
+  // The bed settled without the machine (settle_after_s), the profiles after, the summaries and the final bed.
   MachinePassResult finish();
 
  private:
@@ -143,7 +144,9 @@ class MachinePass {
   double wall_before_s_ = 0.0;
   double pivot_z_m_ = 0.0;
   BuiltMachine built_;
-  std::size_t scene_wall_count_ = 0;  // the scene's walls come first in the pass's DEM model, the rollers after
+  // the scene's model without the machine: its walls come first in the pass's DEM model, the rollers after; the bed
+  // settles in it after the pass
+  dem::Model scene_model_;
   std::unique_ptr<CoSimulation> cosim_;
   MachinePassResult out_;
   double next_row_s_ = 0.0;

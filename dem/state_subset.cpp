@@ -1,5 +1,7 @@
 #include "dem/state_subset.h"
 
+#include <limits>
+#include <numeric>
 #include <set>
 #include <stdexcept>
 
@@ -12,6 +14,30 @@ std::vector<T> gather(const std::vector<T>& a, const std::vector<ParticleIndex>&
   std::vector<T> out;
   out.reserve(keep.size());
   for (ParticleIndex k : keep) out.push_back(a[static_cast<size_t>(k)]);
+  return out;
+}
+
+// The wall contacts of the rows `rows` (old particle indices, in the new order) with walls below wall_count, with
+// their histories; this step's forces zeroed.
+WallContactList select_wall_contacts(const WallContactList& wc, const std::vector<ParticleIndex>& rows,
+                                     std::size_t wall_count) {
+  WallContactList out;
+  out.row_start.assign(rows.size() + 1, 0);
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const auto i = static_cast<size_t>(rows[k]);
+    for (auto e = wc.row_start[i]; e < wc.row_start[i + 1]; ++e) {
+      const auto ee = static_cast<size_t>(e);
+      if (static_cast<std::size_t>(wc.wall[ee]) >= wall_count) continue;
+      out.wall.push_back(wc.wall[ee]);
+      out.feature.push_back(wc.feature[ee]);
+      out.history.push_back(wc.history[ee]);
+      out.touching.push_back(wc.touching[ee]);
+    }
+    out.row_start[k + 1] = static_cast<std::int32_t>(out.wall.size());
+  }
+  out.force_on_wall.assign(out.wall.size(), Vec3::Zero());
+  out.contact_point.assign(out.wall.size(), Vec3::Zero());
+  out.couple_on_wall.assign(out.wall.size(), Vec3::Zero());
   return out;
 }
 
@@ -97,25 +123,8 @@ State state_subset(const State& s, const std::vector<ParticleIndex>& keep) {
     np.torque_on_j.assign(np.partner.size(), Vec3::Zero());
     np.build_columns(q.size());
   }
-  const WallContactList& wc = s.wall_contacts;
-  if (wc.row_start.size() == p.size() + 1) {
-    WallContactList& nw = out.wall_contacts;
-    nw.row_start.assign(q.size() + 1, 0);
-    for (size_t k = 0; k < keep.size(); ++k) {
-      const auto i = static_cast<size_t>(keep[k]);
-      for (auto e = wc.row_start[i]; e < wc.row_start[i + 1]; ++e) {
-        const auto ee = static_cast<size_t>(e);
-        nw.wall.push_back(wc.wall[ee]);
-        nw.feature.push_back(wc.feature[ee]);
-        nw.history.push_back(wc.history[ee]);
-        nw.touching.push_back(wc.touching[ee]);
-      }
-      nw.row_start[k + 1] = static_cast<std::int32_t>(nw.wall.size());
-    }
-    nw.force_on_wall.assign(nw.wall.size(), Vec3::Zero());
-    nw.contact_point.assign(nw.wall.size(), Vec3::Zero());
-    nw.couple_on_wall.assign(nw.wall.size(), Vec3::Zero());
-  }
+  if (s.wall_contacts.row_start.size() == p.size() + 1)
+    out.wall_contacts = select_wall_contacts(s.wall_contacts, keep, std::numeric_limits<std::size_t>::max());
 
   // clumps whose members are all kept
   const ClumpList& c = s.clumps;
@@ -153,25 +162,10 @@ State state_subset(const State& s, const std::vector<ParticleIndex>& keep) {
 
 void keep_first_walls(State& s, std::size_t wall_count) {
   if (s.walls.size() > wall_count) s.walls.resize(wall_count);
-  WallContactList& wc = s.wall_contacts;
-  if (wc.row_start.empty()) return;
-  WallContactList kept;
-  kept.row_start.assign(wc.row_start.size(), 0);
-  for (size_t i = 0; i + 1 < wc.row_start.size(); ++i) {
-    for (auto e = wc.row_start[i]; e < wc.row_start[i + 1]; ++e) {
-      const auto ee = static_cast<size_t>(e);
-      if (static_cast<std::size_t>(wc.wall[ee]) >= wall_count) continue;
-      kept.wall.push_back(wc.wall[ee]);
-      kept.feature.push_back(wc.feature[ee]);
-      kept.history.push_back(wc.history[ee]);
-      kept.touching.push_back(wc.touching[ee]);
-    }
-    kept.row_start[i + 1] = static_cast<std::int32_t>(kept.wall.size());
-  }
-  kept.force_on_wall.assign(kept.wall.size(), Vec3::Zero());
-  kept.contact_point.assign(kept.wall.size(), Vec3::Zero());
-  kept.couple_on_wall.assign(kept.wall.size(), Vec3::Zero());
-  wc = std::move(kept);
+  if (s.wall_contacts.row_start.empty()) return;
+  std::vector<ParticleIndex> every(s.wall_contacts.row_start.size() - 1);
+  std::iota(every.begin(), every.end(), ParticleIndex{0});
+  s.wall_contacts = select_wall_contacts(s.wall_contacts, every, wall_count);
 }
 
 }  // namespace rollsim::dem

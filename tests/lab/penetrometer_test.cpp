@@ -7,7 +7,10 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
+#include <stdexcept>
+#include <string>
 
 #include "dem/simulation.h"
 #include "dem/time_step.h"
@@ -123,7 +126,8 @@ TEST(Penetrometer, TheColumnKeepsTheSpheresAroundTheProbe) {
 
 // A bed's column held by a frozen shell of its own spheres instead of side walls: the shell's spheres (those within
 // 20 mm outside the crop square) are counted, and the column is at rest when the push starts (the shell's spheres
-// cannot move: tests/dem/pair_reduced_mass_test.cpp); the needle reads a firmness at every depth it reached.
+// cannot move: tests/dem/pair_reduced_mass_test.cpp), where the same column cut loose slumps from under the needle;
+// the needle reads a firmness at every depth it reached.
 TEST(Penetrometer, AFrozenShellHoldsTheColumnWhereTheBedHadIt) {
   omp_set_num_threads(1);
   const Bed& bed = settled_bed(1.2e6);
@@ -143,6 +147,18 @@ TEST(Penetrometer, AFrozenShellHoldsTheColumnWhereTheBedHadIt) {
   EXPECT_GT(shell, 0u);
   EXPECT_FALSE(r.side_walls);
   EXPECT_LT(r.bulk_speed_at_push_m_s, 0.1 * s.speed_m_s);  // the measurement's own "at rest"
+  std::printf("held by the shell: centre of mass %.3g m/s, fastest sphere %.3g m/s at the push\n", r.bulk_speed_at_push_m_s,
+              r.max_speed_at_push_m_s);
+  // the same column cut loose (no shell, no walls) slumps while it rests, so far that the needle meets no soil
+  PenetrometerSettings loose = s;
+  loose.frozen_shell_m = std::nullopt;
+  loose.side_walls = PenetrometerSettings::SideWalls::off;
+  try {
+    run_penetrometer(bed.model, bed.state, loose);
+    ADD_FAILURE() << "the column cut loose stood";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("met no soil"), std::string::npos) << e.what();
+  }
   for (double depth : {0.002, 0.005, 0.01}) EXPECT_TRUE(std::isfinite(r.curve.firmness_at_Pa(depth)));
   EXPECT_GT(r.curve.firmness_at_Pa(0.01), 0.0);
 }
