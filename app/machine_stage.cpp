@@ -29,7 +29,7 @@ using nlohmann::json;
 const std::vector<std::string> kBodyColumns{
     "time_s",      "x_m",           "y_m",         "z_m",         "sinkage_m",         "draft_N",
     "lateral_N",   "vertical_N",    "drive_torque_N_m", "drive_power_W", "spin_rad_s", "forward_speed_m_s",
-    "slip",        "soil_power_W"};
+    "slip",        "soil_power_W", "floor_load_N"};
 
 }  // namespace
 
@@ -90,7 +90,7 @@ PlannedKeys planned_machine_keys(const coupling::MachinePassSettings& settings) 
     add_keys(out, "machine.bodies." + roller.name,
              {"mean_sinkage_m", "max_sinkage_m", "mean_draft_N", "mean_vertical_N", "mean_drive_torque_N_m",
               "mean_drive_power_W", "mean_slip", "mean_soil_power_W", "max_frequency_ratio", "max_added_mass_ratio",
-              "bekker_compaction_resistance_N"});
+              "bekker_compaction_resistance_N", "mean_floor_load_N", "floor_share"});
   for (const auto& line : settings.profiles)
     add_keys(out, "machine.profiles." + line.name, {"flatness_before_m", "flatness_after_m"});
   if (settings.settle_after_s > 0.0) add_keys(out, "machine", {"settled_after_pass_s", "kinetic_energy_after_settling_J"});
@@ -238,7 +238,7 @@ json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSetting
       const double values[] = {row.time_s,        row.position_m.x(), row.position_m.y(),    row.position_m.z(),
                                row.sinkage_m,     row.draft_N,        row.lateral_N,         row.vertical_N,
                                row.drive_torque_N_m, row.drive_power_W, row.spin_rad_s,      row.forward_speed_m_s,
-                               row.slip,          row.soil_power_W};
+                               row.slip,          row.soil_power_W,   row.floor_load_N};
       writer.append_series_row("machine_" + r.body_names[c],
                                first ? std::span<const std::string>(kBodyColumns) : std::span<const std::string>(), values);
       first = false;
@@ -278,7 +278,8 @@ json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSetting
                       {"mean_drive_torque_N_m", b.mean_drive_torque_N_m}, {"mean_drive_power_W", b.mean_drive_power_W},
                       {"mean_slip", b.mean_slip},                 {"mean_soil_power_W", b.mean_soil_power_W},
                       {"max_frequency_ratio", b.max_frequency_ratio}, {"max_added_mass_ratio", b.max_added_mass_ratio},
-                      {"bekker_compaction_resistance_N", b.bekker_compaction_resistance_N}};
+                      {"bekker_compaction_resistance_N", b.bekker_compaction_resistance_N},
+                      {"mean_floor_load_N", b.mean_floor_load_N}, {"floor_share", b.floor_share}};
   out["bodies"] = bodies;
   json profiles = json::object();
   for (std::size_t l = 0; l < settings.profiles.size(); ++l)

@@ -41,6 +41,8 @@ std::vector<std::string> keys_that_differ(const std::string& ran, const std::str
   return keys;
 }
 
+bool is_measure_override(const std::string& o) { return o.rfind("measure.", 0) == 0 || o.rfind("measure=", 0) == 0; }
+
 }  // namespace
 
 json measure_again(const MeasureAgainOptions& options) {
@@ -51,13 +53,17 @@ json measure_again(const MeasureAgainOptions& options) {
   const fs::path scene_file =
       options.scene_file.empty() ? fs::path(summary.value("scene_file", std::string())) : options.scene_file;
   if (scene_file.empty()) throw dem::io::InputError(summary_file, 0, "scene_file: missing; give --scene");
-  const auto overrides = summary.value("overrides", std::vector<std::string>{});
+  // the run's overrides, then the new measurement's (a later --set of a key wins)
+  std::vector<std::string> overrides = summary.value("overrides", std::vector<std::string>{});
+  for (const auto& o : options.overrides) {
+    if (!is_measure_override(o))
+      throw SceneError(scene_file.string(), 0, 0, o.substr(0, o.find('=')),
+                       "--set of `rollsim measure` may change only the scene's `measure:` section (measure.KEY=VALUE): "
+                       "the physics must be the one the run had");
+    overrides.push_back(o);
+  }
   const SceneSpec spec = load_scene(scene_file, overrides);
   if (!spec.measure) throw SceneError(scene_file.string(), 0, 0, "measure", "the scene measures nothing: nothing to measure again");
-  if (spec.machine)
-    throw SceneError(scene_file.string(), 0, 0, "machine",
-                     "a run with a machine's pass is measured on the bed the pass leaves, inside the run: measuring it "
-                     "again from its state file is not supported");
   const std::string state_name = summary.contains("files") ? summary["files"].value("state", std::string()) : std::string();
   if (state_name.empty())
     throw dem::io::InputError(summary_file, 0, "files.state: the run wrote no final state (output.state_file) to measure");
@@ -86,7 +92,8 @@ json measure_again(const MeasureAgainOptions& options) {
   if (summary.contains("lab") && !summary.contains("lab_before_measured_again"))
     summary["lab_before_measured_again"] = summary["lab"];  // the run's own figures, kept once
   summary["lab"] = lab;
-  summary["lab_measured_again"] = {{"scene_file", scene_file.string()}, {"version", ROLLSIM_VERSION}};
+  summary["lab_measured_again"] = {{"scene_file", scene_file.string()}, {"version", ROLLSIM_VERSION},
+                                   {"overrides", options.overrides}};
   support::write_file_atomically(summary_file, summary.dump(2) + "\n");
   return lab;
 }

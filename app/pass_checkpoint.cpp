@@ -89,7 +89,7 @@ using coupling::BodySample;
 constexpr double BodySample::* kSampleFields[] = {
     &BodySample::time_s,        &BodySample::sinkage_m,        &BodySample::draft_N,           &BodySample::lateral_N,
     &BodySample::vertical_N,    &BodySample::drive_torque_N_m, &BodySample::drive_power_W,     &BodySample::spin_rad_s,
-    &BodySample::forward_speed_m_s, &BodySample::slip,         &BodySample::soil_power_W};
+    &BodySample::forward_speed_m_s, &BodySample::slip,         &BodySample::soil_power_W,      &BodySample::floor_load_N};
 
 using coupling::StabilityFigures;
 constexpr double StabilityFigures::* kStabilityFields[] = {
@@ -189,6 +189,8 @@ json pass_state_json(const coupling::MachinePassState& s) {
           {"profiles_before", before},
           {"flatness_before_m", exact(s.flatness_before_m)},
           {"series", series},
+          {"floor_at_rest",
+           {{"x_m", exact(s.floor_at_rest.x_m)}, {"y_m", exact(s.floor_at_rest.y_m)}, {"load_N", exact(s.floor_at_rest.load_N)}}},
           {"next_row_s", exact(s.next_row_s)},
           {"coupling_steps", s.coupling_steps},
           {"wall_s", exact(s.wall_s)},
@@ -212,6 +214,8 @@ coupling::MachinePassState pass_state_from_json(const json& j) {
       for (const json& r : body) rows.push_back(sample_from(r));
       s.series.push_back(std::move(rows));
     }
+    const json& floor = j.at("floor_at_rest");
+    s.floor_at_rest = {exact_doubles(floor.at("x_m")), exact_doubles(floor.at("y_m")), exact_doubles(floor.at("load_N"))};
     s.next_row_s = exact_double(j.at("next_row_s"));
     s.coupling_steps = j.at("coupling_steps").get<std::int64_t>();
     s.wall_s = exact_double(j.at("wall_s"));

@@ -85,12 +85,14 @@ BodySummary summarize(const std::string& name, const std::vector<BodySample>& ro
     s.mean_drive_power_W += r.drive_power_W;
     s.mean_slip += r.slip;
     s.mean_soil_power_W += r.soil_power_W;
+    s.mean_floor_load_N += r.floor_load_N;
   }
   if (n > 0) {
     const double k = 1.0 / n;
     s.mean_sinkage_m *= k, s.mean_draft_N *= k, s.mean_vertical_N *= k, s.mean_drive_torque_N_m *= k;
-    s.mean_drive_power_W *= k, s.mean_slip *= k, s.mean_soil_power_W *= k;
+    s.mean_drive_power_W *= k, s.mean_slip *= k, s.mean_soil_power_W *= k, s.mean_floor_load_N *= k;
   }
+  s.floor_share = s.mean_vertical_N > 0.0 ? s.mean_floor_load_N / s.mean_vertical_N : 0.0;
   return s;
 }
 
@@ -137,6 +139,7 @@ MachinePass::MachinePass(dem::Model model, dem::State settled, const MachinePass
         pin_profile(settled.particles, line.start_m, line.end_m, settings_.profile_pitch_m, settings_.pin_radius_m));
     out_.flatness_before_m.push_back(flatness_m(out_.before.back()));
   }
+  floor_at_rest_ = floor_load(settled, model.walls.size());
   start(std::move(model), std::move(settled));
 }
 
@@ -150,6 +153,7 @@ MachinePass::MachinePass(dem::Model model, dem::State pass_state, const MachineP
   pivot_z_m_ = saved.pivot_z_m;
   out_.before = saved.before;
   out_.flatness_before_m = saved.flatness_before_m;
+  floor_at_rest_ = saved.floor_at_rest;
   start(std::move(model), std::move(pass_state));
   if (saved.series.size() != out_.series.size())
     throw std::invalid_argument("machine pass: the saved state has another number of coupled bodies");
@@ -162,6 +166,8 @@ MachinePass::MachinePass(dem::Model model, dem::State pass_state, const MachineP
 
 void MachinePass::start(dem::Model model, dem::State state) {
   scene_model_ = model;
+  floor_margin_m_ = 0.0;
+  for (double r : state.particles.radius) floor_margin_m_ = std::max(floor_margin_m_, r);
   built_ = build_machine(settings_.machine, Vec3(settings_.pivot_m.x(), settings_.pivot_m.y(), pivot_z_m_), model);
   cosim_ = std::make_unique<CoSimulation>(std::move(model), std::move(state), built_.spec, settings_.world,
                                           built_.coupled, settings_.coupling);
@@ -184,6 +190,7 @@ void MachinePass::step() {
 void MachinePass::sample() {
   const CoSimulation& cosim = *cosim_;
   const mbd::Machine& m = cosim.machine();
+  const FloorLoad floor_now = floor_load(cosim.dem().state(), scene_model_.walls.size());
   for (std::size_t c = 0; c < cosim.coupled_count(); ++c) {
     const std::size_t body = cosim.body_of(c);
     const std::size_t roller = body - mbd::Machine::kFirstRoller;
@@ -204,6 +211,17 @@ void MachinePass::sample() {
     const double scale = std::max(std::abs(rim), std::abs(v));
     row.slip = scale > 1e-9 ? (rim - v) / scale : 0.0;
     row.soil_power_W = e.soil_power_W;
+    const mbd::Pose pose = m.shape_pose(body);  // the body's plan: the x-y box of its surface now
+    double lo_x = INFINITY, hi_x = -INFINITY, lo_y = INFINITY, hi_y = -INFINITY;
+    for (const auto& v : built_.rollers[roller].mesh.vertices()) {
+      const Vec3 w = pose.apply(v);
+      lo_x = std::min(lo_x, w.x()), hi_x = std::max(hi_x, w.x()), lo_y = std::min(lo_y, w.y()), hi_y = std::max(hi_y, w.y());
+    }
+    // grown by the largest sphere's radius: a sphere the body presses on has its centre, and the point where it
+    // touches the floor, within a radius of the body's surface
+    const double g = floor_margin_m_;
+    lo_x -= g, hi_x += g, lo_y -= g, hi_y += g;
+    row.floor_load_N = floor_now.within(lo_x, hi_x, lo_y, hi_y) - floor_at_rest_.within(lo_x, hi_x, lo_y, hi_y);
     out_.series[c].push_back(row);
   }
 }
@@ -219,6 +237,7 @@ MachinePassState MachinePass::save_state() const {
   s.before = out_.before;
   s.flatness_before_m = out_.flatness_before_m;
   s.series = out_.series;
+  s.floor_at_rest = floor_at_rest_;
   s.next_row_s = next_row_s_;
   s.coupling_steps = out_.coupling_steps;
   s.wall_s = wall_s();
@@ -283,12 +302,12 @@ void MachinePassResult::write_csv(const std::filesystem::path& dir) const {
   for (std::size_t c = 0; c < series.size(); ++c) {
     std::ofstream f = open("body_" + body_names[c] + ".csv");
     f << "time_s,x_m,y_m,z_m,sinkage_m,draft_N,lateral_N,vertical_N,drive_torque_N_m,drive_power_W,spin_rad_s,"
-         "forward_speed_m_s,slip,soil_power_W\n";
+         "forward_speed_m_s,slip,soil_power_W,floor_load_N\n";
     for (const auto& r : series[c])
       f << r.time_s << ',' << r.position_m.x() << ',' << r.position_m.y() << ',' << r.position_m.z() << ',' << r.sinkage_m
         << ',' << r.draft_N << ',' << r.lateral_N << ',' << r.vertical_N << ',' << r.drive_torque_N_m << ','
         << r.drive_power_W << ',' << r.spin_rad_s << ',' << r.forward_speed_m_s << ',' << r.slip << ','
-        << r.soil_power_W << '\n';
+        << r.soil_power_W << ',' << r.floor_load_N << '\n';
   }
   {
     std::ofstream f = open("profiles.csv");
@@ -300,12 +319,13 @@ void MachinePassResult::write_csv(const std::filesystem::path& dir) const {
   }
   std::ofstream f = open("machine_summary.csv");
   f << "body,mean_sinkage_m,max_sinkage_m,mean_draft_N,mean_vertical_N,mean_drive_torque_N_m,mean_drive_power_W,"
-       "mean_slip,mean_soil_power_W,max_frequency_ratio,max_added_mass_ratio,bekker_compaction_resistance_N\n";
+       "mean_slip,mean_soil_power_W,max_frequency_ratio,max_added_mass_ratio,bekker_compaction_resistance_N,"
+       "mean_floor_load_N,floor_share\n";
   for (const auto& s : summaries)
     f << s.name << ',' << s.mean_sinkage_m << ',' << s.max_sinkage_m << ',' << s.mean_draft_N << ',' << s.mean_vertical_N
       << ',' << s.mean_drive_torque_N_m << ',' << s.mean_drive_power_W << ',' << s.mean_slip << ','
       << s.mean_soil_power_W << ',' << s.max_frequency_ratio << ',' << s.max_added_mass_ratio << ','
-      << s.bekker_compaction_resistance_N << '\n';
+      << s.bekker_compaction_resistance_N << ',' << s.mean_floor_load_N << ',' << s.floor_share << '\n';
 }
 
 }  // namespace rollsim::coupling

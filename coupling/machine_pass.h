@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "coupling/cosimulation.h"
+#include "coupling/floor_load.h"
 #include "coupling/machine_file.h"
 #include "coupling/surface_profile.h"
 
@@ -31,6 +32,10 @@ struct BodySample {
   double forward_speed_m_s = 0.0; // of the centre of mass
   double slip = 0.0;              // (w r - v) / max(|w r|, |v|): > 0 driven faster than it rolls, < 0 skidding
   double soil_power_W = 0.0;      // rate of work the body did on the soil
+  // the load on the bin's floor under the body's plan (the x-y box of its surface, grown by the largest sphere's
+  // radius) minus the load there with the bed at rest before the pass (coupling/floor_load.h): the part of
+  // vertical_N the floor carries directly below the body
+  double floor_load_N = 0.0;
 };
 
 struct BodySummary {
@@ -42,6 +47,8 @@ struct BodySummary {
   // W the mean vertical force, z the mean sinkage (0 if negative), D the roller's largest diameter, n the soil's
   // sinkage exponent (MachinePassSettings::bekker_sinkage_exponent)
   double bekker_compaction_resistance_N = 0;
+  // the floor under the body: its mean added load, N, and that as a share of mean_vertical_N (0 when that is not > 0)
+  double mean_floor_load_N = 0, floor_share = 0;
 };
 
 struct ProfileLine {
@@ -107,6 +114,7 @@ struct MachinePassState {
   std::vector<SurfaceProfile> before;           // the profiles before the pass
   std::vector<double> flatness_before_m;
   std::vector<std::vector<BodySample>> series;  // the rows so far, per coupled body
+  FloorLoad floor_at_rest;                      // the bin's floor under the bed before the pass
   double next_row_s = 0.0;                      // when the next row is due
   std::int64_t coupling_steps = 0;
   double wall_s = 0.0;                          // wall time of the pass so far
@@ -147,6 +155,8 @@ class MachinePass {
   // the scene's model without the machine: its walls come first in the pass's DEM model, the rollers after; the bed
   // settles in it after the pass
   dem::Model scene_model_;
+  FloorLoad floor_at_rest_;     // the reference of each row's floor_load_N
+  double floor_margin_m_ = 0.0;  // the largest sphere's radius: how far the floor under a body reaches past its plan
   std::unique_ptr<CoSimulation> cosim_;
   MachinePassResult out_;
   double next_row_s_ = 0.0;

@@ -1,4 +1,4 @@
-// rollsim measure DIR [--scene SCENE.yaml]
+// rollsim measure DIR [--scene SCENE.yaml] [--set measure.KEY=VALUE ...]
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -18,6 +18,9 @@ void add_measure_command(CLI::App& root) {
   auto options = std::make_shared<rollsim::app::MeasureAgainOptions>();
   measure->add_option("dir", options->run_dir, "The run's folder (summary.json and its output.state_file)")->required();
   measure->add_option("--scene", options->scene_file, "Scene file (default: the one the run's summary.json names)");
+  measure->add_option("--set", options->overrides,
+                      "measure.KEY=VALUE on top of the scene's measure section (e.g. more penetrometer points); "
+                      "repeatable, applied after the run's own overrides");
   measure->callback([options] {
     nlohmann::json lab;
     try {

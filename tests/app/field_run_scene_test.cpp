@@ -3,7 +3,7 @@
 // scenes/field_run.yaml takes its bed.h5 for a 0.2 s pass of the device as the machine-scene test reduces it (the
 // cone halved, an 80 mm slice of the pressure roller, 3 kg of frame), placed clear of the clods standing out, then
 // reads the finished bed at two penetrometer points. What the pass broke stays broken for the needle, and the soil
-// is counted in Table 1's size classes before and after.
+// is counted in Table 1's size classes before and after. `rollsim measure` reads the same finished bed again.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -123,6 +123,18 @@ TEST(FieldRunScene, AReducedBedPassedAndReadAtTwoPointsKeepsWhatThePassBroke) {
   }
   EXPECT_TRUE(fs::exists(dir / "run" / "lab" / "point_1_penetration.csv"));
   EXPECT_TRUE(fs::exists(dir / "run" / "lab" / "point_2_firmness_curve.svg"));
+  // measured again from the run's state file (the finished bed) at the second point alone: the same push, the same
+  // figures to the bit, and the run's own two points kept beside them
+  const CliResult again = run_rollsim({"measure", "run", "--set", "measure.penetrometer.points_m=[[0.1, 0.08]]"},
+                                      dir.path());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  const json s2 = json::parse(read_text(dir / "run" / "summary.json"));
+  ASSERT_EQ(s2.at("lab").at("penetrometer").at("points").get<int>(), 1);
+  for (const char* depth : {"5", "10", "20"})
+    EXPECT_EQ(s2["lab"]["firmness_kPa_at_depth_mm"][depth].get<double>(),
+              at[1]["firmness_kPa_at_depth_mm"][depth].get<double>())
+        << depth << " mm";
+  EXPECT_EQ(s2.at("lab_before_measured_again"), lab);
   // and `rollsim compare` reads the run as one repeat of Table 13's field run
   const CliResult cmp = run_rollsim({"compare", "--paper-data", std::string(ROLLSIM_SOURCE_DIR) + "/data/paper",
                                      "--seedbed", "run", "--seedbed", "run"},

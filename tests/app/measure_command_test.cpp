@@ -103,6 +103,13 @@ TEST(MeasureCommand, WhatIsNotAFinishedRunOrMeasuresNothingIsRefused) {
   EXPECT_NE(stateless.output.find("the run wrote no final state (output.state_file)"), std::string::npos)
       << stateless.output;
 
+  // a --set outside the measure section: the physics must stay the run's
+  const CliResult physics = run_rollsim({"measure", "pile", "--set", "seed=7"}, dir.path());
+  EXPECT_NE(physics.exit_code, 0);
+  EXPECT_NE(physics.output.find("key 'seed': --set of `rollsim measure` may change only the scene's `measure:`"),
+            std::string::npos)
+      << physics.output;
+
   // a scene that measures nothing
   std::string bare = reduced_stacking_scene(0.3, 0.05);
   const auto at = bare.find("measure:\n");

@@ -13,21 +13,27 @@
 namespace rollsim::coupling {
 namespace {
 
-TEST(MachinePass, ReducedSeedbedFinishingPassWritesEverySeries) {
-  omp_set_num_threads(1);  // 7000 spheres: on a loaded 2-core machine one thread is the faster
-  const fixtures::Bed bed = fixtures::settled_bed(0.85, 0.12, 7000, 0.3);
+// The machine file's device reduced to a 0.12 m wide bed: a half-size cone (its large end at the pressure roller's
+// left end), an 80 mm slice of the pressure roller (the cone is 78.75 mm long: its middle 39.4 mm inside the pressure
+// roller's left end at y = +0.04), 6 kg of frame and ballast; the hitch pivot at x = 0.92 m.
+MachinePassSettings reduced_device(double duration_s, double steady_from_s) {
   MachinePassSettings s;
   const auto file = std::filesystem::path(ROLLSIM_SOURCE_DIR) / "machines/seedbed_finisher.yaml";
-  // half-size cone (its large end at the pressure roller's left end), an 80 mm slice of the pressure roller
-  // (the cone is 78.75 mm long: its middle 39.4 mm inside the pressure roller's left end at y = +0.04)
   s.machine = read_machine_file(file, {"rollers[0].shape.radius_m=0.1125", "rollers[0].position_m=[-0.35, 0.000625, -0.3375]",
                                        "rollers[0].shape.wall_thickness_m=0.004", "rollers[1].shape.length_m=0.08", "frame.mass_kg=3",
                                        "frame.ballast.mass_kg=3", "hitch.slider_mass_kg=1"});
   s.pivot_m = dem::Vec3(0.92, 0.06, 0.0);
-  s.duration_s = 0.3;
-  s.steady_from_s = 0.2;
+  s.duration_s = duration_s;
+  s.steady_from_s = steady_from_s;
   s.coupling.substeps = 10;
   s.world = fixtures::world_with_gravity();
+  return s;
+}
+
+TEST(MachinePass, ReducedSeedbedFinishingPassWritesEverySeries) {
+  omp_set_num_threads(1);  // 7000 spheres: on a loaded 2-core machine one thread is the faster
+  const fixtures::Bed bed = fixtures::settled_bed(0.85, 0.12, 7000, 0.3);
+  MachinePassSettings s = reduced_device(0.3, 0.2);
   s.profiles = {{"centre", dem::Vec3(0.05, 0.06, 0), dem::Vec3(0.8, 0.06, 0)},
                 {"across", dem::Vec3(0.30, 0.01, 0), dem::Vec3(0.30, 0.11, 0)}};
   const MachinePassResult r = run_machine_pass(bed.model, bed.state, s);
@@ -57,6 +63,8 @@ TEST(MachinePass, ReducedSeedbedFinishingPassWritesEverySeries) {
   const BuiltMachine built = build_machine(s.machine, s.pivot_m, bed.model);
   const double weight = 9.81 * fixtures::carried_mass_kg(built.spec);
   EXPECT_NEAR(cone.mean_vertical_N + pressure.mean_vertical_N, weight, 0.25 * weight);
+  std::printf("floor under the rollers: cone %.2f N (%.3f of its load), pressure roller %.2f N (%.3f)\n",
+              cone.mean_floor_load_N, cone.floor_share, pressure.mean_floor_load_N, pressure.floor_share);
   // and sink into the bed, not through its floor (z = 0)
   EXPECT_LT(std::max(cone.max_sinkage_m, pressure.max_sinkage_m), r.surface_z_m);
   ASSERT_EQ(r.before.size(), 2u);
@@ -71,6 +79,22 @@ TEST(MachinePass, ReducedSeedbedFinishingPassWritesEverySeries) {
   EXPECT_EQ(rows, static_cast<int>(rows_expected));
   EXPECT_TRUE(std::filesystem::exists(dir / "profiles.csv"));
   EXPECT_TRUE(std::filesystem::exists(dir / "machine_summary.csv"));
+}
+
+// A bed of one or two layers of spheres on the floor: a roller's load has no depth to spread through, so the floor
+// right under each roller (its plan's box grown by a sphere radius) carries it all, by the bed's force balance:
+// floor_share 1 within what the rollers' bouncing leaves (measured 1.008 under the cone, 1.003 under the roller).
+TEST(MachinePass, OnABedOneLayerDeepTheFloorUnderEachRollerCarriesItsLoad) {
+  omp_set_num_threads(1);
+  const fixtures::Bed bed = fixtures::settled_bed(0.85, 0.12, 900, 0.2);
+  const MachinePassSettings s = reduced_device(0.25, 0.1);
+  const MachinePassResult r = run_machine_pass(bed.model, bed.state, s);
+  for (const auto& b : r.summaries) {
+    std::printf("%s: vertical %.2f N, floor under it %.2f N: share %.3f\n", b.name.c_str(), b.mean_vertical_N,
+                b.mean_floor_load_N, b.floor_share);
+    EXPECT_GT(b.mean_vertical_N, 0.0) << b.name;
+    EXPECT_NEAR(b.floor_share, 1.0, 0.05) << b.name;
+  }
 }
 
 }  // namespace
