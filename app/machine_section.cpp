@@ -28,7 +28,7 @@ std::optional<MachineSectionSpec> read_machine_section(const YamlSection& root) 
   const auto machine = root.optional_section("machine");
   if (!machine) return std::nullopt;
   expect_keys(*machine, {"file", "set", "pivot_m", "clearance_m", "place_on", "bekker_sinkage_exponent",
-                         "settle_after_s", "duration_s", "substeps", "stability", "series_interval_s", "steady_from_s",
+                         "settle_after_s", "prescribed_depth", "duration_s", "substeps", "stability", "series_interval_s", "steady_from_s",
                          "profiles", "profile_pitch_m", "pin_radius_m"});
   MachineSectionSpec s;
   s.at = *machine;
@@ -43,6 +43,14 @@ std::optional<MachineSectionSpec> read_machine_section(const YamlSection& root) 
   s.pass.settle_after_s = machine->optional<double>("settle_after_s", s.pass.settle_after_s, Range::non_negative());
   s.pass.bekker_sinkage_exponent =
       machine->optional<double>("bekker_sinkage_exponent", s.pass.bekker_sinkage_exponent, Range::closed_open(0, 3));
+  if (const auto held = machine->optional_section("prescribed_depth")) {
+    expect_keys(*held, {"roller", "depth_m", "lowering_s"});
+    coupling::MachinePassSettings::PrescribedDepth d;
+    d.roller = held->required<std::string>("roller");
+    d.depth_m = held->required<double>("depth_m", Range::non_negative());
+    d.lowering_s = held->optional<double>("lowering_s", 0.2, Range::non_negative());
+    s.pass.prescribed_depth = d;
+  }
   s.pass.duration_s = machine->required<double>("duration_s", Range::positive());
   s.pass.coupling.substeps = machine->optional<int>("substeps", s.pass.coupling.substeps, Range::closed(1, 1000));
   if (const auto stability = machine->optional_section("stability")) {
@@ -82,6 +90,17 @@ coupling::MachinePassSettings machine_pass_settings(const MachineSectionSpec& se
     throw SceneError(e.file(), e.line(), e.column(), e.key(), e.reason() + " (machine file of the scene's machine.file)");
   }
   p.world.gravity_m_s2 = gravity_m_s2;
+  if (p.prescribed_depth) {
+    bool found = false;
+    std::string names;
+    for (const auto& r : p.machine.rollers) {
+      found = found || r.name == p.prescribed_depth->roller;
+      names += (names.empty() ? "" : ", ") + r.name;
+    }
+    if (!found)
+      section.at->optional_section("prescribed_depth")
+          ->fail("roller", "the machine has no roller '" + p.prescribed_depth->roller + "' (it has " + names + ")");
+  }
   return p;
 }
 

@@ -85,7 +85,9 @@ std::unique_ptr<coupling::MachinePass> resumed_pass(const coupling::MachinePassS
 PlannedKeys planned_machine_keys(const coupling::MachinePassSettings& settings) {
   PlannedKeys out;
   add_keys(out, "machine", {"start_time_s", "duration_s", "coupling_steps", "substeps", "wall_time_s", "surface_z_m",
-                            "placement_lift_m", "steady_from_s"});
+                            "placement_lift_m", "steady_from_s", "carried_weight_N"});
+  if (settings.prescribed_depth)
+    add_keys(out, "machine.prescribed_depth", {"depth_m", "lowering_s", "target_travel_m", "mean_holding_force_N"});
   for (const auto& roller : settings.machine.rollers)  // the coupled bodies are the rollers (coupling/cosimulation.h)
     add_keys(out, "machine.bodies." + roller.name,
              {"mean_sinkage_m", "max_sinkage_m", "mean_draft_N", "mean_vertical_N", "mean_drive_torque_N_m",
@@ -267,6 +269,17 @@ json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSetting
   out["surface_z_m"] = r.surface_z_m;
   out["placement_lift_m"] = r.placement_lift_m;
   out["steady_from_s"] = settings.steady_from_s;
+  out["carried_weight_N"] = r.carried_weight_N;
+  if (const auto& held = settings.prescribed_depth) {
+    // what the linkage pushes down to hold the machine at the depth (negative: it holds the machine up)
+    double vertical = 0.0;
+    for (const coupling::BodySummary& b : r.summaries) vertical += b.mean_vertical_N;
+    out["prescribed_depth"] = {{"roller", held->roller},
+                               {"depth_m", held->depth_m},
+                               {"lowering_s", held->lowering_s},
+                               {"target_travel_m", r.hold_target_travel_m},
+                               {"mean_holding_force_N", vertical - r.carried_weight_N}};
+  }
   if (settings.settle_after_s > 0.0) {
     out["settled_after_pass_s"] = r.settled_after_pass_s;
     out["kinetic_energy_after_settling_J"] = r.kinetic_energy_after_settling_J;

@@ -169,6 +169,24 @@ void MachinePass::start(dem::Model model, dem::State state) {
   floor_margin_m_ = 0.0;
   for (double r : state.particles.radius) floor_margin_m_ = std::max(floor_margin_m_, r);
   built_ = build_machine(settings_.machine, Vec3(settings_.pivot_m.x(), settings_.pivot_m.y(), pivot_z_m_), model);
+  if (const auto& held = settings_.prescribed_depth) {
+    std::size_t r = 0;
+    while (r < built_.rollers.size() && built_.spec.rollers[r].body.name != held->roller) ++r;
+    if (r == built_.rollers.size())
+      throw std::invalid_argument("machine pass: prescribed depth of a roller the machine does not have: '" + held->roller + "'");
+    // the travel that takes the roller's lowest point from where it was placed to depth_m below the surface: the true
+    // surface's, its largest radius below its axis (horizontal, the frame level), not the inscribed mesh's, which
+    // turns under it and reads up to the chord tolerance less (the sinkage of the series)
+    mbd::HitchHold hold;
+    const double lowest = built_.spec.rollers[r].shape_pose.position.z() - built_.rollers[r].max_radius_m;
+    hold.target_travel_m = (out_.surface_z_m - held->depth_m) - lowest;
+    hold.lowering_s = held->lowering_s;
+    built_.spec.hitch.hold = hold;
+    out_.hold_target_travel_m = hold.target_travel_m;
+  }
+  double carried = built_.spec.hitch.slider_mass_kg + built_.spec.frame.body.mass_kg;
+  for (const auto& roller : built_.spec.rollers) carried += roller.body.mass_kg;
+  out_.carried_weight_N = carried * settings_.world.gravity_m_s2.norm();
   cosim_ = std::make_unique<CoSimulation>(std::move(model), std::move(state), built_.spec, settings_.world,
                                           built_.coupled, settings_.coupling);
   const std::size_t n = cosim_->coupled_count();

@@ -75,6 +75,16 @@ struct MachinePassSettings {
   // after the pass the bed steps on without the machine (the scene's own walls) for this long, s, before the pin
   // board reads it and it is handed on (the soil the roller threw lands; the finished seedbed is read at rest)
   double settle_after_s = 0.0;
+  // The machine held at a prescribed depth instead of floating (kinematic, as the paper's EDEM run moved its rollers):
+  // the hitch lowered at a steady speed over lowering_s until the named roller's lowest point is depth_m below the
+  // bed's surface (surface_z_m), then held there with the frame level (mbd::HitchHold). The rollers' vertical forces
+  // are then what that depth takes; less the machine's weight, what the linkage must push to hold it there.
+  struct PrescribedDepth {
+    std::string roller;
+    double depth_m = 0.0;
+    double lowering_s = 0.0;
+  };
+  std::optional<PrescribedDepth> prescribed_depth;
   double duration_s = 1.0;
   CouplingSettings coupling;
   double series_interval_s = 0.005;  // a row at the first coupling step at or past each multiple
@@ -90,6 +100,8 @@ struct MachinePassResult {
   std::vector<BodySummary> summaries;
   double surface_z_m = 0.0;                     // the reference surface of the sinkage
   double placement_lift_m = 0.0;                // how far clear_of_soil raised the machine above the mean surface
+  double carried_weight_N = 0.0;                // what the soil carries of the machine: slider, frame and rollers
+  double hold_target_travel_m = 0.0;            // with prescribed_depth: the hitch's travel from its start, m
   std::vector<SurfaceProfile> before, after;    // per settings.profiles entry
   std::vector<double> flatness_before_m, flatness_after_m;
   double simulated_s = 0.0, wall_s = 0.0;

@@ -258,10 +258,19 @@ void Machine::step() {
   mb.setJointPos(tractor, tm.distance_m(t0));
   mb.setJointVel(tractor, tm.speed_at(t0));
   mb.addJointTorque(tractor, tractor_mass_kg_ * (tm.speed_at(t1) - tm.speed_at(t0)) / dt);
-  // down-force spring on the hitch slider
-  const DownForceSpring& s = spec_.hitch.down_force;
-  last_down_force_N_ = s.preload_N + s.stiffness_N_per_m * mb.getJointPos(hitch);
-  mb.addJointTorque(hitch, -last_down_force_N_);
+  const std::optional<HitchHold>& hold = spec_.hitch.hold;
+  const int frame = static_cast<int>(kFrame);
+  if (hold) {  // the linkage holds the slider on its path and the frame level, as the tractor its own coordinate
+    mb.setJointPos(hitch, hold->travel_at(t0));
+    mb.setJointVel(hitch, hold->speed_at(t0));
+    mb.setJointPos(frame, 0.0);
+    mb.setJointVel(frame, 0.0);
+    last_down_force_N_ = 0.0;
+  } else {  // down-force spring on the hitch slider
+    const DownForceSpring& s = spec_.hitch.down_force;
+    last_down_force_N_ = s.preload_N + s.stiffness_N_per_m * mb.getJointPos(hitch);
+    mb.addJointTorque(hitch, -last_down_force_N_);
+  }
   for (std::size_t b = 0; b < body_count(); ++b) {
     mb.addLinkForce(static_cast<int>(b), bt(pending_force_[b]));
     mb.addLinkTorque(static_cast<int>(b), bt(pending_torque_[b]));
@@ -275,6 +284,12 @@ void Machine::step() {
   last_tractor_pull_N_ = tractor_mass_kg_ * (tm.speed_at(t1) - mb.getJointVel(tractor)) / dt;
   mb.setJointPos(tractor, tm.distance_m(t1));
   mb.setJointVel(tractor, tm.speed_at(t1));
+  if (hold) {
+    mb.setJointPos(hitch, hold->travel_at(t1));
+    mb.setJointVel(hitch, hold->speed_at(t1));
+    mb.setJointPos(frame, 0.0);
+    mb.setJointVel(frame, 0.0);
+  }
   B.world.forwardKinematics();
   mb.updateCollisionObjectWorldTransforms(B.scratch_rotations, B.scratch_origins);
   ++steps_;

@@ -40,6 +40,12 @@ void validate(const MachineSpec& m) {
   if (!(h.slider_mass_kg > 0) || !std::isfinite(h.slider_mass_kg)) refuse(m, "hitch slider mass must be > 0");
   if (!(h.travel_min_m <= 0 && h.travel_max_m >= 0)) refuse(m, "hitch travel must include 0 (the start position)");
   if (!(h.pitch_min_rad <= 0 && h.pitch_max_rad >= 0)) refuse(m, "hitch pitch range must include 0");
+  if (h.hold) {
+    if (!std::isfinite(h.hold->target_travel_m) || h.hold->target_travel_m < h.travel_min_m ||
+        h.hold->target_travel_m > h.travel_max_m)
+      refuse(m, "the held hitch's target travel must be finite and within the hitch's travel");
+    if (!(h.hold->lowering_s >= 0) || !std::isfinite(h.hold->lowering_s)) refuse(m, "the held hitch's lowering time must be >= 0");
+  }
   if (!(h.down_force.stiffness_N_per_m >= 0) || !std::isfinite(h.down_force.preload_N))
     refuse(m, "down-force spring needs stiffness >= 0 and a finite preload");
   validate(m.frame.body);

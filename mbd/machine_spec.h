@@ -33,6 +33,17 @@ struct DownForceSpring {
   double stiffness_N_per_m = 0.0;
 };
 
+// The hitch held by the tractor's linkage instead of floating (a kinematic depth, as a DEM code moves a geometry
+// on a prescribed path): the slider lowered from its start position at a steady speed to target_travel_m (upward
+// travel, negative: down) over lowering_s, then held there, and the frame held level (pitch 0). The soil's force
+// then no longer moves the machine: what holding it takes is the soil's vertical force less the machine's weight.
+struct HitchHold {
+  double target_travel_m = 0.0;
+  double lowering_s = 0.0;  // 0: at the target from the start
+  double travel_at(double t) const { return lowering_s > 0.0 && t < lowering_s ? target_travel_m * t / lowering_s : target_travel_m; }
+  double speed_at(double t) const { return lowering_s > 0.0 && t < lowering_s ? target_travel_m / lowering_s : 0.0; }
+};
+
 // The hitch: a slider that moves vertically on the tractor frame (the linkage) and carries the pitch
 // axis, which runs along world y through pivot_m.
 struct HitchSpec {
@@ -43,6 +54,7 @@ struct HitchSpec {
   double pitch_min_rad = -std::numeric_limits<double>::infinity();  // about +y (nose down is positive)
   double pitch_max_rad = std::numeric_limits<double>::infinity();
   DownForceSpring down_force;
+  std::optional<HitchHold> hold;  // none: the implement floats on the soil under its weight and the down force
 };
 
 struct RollerDrive {

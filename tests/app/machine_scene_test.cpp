@@ -137,6 +137,12 @@ TEST_F(MachineSceneErrors, APlacementThatIsNotOneOfTheTwo) {
                  "clear_of_soil");
 }
 
+TEST_F(MachineSceneErrors, APrescribedDepthOfARollerTheMachineLacks) {
+  expect_refused({{29, "  pivot_m: [0.86, 0.06, auto]\n  prescribed_depth: {roller: press_roller, depth_m: 0.04}"}},
+                 "scene.yaml:30:", "machine.prescribed_depth.roller",
+                 "the machine has no roller 'press_roller' (it has forming_cone_roller, pressure_roller)");
+}
+
 TEST_F(MachineSceneErrors, ARollerMaterialTheSceneLacks) {
   // the rollers are steel: a scene without steel cannot run them
   expect_refused({{7, "  iron: {density_kg_m3: 7850, shear_modulus_Pa: 7.0e10, poisson_ratio: 0.3}"},

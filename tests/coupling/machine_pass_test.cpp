@@ -97,5 +97,37 @@ TEST(MachinePass, OnABedOneLayerDeepTheFloorUnderEachRollerCarriesItsLoad) {
   }
 }
 
+// The machine held at a prescribed depth (kinematic, as the paper's EDEM run): lowered over 0.1 s until the pressure
+// roller's lowest point is 10 mm below the surface, then held with the frame level, whatever the soil pushes. The
+// machine file puts both rollers' lowest points 0.45 m below the pivot, so the cone is held at the same depth; the
+// vertical forces are what that depth takes, and the linkage makes up the difference to the machine's weight.
+TEST(MachinePass, HeldAtAPrescribedDepthTheRollersStayThereAndReportTheForceItTakes) {
+  omp_set_num_threads(1);
+  const fixtures::Bed bed = fixtures::settled_bed(0.85, 0.12, 2700, 0.25);
+  MachinePassSettings s = reduced_device(0.25, 0.15);
+  s.prescribed_depth = MachinePassSettings::PrescribedDepth{"pressure_roller", 0.010, 0.1};
+  const MachinePassResult r = run_machine_pass(bed.model, bed.state, s);
+  const BuiltMachine built = build_machine(s.machine, s.pivot_m, bed.model);
+  EXPECT_NEAR(r.carried_weight_N, 9.81 * fixtures::carried_mass_kg(built.spec), 1e-9 * r.carried_weight_N);
+  double vertical = 0.0;
+  for (std::size_t c = 0; c < r.summaries.size(); ++c) {
+    const BodySummary& b = r.summaries[c];
+    std::printf("%s: sinkage %.5f m (max %.5f), vertical %.2f N\n", b.name.c_str(), b.mean_sinkage_m, b.max_sinkage_m,
+                b.mean_vertical_N);
+    // at the depth once lowered: the true surface's lowest point 10 mm down, the series' sinkage that of the inscribed
+    // mesh, which reads up to its chord tolerance (0.5 mm) less as the roller turns
+    for (const BodySample& row : r.series[c])
+      if (row.time_s >= 0.1 + 1e-9) {
+        EXPECT_LE(row.sinkage_m, 0.010 + 1e-9) << b.name << " at " << row.time_s << " s";
+        EXPECT_GE(row.sinkage_m, 0.010 - 0.5e-3 - 1e-9) << b.name << " at " << row.time_s << " s";
+      }
+    EXPECT_GT(b.mean_vertical_N, 0.0) << b.name;
+    vertical += b.mean_vertical_N;
+  }
+  std::printf("weight %.2f N, the rollers' vertical force %.2f N: the linkage holds %.2f N\n", r.carried_weight_N,
+              vertical, vertical - r.carried_weight_N);
+  EXPECT_LT(r.hold_target_travel_m, -0.010);  // lowered from above the surface to below it
+}
+
 }  // namespace
 }  // namespace rollsim::coupling
