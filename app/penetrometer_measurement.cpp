@@ -109,7 +109,7 @@ class PenetrometerMeasurement final : public Measurement {
         if (depth_mm <= 1e3 * s.depth_m + 1e-9)
           out.push_back({"lab.firmness_kPa_sd_at_depth_mm." + std::to_string(depth_mm), false});
       if (s.depth_m >= 0.05 - 1e-12) add_keys(out, "lab", {"firmness_50mm_kPa_sd", "firmness_50mm_kPa_points"}, false);
-      add_keys(out, "lab.penetrometer", {"points", "particles", "steps", "wall_time_s", "bonds_at_push", "bonds_broken",
+      add_keys(out, "lab.penetrometer", {"points", "points_failed", "particles", "steps", "wall_time_s", "bonds_at_push", "bonds_broken",
                                          "bonds_broken_within_two_needle_radii", "bonds_broken_by_30mm"});
       return out;
     }
@@ -138,14 +138,26 @@ json PenetrometerMeasurement::run(const MeasureContext& context, LabOutput& out)
   if (points_.empty()) return run_one(context, settings_, out, "");
   // several points, each pushed into the same bed as the run left it (each its own column): the curves are the
   // means over the points that reached a depth, with their sample SD
+  // A point whose needle met no soil (the bed moved from under it) is reported and left out of the means; the
+  // others stand. Only when every point failed has nothing been measured.
   json per_point = json::array();
+  std::size_t failed = 0;
+  std::string first_failure;
   for (std::size_t k = 0; k < points_.size(); ++k) {
     lab::PenetrometerSettings s = settings_;
     s.x_m = points_[k].first;
     s.y_m = points_[k].second;
-    json one = run_one(context, s, out, fmt::format("point_{}_", k + 1));
-    per_point.push_back(std::move(one));
+    try {
+      per_point.push_back(run_one(context, s, out, fmt::format("point_{}_", k + 1)));
+    } catch (const std::runtime_error& e) {
+      spdlog::warn("penetrometer point {} of {} left out of the means: {}", k + 1, points_.size(), e.what());
+      per_point.push_back({{"penetrometer", {{"x_m", s.x_m}, {"y_m", s.y_m}}}, {"failed", e.what()}});
+      if (failed++ == 0) first_failure = e.what();
+    }
   }
+  if (failed == points_.size())
+    throw std::runtime_error(fmt::format("every one of the {} penetrometer points failed; the first: {}", failed, first_failure));
+  auto measured = [](const json& one) { return !one.contains("failed"); };
   namespace stats = boost::math::statistics;
   auto mean_sd = [](const std::vector<double>& v) {
     const double m = stats::mean(v);
@@ -156,7 +168,7 @@ json PenetrometerMeasurement::run(const MeasureContext& context, LabOutput& out)
   for (int depth_mm : kFirmnessDepthsMm) {
     std::vector<double> at;
     for (const json& one : per_point)
-      if (one["firmness_kPa_at_depth_mm"].contains(std::to_string(depth_mm)))
+      if (measured(one) && one["firmness_kPa_at_depth_mm"].contains(std::to_string(depth_mm)))
         at.push_back(one["firmness_kPa_at_depth_mm"][std::to_string(depth_mm)].get<double>());
     if (at.empty()) continue;
     const auto [m, sd] = mean_sd(at);
@@ -170,11 +182,12 @@ json PenetrometerMeasurement::run(const MeasureContext& context, LabOutput& out)
   }
   result["firmness_kPa_at_depth_mm"] = curve;
   result["firmness_kPa_sd_at_depth_mm"] = curve_sd;
-  json total = {{"points", points_.size()}};
+  json total = {{"points", points_.size() - failed}, {"points_failed", failed}};
   for (const char* key : {"particles", "steps", "wall_time_s", "bonds_at_push", "bonds_broken",
                           "bonds_broken_within_two_needle_radii", "bonds_broken_by_30mm"}) {
     double sum = 0.0;
-    for (const json& one : per_point) sum += one["penetrometer"][key].get<double>();
+    for (const json& one : per_point)
+      if (measured(one)) sum += one["penetrometer"][key].get<double>();
     total[key] = sum;
   }
   total["at"] = per_point;

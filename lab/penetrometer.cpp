@@ -20,6 +20,9 @@ namespace {
 using dem::Vec3;
 
 constexpr double kContactThreshold_N = 1e-3;  // first contact: the force on the needle passes 1 mN
+// faster than this a sphere is in flight, not resting soil (10 times the paper's needle speed; a settled bed's
+// spheres move at mm/s)
+constexpr double kInFlightSpeed_m_s = 0.1;
 
 dem::Wall plane_wall(const std::string& name, std::int32_t material, const Vec3& point, const Vec3& normal) {
   dem::Wall w;
@@ -58,6 +61,7 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
   out.x_m = s.x_m;
   out.y_m = s.y_m;
   out.surface_z_m = -INFINITY;
+  double moving_top = -INFINITY;  // the same over the spheres in flight
   std::vector<dem::ParticleIndex> inside;
   const bool frozen_shell = s.frozen_shell_m && s.crop_half_width_m;
   const double reach = s.crop_half_width_m ? *s.crop_half_width_m + (frozen_shell ? *s.frozen_shell_m : 0.0) : 0.0;
@@ -66,8 +70,15 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
     const double dx = x.x() - s.x_m, dy = x.y() - s.y_m;
     if (s.crop_half_width_m && (std::abs(dx) > reach || std::abs(dy) > reach)) continue;
     inside.push_back(static_cast<dem::ParticleIndex>(i));
-    if (std::hypot(dx, dy) < s.needle_radius_m + p.radius[i]) out.surface_z_m = std::max(out.surface_z_m, x.z() + p.radius[i]);
+    // the soil's surface: a sphere in flight above it (thrown by a roller, still falling) is not soil; the needle
+    // started over one such sphere on a field bed went its whole 110 mm of travel through air. Where every sphere
+    // under the needle moves, the highest of them (the test then says the sample moved from under the needle).
+    if (std::hypot(dx, dy) < s.needle_radius_m + p.radius[i]) {
+      double& top = p.velocity[i].norm() <= kInFlightSpeed_m_s ? out.surface_z_m : moving_top;
+      top = std::max(top, x.z() + p.radius[i]);
+    }
   }
+  if (!std::isfinite(out.surface_z_m)) out.surface_z_m = moving_top;
   if (!std::isfinite(out.surface_z_m))
     throw std::invalid_argument("penetrometer: no soil under the probe point");
   // The column with its contact histories (tangential springs, JKR contacts held) and wall contacts, when the bed

@@ -1,4 +1,5 @@
-# The main job for now: a bed of the paper's soil spheres settled under gravity in a steel box.
+# A first scene to read: a bed of the paper's soil spheres settled under gravity in a steel box (the main job is
+# scenes/field_validation.yaml, README).
 # 5000 spheres of 10 mm are placed at random (no overlaps) in the upper part of an open-top steel box
 # and fall; the run stops once the bed is at rest (kinetic energy below 0.1 mJ) and writes
 # out/default/run.h5, run.xdmf and summary.json.
