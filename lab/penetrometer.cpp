@@ -70,11 +70,14 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
     const double dx = x.x() - s.x_m, dy = x.y() - s.y_m;
     if (s.crop_half_width_m && (std::abs(dx) > reach || std::abs(dy) > reach)) continue;
     inside.push_back(static_cast<dem::ParticleIndex>(i));
-    // the soil's surface: a sphere in flight above it (thrown by a roller, still falling) is not soil; the needle
-    // started over one such sphere on a field bed went its whole 110 mm of travel through air. Where every sphere
-    // under the needle moves, the highest of them (the test then says the sample moved from under the needle).
+    // the soil's surface: a loose sphere in flight above it (thrown by a roller, still falling) is not soil; the
+    // needle started over one such sphere on a field bed (0.2 m above the surface at 1.05 m/s) went its whole 110 mm
+    // of travel through air. A clod's spheres are soil moving or not (a moving sample is reported as such), and
+    // where every sphere under the needle is loose and moving, the highest of them is taken (the test then says
+    // the sample moved from under the needle).
     if (std::hypot(dx, dy) < s.needle_radius_m + p.radius[i]) {
-      double& top = p.velocity[i].norm() <= kInFlightSpeed_m_s ? out.surface_z_m : moving_top;
+      const bool in_flight = p.body[i] < 0 && p.velocity[i].norm() > kInFlightSpeed_m_s;
+      double& top = in_flight ? moving_top : out.surface_z_m;
       top = std::max(top, x.z() + p.radius[i]);
     }
   }

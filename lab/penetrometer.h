@@ -50,7 +50,8 @@ struct PenetrometerResult {
   std::vector<double> tip_z_m, force_N;  // the raw record, one row per sample
   double x_m = 0.0, y_m = 0.0;           // where it went in
   double surface_z_m = 0.0;              // the highest sphere top within the needle's radius of the axis, of the
-                                         // spheres not in flight (slower than 0.1 m/s: not one a roller threw)
+                                         // spheres not in flight (a loose sphere faster than 0.1 m/s is one a
+                                         // roller threw; a clod's spheres always count)
   double start_z_m = 0.0;                // the tip's height when the push starts (start_above_m over the surface)
   std::size_t particles = 0;             // in the column
   bool side_walls = false;               // whether the column had side walls
