@@ -184,9 +184,7 @@ void MachinePass::start(dem::Model model, dem::State state) {
     built_.spec.hitch.hold = hold;
     out_.hold_target_travel_m = hold.target_travel_m;
   }
-  double carried = built_.spec.hitch.slider_mass_kg + built_.spec.frame.body.mass_kg;
-  for (const auto& roller : built_.spec.rollers) carried += roller.body.mass_kg;
-  out_.carried_weight_N = carried * settings_.world.gravity_m_s2.norm();
+  out_.carried_weight_N = mbd::carried_mass_kg(built_.spec) * settings_.world.gravity_m_s2.norm();
   cosim_ = std::make_unique<CoSimulation>(std::move(model), std::move(state), built_.spec, settings_.world,
                                           built_.coupled, settings_.coupling);
   const std::size_t n = cosim_->coupled_count();

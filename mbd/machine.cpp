@@ -111,9 +111,7 @@ Machine::Machine(MachineSpec spec, WorldSettings world) : spec_(std::move(spec))
   RigidBodySpec tractor{"tractor", 1.0, Vec3::Zero(), Mat3::Identity(), {}, 0.0};
   RigidBodySpec slider{"hitch", spec_.hitch.slider_mass_kg, Vec3::Zero(),
                        Mat3(Vec3::Constant(spec_.hitch.slider_mass_kg * 1e-2).asDiagonal()), {}, 0.0};
-  double carried = slider.mass_kg + spec_.frame.body.mass_kg;
-  for (const auto& r : spec_.rollers) carried += r.body.mass_kg;
-  tractor_mass_kg_ = kTractorMassFactor * carried;
+  tractor_mass_kg_ = kTractorMassFactor * carried_mass_kg(spec_);
   tractor.mass_kg = tractor_mass_kg_;
   tractor.inertia_kg_m2 = Mat3::Identity() * tractor_mass_kg_;
   frames_.resize(n);
@@ -259,12 +257,15 @@ void Machine::step() {
   mb.setJointVel(tractor, tm.speed_at(t0));
   mb.addJointTorque(tractor, tractor_mass_kg_ * (tm.speed_at(t1) - tm.speed_at(t0)) / dt);
   const std::optional<HitchHold>& hold = spec_.hitch.hold;
-  const int frame = static_cast<int>(kFrame);
-  if (hold) {  // the linkage holds the slider on its path and the frame level, as the tractor its own coordinate
-    mb.setJointPos(hitch, hold->travel_at(t0));
-    mb.setJointVel(hitch, hold->speed_at(t0));
-    mb.setJointPos(frame, 0.0);
-    mb.setJointVel(frame, 0.0);
+  // the linkage holds the slider on its path and the frame level, as the tractor its own coordinate
+  auto hold_at = [&](double t) {
+    mb.setJointPos(hitch, hold->travel_at(t));
+    mb.setJointVel(hitch, hold->speed_at(t));
+    mb.setJointPos(static_cast<int>(kFrame), 0.0);
+    mb.setJointVel(static_cast<int>(kFrame), 0.0);
+  };
+  if (hold) {
+    hold_at(t0);
     last_down_force_N_ = 0.0;
   } else {  // down-force spring on the hitch slider
     const DownForceSpring& s = spec_.hitch.down_force;
@@ -284,12 +285,7 @@ void Machine::step() {
   last_tractor_pull_N_ = tractor_mass_kg_ * (tm.speed_at(t1) - mb.getJointVel(tractor)) / dt;
   mb.setJointPos(tractor, tm.distance_m(t1));
   mb.setJointVel(tractor, tm.speed_at(t1));
-  if (hold) {
-    mb.setJointPos(hitch, hold->travel_at(t1));
-    mb.setJointVel(hitch, hold->speed_at(t1));
-    mb.setJointPos(frame, 0.0);
-    mb.setJointVel(frame, 0.0);
-  }
+  if (hold) hold_at(t1);
   B.world.forwardKinematics();
   mb.updateCollisionObjectWorldTransforms(B.scratch_rotations, B.scratch_origins);
   ++steps_;

@@ -73,4 +73,10 @@ void validate(const WorldSettings& w) {
     throw std::invalid_argument("world: ground needs a finite height and friction >= 0");
 }
 
+double carried_mass_kg(const MachineSpec& m) {
+  double carried = m.hitch.slider_mass_kg + m.frame.body.mass_kg;
+  for (const auto& r : m.rollers) carried += r.body.mass_kg;
+  return carried;
+}
+
 }  // namespace rollsim::mbd
