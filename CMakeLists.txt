@@ -25,8 +25,17 @@ endfunction()
 # sqrt and friends without errno: lets the compiler emit the bare instruction in the force loop
 # (IEEE results are unchanged; we never read errno).
 add_compile_options(-fno-math-errno)
+# No floating-point operation traps here (rollsim never enables FP exceptions): this lets the vectoriser turn the
+# batched contact lanes' branches (a division or square root on one side) into selects on AVX2, which has no masked
+# forms of them; without it GCC 12 left every lane loop of dem/contact/hertz_mindlin_batch.h scalar on AVX2 (IEEE
+# results are unchanged: only the assumption that an operation may trap is dropped).
+add_compile_options(-fno-trapping-math)
+set(ROLLSIM_ARCH "" CACHE STRING
+    "With ROLLSIM_NATIVE=OFF: the instruction set to build for (-march=), e.g. x86-64-v3 (AVX2) or x86-64-v4 (AVX-512)")
 if(ROLLSIM_NATIVE)
   add_compile_options($<$<CONFIG:Release,RelWithDebInfo>:-march=native>)
+elseif(ROLLSIM_ARCH)
+  add_compile_options(-march=${ROLLSIM_ARCH})
 endif()
 if(ROLLSIM_SANITIZE)
   add_compile_options(-fsanitize=${ROLLSIM_SANITIZE} -fno-omit-frame-pointer -g)

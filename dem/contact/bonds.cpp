@@ -5,6 +5,7 @@
 #include <numbers>
 #include <numeric>
 
+#include "dem/contact/bond_batch.h"
 #include "dem/contact/bond_strength.h"
 #include "dem/neighbors/cell_grid.h"
 #include "dem/model.h"
@@ -68,13 +69,41 @@ void BondList::remap(const std::vector<ParticleIndex>& order, size_t old_count) 
     i[b] = a;
     j[b] = c;
   }
-  if (dropped)
-    remove_broken(order.size());  // compacts the flagged bonds away and indexes the rest
-  else
-    index(order.size());
+  if (dropped) remove_broken(order.size(), /*reindex=*/false);  // compacts the flagged bonds away
+  sort_by_particles(order.size());
+  index(order.size());
 }
 
-void BondList::remove_broken(size_t n) {
+void BondList::sort_by_particles(size_t n) {
+  // A counting sort by i, stable, then by j within each i (a handful of bonds each): the bond loop then reads the
+  // particles and the per-particle sum the bonds nearly in memory order. Kept in formation order after the
+  // particles had been reordered by cell, bond k's ends lay anywhere, and the two loops were bound by cache misses
+  // (in a `perf` profile of a settled bed of 321 000 bonds, the per-particle sum's loads were most of its samples).
+  const size_t nb = size();
+  std::vector<std::int32_t> start(n + 1, 0);
+  for (size_t b = 0; b < nb; ++b) ++start[static_cast<size_t>(i[b]) + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<std::int32_t> perm(nb);  // perm[new] = old
+  for (size_t b = 0; b < nb; ++b) perm[static_cast<size_t>(start[static_cast<size_t>(i[b])]++)] = static_cast<std::int32_t>(b);
+  for (size_t q = 0, first = 0; q < nb; q = first) {
+    const ParticleIndex row = i[static_cast<size_t>(perm[q])];
+    while (first < nb && i[static_cast<size_t>(perm[first])] == row) ++first;
+    std::sort(perm.begin() + static_cast<std::ptrdiff_t>(q), perm.begin() + static_cast<std::ptrdiff_t>(first),
+              [&](std::int32_t x, std::int32_t y) { return j[static_cast<size_t>(x)] < j[static_cast<size_t>(y)]; });
+  }
+  bool sorted = true;
+  for (size_t b = 0; b < nb && sorted; ++b) sorted = perm[b] == static_cast<std::int32_t>(b);
+  if (sorted) return;
+  auto apply = [&](auto& v) {
+    std::remove_reference_t<decltype(v)> out(v.size());
+    for (size_t b = 0; b < nb; ++b) out[b] = v[static_cast<size_t>(perm[b])];
+    v.swap(out);
+  };
+  apply(i), apply(j), apply(normal_force), apply(shear_force), apply(twist_moment), apply(bending_moment);
+  apply(overburden_stress_Pa), apply(force_on_i), apply(torque_on_i), apply(torque_on_j), apply(broken_now);
+}
+
+void BondList::remove_broken(size_t n, bool reindex) {
   size_t w = 0;
   for (size_t b = 0; b < size(); ++b) {
     if (broken_now[b]) continue;
@@ -101,7 +130,7 @@ void BondList::remove_broken(size_t n) {
   torque_on_i.resize(w);
   torque_on_j.resize(w);
   broken_now.resize(w);
-  index(n);
+  if (reindex) index(n);
 }
 
 std::int64_t form_bonds(const Model& model, const Particles& p, BondList& bonds) {
@@ -183,9 +212,22 @@ namespace {
 
 // The pair's mean spin over the step about the bond axis, as its cosine and sine: taken once per bond for both
 // carried vectors (the two calls of sin and cos per vector were 14 % of a settled bonded bed's step).
+// A bond's spin in one step is small (|w| dt: 7e-5 rad at 1 rad/s and the field bed's step), and there the Taylor
+// series to a^6 is exact to rounding (kBondSeriesSpinLimit) at a fraction of the cost of sincos (which was 6 % of a
+// settled bonded bed's step), and it is the one the batched lanes take; larger spins take the library's.
 struct Spin {
   double angle, cos, sin;
-  explicit Spin(double a) : angle(a), cos(a != 0.0 ? std::cos(a) : 1.0), sin(a != 0.0 ? std::sin(a) : 0.0) {}
+  explicit Spin(double a) : angle(a) {
+    if (a == 0.0) {
+      cos = 1.0, sin = 0.0;
+    } else if (std::abs(a) <= kBondSeriesSpinLimit) {
+      const double a2 = a * a;
+      cos = 1.0 - a2 * (1.0 / 2.0 - a2 * (1.0 / 24.0 - a2 * (1.0 / 720.0)));
+      sin = a * (1.0 - a2 * (1.0 / 6.0 - a2 * (1.0 / 120.0 - a2 * (1.0 / 5040.0))));
+    } else {
+      cos = std::cos(a), sin = std::sin(a);
+    }
+  }
 };
 
 // A vector of the old bond plane, brought into the current one: projected with its length kept, then turned
@@ -201,57 +243,125 @@ inline Vec3 carry_into_plane(const Vec3& v, const Vec3& n, const Spin& spin) {
   return u;
 }
 
+// The strengths of bond b: the pair's (moisture applied), plus confinement, times the rate factor at the bond's
+// strain rates (1/s); with neither effect exactly the pair's values, Pa.
+inline void bond_strengths(const BondProperties& prop, double overburden_Pa, double normal_rate, double shear_rate,
+                           double& sigma_c, double& tau_c) {
+  sigma_c = prop.normal_strength_Pa, tau_c = prop.shear_strength_Pa;
+  if (prop.confinement_strength_ratio > 0.0) {
+    sigma_c += prop.confinement_strength_ratio * overburden_Pa;
+    tau_c += prop.confinement_strength_ratio * overburden_Pa;
+  }
+  if (prop.rate_strength_gain_per_decade > 0.0) {
+    const double C = prop.rate_strength_gain_per_decade, ref = prop.reference_strain_rate_1_s;
+    sigma_c *= rate_strength_factor(C, normal_rate, ref);
+    tau_c *= rate_strength_factor(C, shear_rate, ref);
+  }
+}
+
 }  // namespace
 
-void add_bond_forces(const Model& model, Particles& p, BondList& bl, bool advance) {
-  const std::int64_t nb = static_cast<std::int64_t>(bl.size());
-  const double dt = advance ? model.time_step_s : 0.0;
-  std::int64_t broken = 0;
-#pragma omp parallel for schedule(static) reduction(+ : broken) if (nb >= kParallelMinItems)
-  for (std::int64_t bb = 0; bb < nb; ++bb) {
-    const size_t b = static_cast<size_t>(bb);
+bool evaluate_bond(const Model& model, const Particles& p, BondList& bl, size_t b, double dt) {
+  const size_t i = static_cast<size_t>(bl.i[b]), j = static_cast<size_t>(bl.j[b]);
+  const BondProperties& prop = model.pair(p.material[i], p.material[j]).bond;
+  const double R = prop.radius_m;
+  const double A = std::numbers::pi * R * R, J = 0.5 * std::numbers::pi * R * R * R * R;
+  const Vec3 d = p.position[i] - p.position[j];
+  const double dist = d.norm();
+  const Vec3 n = d / dist;  // from j to i
+  // bond centre: the point dividing the centre line in the ratio of the radii
+  const double arm_i = dist * p.radius[i] / (p.radius[i] + p.radius[j]), arm_j = dist - arm_i;
+  double fn = bl.normal_force[b], mn = bl.twist_moment[b];
+  Vec3 ft = bl.shear_force[b], mt = bl.bending_moment[b];
+  if (dt > 0.0) {
+    const Vec3& wi = p.angular_velocity[i];
+    const Vec3& wj = p.angular_velocity[j];
+    const Spin spin(0.5 * (wi + wj).dot(n) * dt);
+    ft = carry_into_plane(ft, n, spin);
+    mt = carry_into_plane(mt, n, spin);
+    const Vec3 v = p.velocity[i] - p.velocity[j] - (arm_i * wi + arm_j * wj).cross(n);
+    const double vn = v.dot(n);
+    const Vec3 vt = v - vn * n;
+    const Vec3 w = wi - wj;
+    const double wn = w.dot(n);
+    const Vec3 wt = w - wn * n;
+    fn -= vn * prop.normal_stiffness_N_m3 * A * dt;
+    ft -= vt * (prop.shear_stiffness_N_m3 * A * dt);
+    mn -= wn * prop.shear_stiffness_N_m3 * J * dt;
+    mt -= wt * (prop.normal_stiffness_N_m3 * 0.5 * J * dt);
+    const double sigma = -fn / A + 2.0 * mt.norm() * R / J;
+    const double tau = ft.norm() / A + std::abs(mn) * R / J;
+    double sigma_c, tau_c;
+    bond_strengths(prop, bl.overburden_stress_Pa[b], std::abs(vn) / dist, vt.norm() / dist, sigma_c, tau_c);
+    if (sigma > sigma_c || tau > tau_c) {
+      bl.broken_now[b] = 1;
+      bl.force_on_i[b].setZero();
+      bl.torque_on_i[b].setZero();
+      bl.torque_on_j[b].setZero();
+      return true;
+    }
+    bl.normal_force[b] = fn;
+    bl.shear_force[b] = ft;
+    bl.twist_moment[b] = mn;
+    bl.bending_moment[b] = mt;
+  }
+  const Vec3 moment = mn * n + mt;  // on i
+  const Vec3 nxft = n.cross(ft);
+  bl.force_on_i[b] = fn * n + ft;
+  bl.torque_on_i[b] = -arm_i * nxft + moment;
+  bl.torque_on_j[b] = -arm_j * nxft - moment;
+  return false;
+}
+
+namespace {
+
+// Bonds [first, last) through the batched law (dem/contact/bond_batch.h); returns how many broke.
+std::int64_t evaluate_bond_batch(const Model& model, const Particles& p, BondList& bl, size_t first, size_t last,
+                                 double dt) {
+  BondBatch batch;  // 25 kB on the thread's stack
+  const size_t nm = model.materials.size();
+  for (size_t b = first; b < last; ++b) {
     const size_t i = static_cast<size_t>(bl.i[b]), j = static_cast<size_t>(bl.j[b]);
-    const BondProperties& prop = model.pair(p.material[i], p.material[j]).bond;
-    const double R = prop.radius_m;
-    const double A = std::numbers::pi * R * R, J = 0.5 * std::numbers::pi * R * R * R * R;
+    const int l = batch.size++;
     const Vec3 d = p.position[i] - p.position[j];
-    const double dist = d.norm();
-    const Vec3 n = d / dist;  // from j to i
-    // bond centre: the point dividing the centre line in the ratio of the radii
-    const double arm_i = dist * p.radius[i] / (p.radius[i] + p.radius[j]), arm_j = dist - arm_i;
-    double fn = bl.normal_force[b], mn = bl.twist_moment[b];
-    Vec3 ft = bl.shear_force[b], mt = bl.bending_moment[b];
+    batch.dx[l] = d.x(), batch.dy[l] = d.y(), batch.dz[l] = d.z();
+    batch.radius_i[l] = p.radius[i], batch.radius_j[l] = p.radius[j];
+    const Vec3 v = p.velocity[i] - p.velocity[j];
+    batch.vx[l] = v.x(), batch.vy[l] = v.y(), batch.vz[l] = v.z();
+    const Vec3& wi = p.angular_velocity[i];
+    const Vec3& wj = p.angular_velocity[j];
+    batch.wix[l] = wi.x(), batch.wiy[l] = wi.y(), batch.wiz[l] = wi.z();
+    batch.wjx[l] = wj.x(), batch.wjy[l] = wj.y(), batch.wjz[l] = wj.z();
+    const BondProperties& prop =
+        model.pair_constants[static_cast<size_t>(p.material[i]) * nm + static_cast<size_t>(p.material[j])].bond;
+    batch.bond_radius[l] = prop.radius_m;
+    batch.normal_stiffness[l] = prop.normal_stiffness_N_m3, batch.shear_stiffness[l] = prop.shear_stiffness_N_m3;
+    batch.fn[l] = bl.normal_force[b], batch.mn[l] = bl.twist_moment[b];
+    const Vec3& ft = bl.shear_force[b];
+    const Vec3& mt = bl.bending_moment[b];
+    batch.ftx[l] = ft.x(), batch.fty[l] = ft.y(), batch.ftz[l] = ft.z();
+    batch.mtx[l] = mt.x(), batch.mty[l] = mt.y(), batch.mtz[l] = mt.z();
+    batch.bond[l] = static_cast<std::int32_t>(b);
+  }
+  const bool advance = dt > 0.0;
+  if (advance)
+    evaluate_bond_lanes<true>(batch, dt);
+  else
+    evaluate_bond_lanes<false>(batch, dt);
+  std::int64_t broken = 0;
+  for (int l = 0; l < batch.size; ++l) {
+    const size_t b = static_cast<size_t>(batch.bond[l]);
     if (advance) {
-      const Vec3& wi = p.angular_velocity[i];
-      const Vec3& wj = p.angular_velocity[j];
-      const Spin spin(0.5 * (wi + wj).dot(n) * dt);
-      ft = carry_into_plane(ft, n, spin);
-      mt = carry_into_plane(mt, n, spin);
-      const Vec3 v = p.velocity[i] - p.velocity[j] - (arm_i * wi + arm_j * wj).cross(n);
-      const double vn = v.dot(n);
-      const Vec3 vt = v - vn * n;
-      const Vec3 w = wi - wj;
-      const double wn = w.dot(n);
-      const Vec3 wt = w - wn * n;
-      fn -= vn * prop.normal_stiffness_N_m3 * A * dt;
-      ft -= vt * (prop.shear_stiffness_N_m3 * A * dt);
-      mn -= wn * prop.shear_stiffness_N_m3 * J * dt;
-      mt -= wt * (prop.normal_stiffness_N_m3 * 0.5 * J * dt);
-      const double sigma = -fn / A + 2.0 * mt.norm() * R / J;
-      const double tau = ft.norm() / A + std::abs(mn) * R / J;
-      // strengths: the pair's (moisture applied), plus confinement, times the rate factor; with neither effect
-      // exactly the pair's values
-      double sigma_c = prop.normal_strength_Pa, tau_c = prop.shear_strength_Pa;
-      if (prop.confinement_strength_ratio > 0.0) {
-        sigma_c += prop.confinement_strength_ratio * bl.overburden_stress_Pa[b];
-        tau_c += prop.confinement_strength_ratio * bl.overburden_stress_Pa[b];
+      if (batch.large_spin[l] != 0.0) {  // beyond the series' range: the scalar law, with the library's sine
+        broken += evaluate_bond(model, p, bl, b, dt) ? 1 : 0;
+        continue;
       }
-      if (prop.rate_strength_gain_per_decade > 0.0) {
-        const double C = prop.rate_strength_gain_per_decade, ref = prop.reference_strain_rate_1_s;
-        sigma_c *= rate_strength_factor(C, std::abs(vn) / dist, ref);
-        tau_c *= rate_strength_factor(C, vt.norm() / dist, ref);
-      }
-      if (sigma > sigma_c || tau > tau_c) {
+      const size_t i = static_cast<size_t>(bl.i[b]), j = static_cast<size_t>(bl.j[b]);
+      const BondProperties& prop =
+          model.pair_constants[static_cast<size_t>(p.material[i]) * nm + static_cast<size_t>(p.material[j])].bond;
+      double sigma_c, tau_c;
+      bond_strengths(prop, bl.overburden_stress_Pa[b], batch.normal_rate[l], batch.shear_rate[l], sigma_c, tau_c);
+      if (batch.sigma[l] > sigma_c || batch.tau[l] > tau_c) {
         bl.broken_now[b] = 1;
         ++broken;
         bl.force_on_i[b].setZero();
@@ -259,16 +369,31 @@ void add_bond_forces(const Model& model, Particles& p, BondList& bl, bool advanc
         bl.torque_on_j[b].setZero();
         continue;
       }
-      bl.normal_force[b] = fn;
-      bl.shear_force[b] = ft;
-      bl.twist_moment[b] = mn;
-      bl.bending_moment[b] = mt;
+      bl.normal_force[b] = batch.fn[l];
+      bl.shear_force[b] = Vec3(batch.ftx[l], batch.fty[l], batch.ftz[l]);
+      bl.twist_moment[b] = batch.mn[l];
+      bl.bending_moment[b] = Vec3(batch.mtx[l], batch.mty[l], batch.mtz[l]);
     }
-    const Vec3 moment = mn * n + mt;  // on i
-    const Vec3 nxft = n.cross(ft);
-    bl.force_on_i[b] = fn * n + ft;
-    bl.torque_on_i[b] = -arm_i * nxft + moment;
-    bl.torque_on_j[b] = -arm_j * nxft - moment;
+    bl.force_on_i[b] = Vec3(batch.fx[l], batch.fy[l], batch.fz[l]);
+    bl.torque_on_i[b] = Vec3(batch.tix[l], batch.tiy[l], batch.tiz[l]);
+    bl.torque_on_j[b] = Vec3(batch.tjx[l], batch.tjy[l], batch.tjz[l]);
+  }
+  return broken;
+}
+
+}  // namespace
+
+void add_bond_forces(const Model& model, Particles& p, BondList& bl, bool advance) {
+  const std::int64_t nb = static_cast<std::int64_t>(bl.size());
+  const double dt = advance ? model.time_step_s : 0.0;
+  std::int64_t broken = 0;
+  // fixed chunks of the batch's width: a bond is always in the same chunk and lane, whatever the thread count
+  constexpr std::int64_t kChunk = BondBatch::kLanes;
+  const std::int64_t chunks = (nb + kChunk - 1) / kChunk;
+#pragma omp parallel for schedule(static) reduction(+ : broken) if (nb >= kParallelMinItems)
+  for (std::int64_t c = 0; c < chunks; ++c) {
+    const size_t first = static_cast<size_t>(c * kChunk), last = static_cast<size_t>(std::min(nb, (c + 1) * kChunk));
+    broken += evaluate_bond_batch(model, p, bl, first, last, dt);
   }
 
   // each particle sums its bonds in increasing bond order

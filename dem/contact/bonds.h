@@ -55,10 +55,13 @@ struct BondList {
   // Rebuilds the per-particle index for n particles (after adding, removing or remapping bonds).
   void index(size_t particle_count);
   // Follows a particle permutation (new k <- old order[k]) of old_count particles; a bond whose end the order
-  // drops (a particle removed for leaving the domain) is dropped too.
+  // drops (a particle removed for leaving the domain) is dropped too. The bonds are then sorted by their ends
+  // (sort_by_particles), so their order follows the particles' (cell) order.
   void remap(const std::vector<ParticleIndex>& order, size_t old_count);
-  // Removes the bonds marked broken_now, keeping the order of the others; re-indexes.
-  void remove_broken(size_t particle_count);
+  // Sorts the bonds by (i, j), every per-bond array with them, for particle_count particles (not re-indexed).
+  void sort_by_particles(size_t particle_count);
+  // Removes the bonds marked broken_now, keeping the order of the others; re-indexes unless told not to.
+  void remove_broken(size_t particle_count, bool reindex = true);
 };
 
 // Creates the bonds: every pair of particles of one body (Particles::body >= 0) with bond properties for their
@@ -73,6 +76,12 @@ std::int64_t form_bonds(const Model& model, const Particles& particles, BondList
 // the forces of the current bond state are added and nothing changes (a force refresh without a step).
 // The strengths are the pair's (moisture applied), plus confinement, times the rate factor (dem/contact/bond_strength.h).
 void add_bond_forces(const Model& model, Particles& particles, BondList& bonds, bool advance);
+
+// Bond b by the scalar law: its forces into force_on_i, torque_on_i and torque_on_j, and with dt > 0 one step of its
+// state; a bond over its strength is marked broken_now (forces zero) and true returned. add_bond_forces evaluates
+// the bonds in SIMD batches (dem/contact/bond_batch.h) and takes this for a bond spinning faster than the batch's
+// series reaches; it is also the batch's reference in the tests. dt: s.
+bool evaluate_bond(const Model& model, const Particles& particles, BondList& bonds, size_t b, double dt);
 
 // Stress measures of one bond, for tests and output: sigma = -F_n/A + 2|M_t|R_B/J, tau = |F_t|/A + |M_n|R_B/J.
 struct BondStress {

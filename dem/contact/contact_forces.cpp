@@ -196,29 +196,59 @@ inline void for_each_cross_pair(const PairList& pl, RowBlock b, Visit&& visit) {
 }
 
 // The laws the batch kernel evaluates (dem/contact/hertz_mindlin_batch.h): Hertz-Mindlin with restitution damping and
-// constant directional torque rolling or none, without cohesion. Every other mix takes evaluate_pair.
+// constant directional torque rolling or none, without cohesion or with JKR's. Every other mix takes evaluate_pair.
 template <class Law>
-inline constexpr bool kBatched = Law::normal == NormalPart::Hertz && Law::cohesion == CohesionPart::None &&
+inline constexpr bool kBatched = Law::normal == NormalPart::Hertz &&
+                                 (Law::cohesion == CohesionPart::None || Law::cohesion == CohesionPart::Jkr) &&
                                  Law::damping == DampingPart::HertzRestitution &&
                                  Law::tangential == TangentialPart::MindlinNoSlip &&
                                  (Law::rolling == RollingPart::None ||
                                   Law::rolling == RollingPart::ConstantDirectionalTorque);
 
-// Puts pair kk of row i in the batch if it touches; a pair that stopped touching loses its history here.
-inline void add_to_batch(const Model& model, const Particles& p, PairList& pl, size_t i, size_t kk,
-                         HertzMindlinBatch& b) {
+// Puts pair kk of row i in the batch if it is a contact (touching, or with JKR within its reach apart: the same rules
+// as evaluate_pair's); a pair that stopped being one loses its history here.
+template <class Law>
+inline void add_to_batch(const Model& model, const Particles& p, const Vec3* clump_com, PairList& pl, size_t i,
+                         size_t kk, HertzMindlinBatch& b) {
   const size_t j = static_cast<size_t>(pl.partner[kk]);
   const Vec3 d = p.position[i] - p.position[j];
   const double ri = p.radius[i], rj = p.radius[j];
   const double rsum = ri + rj;
-  if (d.squaredNorm() >= rsum * rsum) {
-    if (pl.touching[kk]) {  // contact broken: its history goes with it
-      pl.touching[kk] = 0;
-      pl.history[kk] = ContactHistory{};
+  const double dist2 = d.squaredNorm();
+  [[maybe_unused]] double gamma = 0.0;  // JKR: the contact's surface energy
+  if (dist2 >= rsum * rsum) {
+    bool holds = false;
+    if constexpr (Law::cohesion == CohesionPart::Jkr) {
+      if (JkrCohesion::may_hold_apart(model.law.jkr_convention, pl.touching[kk] != 0)) {
+        gamma = contact_surface_energy(model, p, i, j);
+        const size_t pair_ij =
+            static_cast<size_t>(p.material[i]) * model.materials.size() + static_cast<size_t>(p.material[j]);
+        holds = JkrCohesion::within_reach(model.pair_constants[pair_ij], gamma, pl.r_star[kk], dist2, rsum);
+      }
     }
-    return;
+    if (!holds) {
+      if (pl.touching[kk]) {  // contact broken: its history goes with it
+        pl.touching[kk] = 0;
+        pl.history[kk] = ContactHistory{};
+      }
+      return;
+    }
+  } else {
+    if constexpr (Law::cohesion == CohesionPart::Jkr) gamma = contact_surface_energy(model, p, i, j);
   }
   const int l = b.size++;
+  if constexpr (Law::cohesion == CohesionPart::Jkr) b.surface_energy[l] = gamma;
+  if (b.body_arms) {
+    // EDEM's rolling arms of a clod member: the contact point's distance from its clod's centre of mass, the point
+    // found as evaluate_pair finds it (set_rolling_geometry), to the bit
+    const double dist = std::sqrt(dist2);
+    const Vec3 nrm = d * (1.0 / dist);
+    const double overlap = rsum - dist;
+    const double arm_i = ri - 0.5 * overlap, arm_j = rj - 0.5 * overlap;
+    const Vec3 point = p.position[i] - arm_i * nrm;
+    b.rolling_arm_i[l] = centre_of_mass_distance(p, clump_com, i, point, arm_i);
+    b.rolling_arm_j[l] = centre_of_mass_distance(p, clump_com, j, point, arm_j);
+  }
   b.dx[l] = d.x(), b.dy[l] = d.y(), b.dz[l] = d.z();
   b.radius_i[l] = ri, b.radius_j[l] = rj;
   const Vec3 v = p.velocity[i] - p.velocity[j];
@@ -253,7 +283,15 @@ inline void flush_batch(const Model& model, PairList& pl, HertzMindlinBatch& b, 
     before(0);
     return;
   }
-  evaluate_hertz_mindlin_batch<Law::rolling>(b, model.law.rolling_convention, model.time_step_s);
+  const RollingConvention conv = model.law.rolling_convention;
+  if constexpr (Law::cohesion == CohesionPart::Jkr) {
+    if (model.law.jkr_convention == JkrConvention::Edem)
+      evaluate_hertz_mindlin_batch<Law::rolling, BatchCohesion::JkrEdem>(b, conv, model.time_step_s);
+    else
+      evaluate_hertz_mindlin_batch<Law::rolling, BatchCohesion::JkrHysteretic>(b, conv, model.time_step_s);
+  } else {
+    evaluate_hertz_mindlin_batch<Law::rolling>(b, conv, model.time_step_s);
+  }
   for (int l = 0; l < b.size; ++l) {
     const size_t kk = static_cast<size_t>(b.pair[l]);
     pl.touching[kk] = 1;
@@ -294,7 +332,7 @@ template <class Law>
       pl.torque_on_j[kk] = tj;
     };
     for_each_cross_pair(pl, b, [&](size_t i, size_t kk) {
-      add_to_batch(model, p, pl, i, kk, batch);
+      add_to_batch<Law>(model, p, clump_com, pl, i, kk, batch);
       if (batch.full()) flush_batch<Law>(model, pl, batch, keep);
     });
     flush_batch<Law>(model, pl, batch, keep);
@@ -368,7 +406,7 @@ template <class Law>
           if (cross.full()) flush();
           continue;
         }
-        add_to_batch(model, p, pl, i, kk, batch);
+        add_to_batch<Law>(model, p, clump_com, pl, i, kk, batch);
         if (batch.full()) flush();
       }
     }
@@ -512,9 +550,11 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
     for (const std::int32_t m : p.material) one_material &= m == first;  // no early exit: it vectorises
     if (n > 0 && one_material) shared_constants = &model.pair(first, first);
   }
-  // the batch kernel serves spheres; a clod member's rolling arm is its clod's (set_rolling_geometry), so a state
-  // with rigid clumps takes evaluate_pair for every pair (whole steps, never depending on the thread count)
-  const bool use_batch = kBatched<Law> && s.clumps.empty();
+  // the batch kernel serves spheres and clod members alike; with EDEM's rolling convention a clod member's rolling
+  // arm is its clod's (set_rolling_geometry), which the gather then computes per pair (body_arms)
+  const bool use_batch = kBatched<Law>;
+  const bool body_arms = Law::rolling == RollingPart::ConstantDirectionalTorque && !s.clumps.empty() &&
+                         model.law.rolling_convention == RollingConvention::Edem;
   const Vec3* clump_com = s.clumps.position.data();
   // cross_done[t]: thread t's cross pairs are evaluated (a block needs the earlier blocks' before its rows)
   std::vector<std::atomic<int>> cross_done(static_cast<size_t>(team));
@@ -529,6 +569,7 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
     const RowBlock block{row_begin, row_end};
     HertzMindlinBatch batch;  // 20 kB on the thread's stack
     batch.shared = shared_constants;
+    batch.body_arms = body_arms;
     cross_pairs_of_block<Law>(model, p, clump_com, pl, block, batch, use_batch);
     if (tuned) cross_done[static_cast<size_t>(t)].store(1, std::memory_order_release);
     // the block's wall contacts while the earlier blocks finish their cross pairs; kept, and added after the

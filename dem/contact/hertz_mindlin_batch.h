@@ -1,10 +1,15 @@
 #pragma once
 // The Hertz-Mindlin law (Hertz normal, restitution damping, Mindlin no-slip spring with the Coulomb limit, and
-// constant directional torque rolling in each of its conventions, or none) evaluated for a batch of particle-particle contacts at once, in
-// structure-of-arrays form, so that the compiler runs the lanes in SIMD registers (AVX-512: 8 contacts per
-// instruction). It is the same law, formula for formula, as evaluate_contact in dem/contact/contact_response.h, which stays
-// the reference (and serves walls, JKR, EEPA and EPSD rolling); tests/dem/hertz_mindlin_batch_test.cpp holds the
-// two together to round-off.
+// constant directional torque rolling in each of its conventions, or none), with or without EDEM's JKR cohesion,
+// evaluated for a batch of particle-particle contacts at once, in structure-of-arrays form, so that the compiler
+// runs the lanes in SIMD registers (AVX-512: 8 contacts per instruction). It is the same law, formula for formula,
+// as evaluate_contact in dem/contact/contact_response.h, which stays the reference (and serves walls, EEPA and EPSD
+// rolling); tests/dem/hertz_mindlin_batch_test.cpp holds the two together to round-off.
+//
+// With JKR each lane carries its contact's surface energy: a lane of gamma > 0 takes the JKR force at the contact
+// radius of dem/contact/jkr.h (its closed-form quartic, branch-free, vectorises like the rest) and may be apart
+// (negative overlap, down to delta_c: the caller lists it by JkrCohesion's rules); a lane of gamma = 0 (two spheres
+// of one clod, a pair without adhesion) takes Hertz's. The JKR part's friction offset follows its convention.
 //
 // Every contact goes through the same lane code whichever lane it lands in and however full the batch is (the
 // batch is padded to whole vectors), so a contact's result does not depend on its neighbours in the batch. The
@@ -19,8 +24,14 @@
 #include <type_traits>
 
 #include "dem/contact/contact_law.h"
+#include "dem/contact/jkr.h"
 
 namespace rollsim::dem {
+
+// The cohesion the lanes evaluate: none (Hertz), or JKR with its friction offset in EDEM's form (the repulsive part
+// of the force) or the hysteretic one (2 F_pull-off); dem/contact/parts/jkr_cohesion.h. A template parameter, not a
+// flag read in the loop: a select between the two forms inside the lane loop kept GCC 12 from vectorising it.
+enum class BatchCohesion { None, JkrEdem, JkrHysteretic };
 
 struct HertzMindlinBatch {
   static constexpr int kLanes = 64;  // contacts per batch (a multiple of every SIMD width)
@@ -36,6 +47,10 @@ struct HertzMindlinBatch {
   alignas(64) double damping_factor[kLanes], tangential_damping_ratio[kLanes];
   alignas(64) double friction_static[kLanes], friction_rolling[kLanes];
   alignas(64) double was_touching[kLanes];  // 1: the history below is the contact's, 0: a new contact
+  alignas(64) double surface_energy[kLanes];  // J/m^2, JKR's gamma (read only by the JKR lanes; 0: Hertz)
+  // EDEM's rolling arms, the contact point's distance from each body's centre of mass (a rigid clod's for a member),
+  // m; read only when body_arms is set (a state with clumps), else the lanes take the spheres' own arms
+  alignas(64) double rolling_arm_i[kLanes], rolling_arm_j[kLanes];
   // the Mindlin spring stretch, m: read, then overwritten with the new one
   alignas(64) double sx[kLanes], sy[kLanes], sz[kLanes];
   // outputs: force on i (j receives the opposite), torques about i's and j's centres
@@ -43,6 +58,7 @@ struct HertzMindlinBatch {
   alignas(64) double tix[kLanes], tiy[kLanes], tiz[kLanes], tjx[kLanes], tjy[kLanes], tjz[kLanes];
   // when set, the constants of every lane, and E_star to friction_rolling above are not used
   const PairConstants* shared = nullptr;
+  bool body_arms = false;  // EDEM's rolling convention with rigid clumps: rolling_arm_i / _j filled
   // bookkeeping of the caller: which pair each lane is
   std::int32_t pair[kLanes];
   std::int32_t i[kLanes], j[kLanes];
@@ -50,11 +66,13 @@ struct HertzMindlinBatch {
   bool full() const { return size == kLanes; }
 };
 
-// The lane loop for per-lane constants (kShared false) or the batch's shared ones (kShared true).
+// The lane loop for per-lane constants (kShared false) or the batch's shared ones (kShared true), with JKR or Hertz
+// alone (Cohesion).
 // Never inlined: one compiled copy serves the cross pairs and the rest alike, so that a contact gets the same bits
 // in both (inlined copies may contract multiply-adds into FMAs differently; see evaluate_pair).
-template <RollingPart Rolling, RollingConvention Conv, bool kShared>
+template <RollingPart Rolling, RollingConvention Conv, bool kShared, BatchCohesion Cohesion, bool kBodyArms = false>
 [[gnu::noinline]] void evaluate_hertz_mindlin_lanes(HertzMindlinBatch& b, double dt) {
+  constexpr bool kJkr = Cohesion != BatchCohesion::None;
   static_assert(Rolling == RollingPart::None || Rolling == RollingPart::ConstantDirectionalTorque);
   constexpr int kPad = 16;
   const int used = b.size;
@@ -74,6 +92,8 @@ template <RollingPart Rolling, RollingConvention Conv, bool kShared>
       b.friction_static[l] = b.friction_static[0], b.friction_rolling[l] = b.friction_rolling[0];
     }
     b.was_touching[l] = b.was_touching[0];
+    if constexpr (kJkr) b.surface_energy[l] = b.surface_energy[0];
+    if constexpr (kBodyArms) b.rolling_arm_i[l] = b.rolling_arm_i[0], b.rolling_arm_j[l] = b.rolling_arm_j[0];
     b.sx[l] = b.sx[0], b.sy[l] = b.sy[0], b.sz[l] = b.sz[0];
   }
   // the shared constants in locals: read once, not once per lane through a pointer the stores might alias
@@ -104,8 +124,30 @@ template <RollingPart Rolling, RollingConvention Conv, bool kShared>
     const double vz = b.vz[l] - (ux * ny - uy * nx);
 
     // normal: Hertz F = 4/3 E* a delta with a = sqrt(R* delta); damping c_n = -2 sqrt(5/6) beta sqrt(2 E* a m*)
-    const double a = std::sqrt(b.R_star[l] * overlap);
-    const double fn_elastic = 4.0 / 3.0 * E_star * a * overlap;
+    double a, fn_elastic;
+    [[maybe_unused]] double friction_offset = 0.0;  // JKR: added to F_n in the Coulomb and rolling limits
+    if constexpr (kJkr) {
+      // both forces computed, one selected: a gamma = 0 lane is Hertz's (touching), the others JKR's (any overlap
+      // down to delta_c); each formula is fed values it is defined for, so no lane makes a NaN
+      const double gamma = b.surface_energy[l];
+      const bool adhesive = gamma > 0.0;
+      const double gamma_jkr = adhesive ? gamma : 1.0;
+      const double R_star = b.R_star[l];
+      const double a_jkr = kernels::jkr_contact_radius(E_star, R_star, gamma_jkr, overlap);
+      const double f_jkr = kernels::jkr_force(E_star, R_star, gamma_jkr, a_jkr);
+      const double overlap_hertz = overlap > 0.0 ? overlap : 0.0;
+      const double a_hertz = std::sqrt(R_star * overlap_hertz);
+      a = adhesive ? a_jkr : a_hertz;
+      fn_elastic = adhesive ? f_jkr : 4.0 / 3.0 * E_star * a_hertz * overlap_hertz;
+      // EDEM: the repulsive part 4 E* a^3 / (3 R*); hysteretic: 2 F_pull-off (parts/jkr_cohesion.h)
+      const double offset = Cohesion == BatchCohesion::JkrEdem
+                                ? 4.0 * E_star * a_jkr * a_jkr * a_jkr / (3.0 * R_star) - f_jkr
+                                : 2.0 * kernels::jkr_pull_off_force(R_star, gamma_jkr);
+      friction_offset = adhesive ? offset : 0.0;
+    } else {
+      a = std::sqrt(b.R_star[l] * overlap);
+      fn_elastic = 4.0 / 3.0 * E_star * a * overlap;
+    }
     const double vn = vx * nx + vy * ny + vz * nz;
     const double damping_n = damping_factor * std::sqrt(2.0 * E_star * a * b.m_star[l]);
     const double fn = fn_elastic - damping_n * vn;
@@ -122,7 +164,7 @@ template <RollingPart Rolling, RollingConvention Conv, bool kShared>
     sx = sx * keep + vtx * dt, sy = sy * keep + vty * dt, sz = sz * keep + vtz * dt;
     const double St = 8.0 * G_star * a;
     double ftx = -St * sx, fty = -St * sy, ftz = -St * sz;
-    const double limit = friction_static * std::abs(fn);
+    const double limit = friction_static * std::abs(kJkr ? fn + friction_offset : fn);
     const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
     if (ft2 > limit * limit) {
       // sliding: the spring sits at the Coulomb limit, no damping
@@ -144,19 +186,25 @@ template <RollingPart Rolling, RollingConvention Conv, bool kShared>
     if constexpr (Rolling == RollingPart::ConstantDirectionalTorque && Conv == RollingConvention::Edem) {
       // EDEM: mu_r F_n^el R on each sphere against its own rotation, R the contact point's distance from its centre,
       // each capped at what stops that rotation within the step
+      // no rolling resistance without a positive normal force (JKR may pull): the force taken as 0 there (the torque
+      // is then 0), a form that vectorises where one more condition in the lambda's test or a select of mu_r did not
+      const double fn_with_offset = fn_elastic + friction_offset;
+      const double fn_rolling = kJkr ? (fn_with_offset > 0.0 ? fn_with_offset : 0.0) : fn_elastic;
       const double mu_r = friction_rolling;
       auto oppose_own = [&](double wx, double wy, double wz, double arm, double inv_inertia, double& tx, double& ty,
                             double& tz) {
         const double w2 = wx * wx + wy * wy + wz * wz;
         if (!(mu_r > 0.0 && w2 > 0.0)) return;
         const double wmag = std::sqrt(w2 > 0.0 ? w2 : 1.0);
-        double T = mu_r * fn_elastic * arm;
+        double T = mu_r * fn_rolling * arm;
         if (T * inv_inertia * dt > wmag) T = wmag / (inv_inertia * dt);
         const double scale = T / wmag;
         tx -= scale * wx, ty -= scale * wy, tz -= scale * wz;
       };
-      oppose_own(b.wix[l], b.wiy[l], b.wiz[l], arm_i, b.inv_inertia_i[l], tix, tiy, tiz);
-      oppose_own(b.wjx[l], b.wjy[l], b.wjz[l], arm_j, b.inv_inertia_j[l], tjx, tjy, tjz);
+      const double rolling_arm_i = kBodyArms ? b.rolling_arm_i[l] : arm_i;
+      const double rolling_arm_j = kBodyArms ? b.rolling_arm_j[l] : arm_j;
+      oppose_own(b.wix[l], b.wiy[l], b.wiz[l], rolling_arm_i, b.inv_inertia_i[l], tix, tiy, tiz);
+      oppose_own(b.wjx[l], b.wjy[l], b.wjz[l], rolling_arm_j, b.inv_inertia_j[l], tjx, tjy, tjz);
     } else if constexpr (Rolling == RollingPart::ConstantDirectionalTorque) {
       // a torque mu_r F_n^el r against the relative rotation (LIGGGHTS: twisting removed, arm R* on both), capped
       // at what stops it within the step
@@ -171,8 +219,9 @@ template <RollingPart Rolling, RollingConvention Conv, bool kShared>
         const double wmag = std::sqrt(w2 > 0.0 ? w2 : 1.0);
         const double arm_ri = Conv == RollingConvention::Liggghts ? b.R_star[l] : b.radius_i[l];
         const double arm_rj = Conv == RollingConvention::Liggghts ? b.R_star[l] : b.radius_j[l];
-        double Ti = mu_r * fn_elastic * arm_ri;
-        double Tj = mu_r * fn_elastic * arm_rj;
+        const double fn_rolling = kJkr ? fn_elastic + friction_offset : fn_elastic;
+        double Ti = mu_r * fn_rolling * arm_ri;
+        double Tj = mu_r * fn_rolling * arm_rj;
         const double stop_rate = (Ti * b.inv_inertia_i[l] + Tj * b.inv_inertia_j[l]) * dt;
         if (stop_rate > wmag) {
           const double cap = wmag / stop_rate;
@@ -190,21 +239,31 @@ template <RollingPart Rolling, RollingConvention Conv, bool kShared>
 }
 
 // Evaluates lanes [0, b.size) (padded to whole vectors with copies of lane 0's inputs, whose results are not
-// used). The contacts must be touching (|d| < r_i + r_j). dt: s.
-template <RollingPart Rolling>
+// used). Without JKR the contacts must be touching (|d| < r_i + r_j); with it (kJkr) a lane of surface energy > 0
+// may be apart down to delta_c. dt: s.
+template <RollingPart Rolling, BatchCohesion Cohesion = BatchCohesion::None>
 inline void evaluate_hertz_mindlin_batch(HertzMindlinBatch& b, RollingConvention conv, double dt) {
   auto with = [&](auto c) {
     constexpr RollingConvention C = decltype(c)::value;
     if (b.shared != nullptr)
-      evaluate_hertz_mindlin_lanes<Rolling, C, true>(b, dt);
+      evaluate_hertz_mindlin_lanes<Rolling, C, true, Cohesion>(b, dt);
     else
-      evaluate_hertz_mindlin_lanes<Rolling, C, false>(b, dt);
+      evaluate_hertz_mindlin_lanes<Rolling, C, false, Cohesion>(b, dt);
   };
   if constexpr (Rolling == RollingPart::None) {
     with(std::integral_constant<RollingConvention, RollingConvention::Relative>{});  // no rolling: one copy
   } else {
     switch (conv) {
-      case RollingConvention::Edem: with(std::integral_constant<RollingConvention, RollingConvention::Edem>{}); break;
+      case RollingConvention::Edem:
+        if (b.body_arms) {  // rigid clods: the arms to the bodies' centres of mass, from the caller
+          if (b.shared != nullptr)
+            evaluate_hertz_mindlin_lanes<Rolling, RollingConvention::Edem, true, Cohesion, true>(b, dt);
+          else
+            evaluate_hertz_mindlin_lanes<Rolling, RollingConvention::Edem, false, Cohesion, true>(b, dt);
+          break;
+        }
+        with(std::integral_constant<RollingConvention, RollingConvention::Edem>{});
+        break;
       case RollingConvention::Liggghts:
         with(std::integral_constant<RollingConvention, RollingConvention::Liggghts>{});
         break;

@@ -19,13 +19,19 @@ namespace rollsim::dem::kernels {
 // exponent divided by 3 in the bits (5 % off at most), then three Halley steps y <- y (y^3 + 2x) / (2y^3 + x),
 // each cubing the relative error (5e-2, 1e-4, 1e-12, rounding). The JKR contact radius takes one per contact
 // and step; std::cbrt was 6 % of the stacking box's step, this is about a third of it.
-inline double positive_cbrt(double x) {
-  double y = std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) / 3 + 0x2A9F7893782DA1CEull);
-  for (int k = 0; k < 3; ++k) {
-    const double y3 = y * y * y;
-    y *= (y3 + 2.0 * x) / (2.0 * y3 + x);
-  }
-  return y;
+// The guess divides only the high word (sign, exponent, 20 bits of mantissa) by 3, as a multiply and a shift
+// (exact for any 32-bit value): a 64-bit integer division has no SIMD instruction and kept the batched JKR lanes
+// (dem/contact/hertz_mindlin_batch.h) from vectorising; the low word's share of the guess is 2^-20 of it.
+[[gnu::always_inline]] inline double positive_cbrt(double x) {
+  const std::uint64_t hi = std::bit_cast<std::uint64_t>(x) >> 32;
+  const std::uint64_t guess_hi = ((hi * 0xAAAAAAABull) >> 33) + 0x2A9F7893ull;  // hi / 3 + the magic's high word
+  double y = std::bit_cast<double>((guess_hi << 32) | 0x782DA1CEull);  // the magic's low word below it
+  // written out, not a loop: a loop inside the batch's lane loop keeps it from vectorising
+  auto halley = [x](double z) {
+    const double z3 = z * z * z;
+    return z * ((z3 + 2.0 * x) / (2.0 * z3 + x));
+  };
+  return halley(halley(halley(y)));
 }
 
 // JKR normal force at contact radius a   [N]
@@ -74,20 +80,25 @@ inline double jkr_elastic_energy(double E_star, double R_star, double gamma, dou
 // m^3 + q m - p^2/8 = 0 and s = (sqrt(2m) + sqrt(2p / sqrt(2m) - 2m)) / 2. For delta >= delta_c the cubic has
 // exactly one real root (its discriminant is >= 0, zero at delta_c), found by Cardano's formula written
 // without cancellation. Below delta_c (no contact exists) it returns a_c. gamma must be > 0.
-inline double jkr_contact_radius(double E_star, double R_star, double gamma, double delta) {
+// Written without branches (both outcomes computed from one cube root, then selected), so that the batched lanes
+// vectorise with the same formula, bit for bit, as the scalar contacts.
+[[gnu::always_inline]] inline double jkr_contact_radius(double E_star, double R_star, double gamma, double delta) {
   const double p = R_star * std::sqrt(4.0 * std::numbers::pi * gamma / E_star);
   const double q = R_star * delta;
   const double half_Q = p * p / 16.0;                       // -Q/2 of the cubic m^3 + P m + Q, P = q, Q = -p^2/8
   const double disc = half_Q * half_Q + q * q * q / 27.0;   // (Q/2)^2 + (P/3)^3
-  if (disc < 0.0) return jkr_critical_contact_radius(E_star, R_star, gamma);
+  const bool apart_beyond_break = disc < 0.0;
+  // beyond the break: a_c = cbrt(pi gamma R*^2 / (4 E*)) (jkr_critical_contact_radius)
+  const double root_of = apart_beyond_break ? std::numbers::pi * gamma * R_star * R_star / (4.0 * E_star)
+                                            : half_Q + std::sqrt(apart_beyond_break ? 0.0 : disc);
   // m = u + v with u = cbrt(-Q/2 + sqrt(D)) > 0 and u v = -P/3; m = (u^3 + v^3) / (u^2 - u v + v^2) and
   // u^3 + v^3 = -Q = p^2/8 avoids the cancellation of u + v when P >> 0 (large overlaps).
-  const double u = positive_cbrt(half_Q + std::sqrt(disc));  // half_Q > 0, disc >= 0
+  const double u = positive_cbrt(root_of);  // half_Q > 0, disc >= 0
   const double v = -q / (3.0 * u);
   const double m = (p * p / 8.0) / (u * u - u * v + v * v);
   const double w = std::sqrt(2.0 * m);
   const double s = 0.5 * (w + std::sqrt(std::max(0.0, 2.0 * p / w - w * w)));
-  return s * s;
+  return apart_beyond_break ? u : s * s;
 }
 
 }  // namespace rollsim::dem::kernels

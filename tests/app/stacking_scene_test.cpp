@@ -69,12 +69,16 @@ TEST(StackingScene, PileAngleRisesWithSlidingAndRollingFriction) {
 // stop_when.released_by_wall: the kinetic-energy stop waits until the lifted baffle touches no sphere. Without
 // it (and without min_time_s) the settled fill is at rest before the baffle has moved and the run stops there;
 // with it the run goes on until the baffle's lower edge (at 0.05 (t - 0.4) m) has passed the fill's spheres
-// and the pile has come to rest.
+// and the pile has come to rest. The threshold is 5e-5 J here, not the scene's 2e-5: the settled fill's kinetic
+// energy at 0.40 s, the last check before the lift, is 1.94e-5 J with one build and 2.06e-5 J with another (the same
+// physics, round-off apart, in a chaotic fill), so at 2e-5 the claim hung on the fifth digit; below 5e-5 it is from
+// 0.38 s in both, and with the condition both stop at 2.12 s.
 TEST(StackingScene, TheStopWaitsUntilTheBaffleHasReleasedTheSoil) {
   ScratchDir dir;
   write_text(dir / "pile.yaml", reduced_stacking_scene(0.3, 0.05));
   auto stop_time = [&](const std::string& name, const std::vector<std::string>& sets) {
-    std::vector<std::string> args = {"run", "pile.yaml", "-o", name, "--set", "time.stop_when.min_time_s=0"};
+    std::vector<std::string> args = {"run", "pile.yaml", "-o", name, "--set", "time.stop_when.min_time_s=0",
+                                     "--set", "time.stop_when.kinetic_energy_below_J=5e-5"};
     for (const auto& set : sets) args.insert(args.end(), {"--set", set});
     const CliResult r = run_rollsim(args, dir.path());
     EXPECT_EQ(r.exit_code, 0) << r.output;

@@ -111,6 +111,31 @@ TEST(Conservation, ResultIsIndependentOfThreadCount) {
   EXPECT_EQ(one, three);
 }
 
+// The same with JKR cohesion in the batched kernel (adhesive pairs touching and apart within delta_c, EDEM's rolling
+// convention), in each of JKR's conventions.
+TEST(Conservation, ResultIsIndependentOfThreadCountWithJkrContacts) {
+  auto run = [](int threads, JkrConvention convention, double gamma) {
+    omp_set_num_threads(threads);
+    ContactLaw law = fixtures::law(DampingPart::HertzRestitution, TangentialPart::MindlinNoSlip,
+                                   RollingPart::ConstantDirectionalTorque);
+    law.cohesion = CohesionPart::Jkr;
+    law.jkr_convention = convention;
+    law.rolling_convention = RollingConvention::Edem;
+    auto sim = box_of_spheres(PairProperties{0.45, 0.32, 0.1, gamma}, law, 3000, 1e-4, 23, 0.2, 0.2);
+    sim.advance(600);
+    return state_hash(sim.state());
+  };
+  for (const JkrConvention convention : {JkrConvention::Edem, JkrConvention::Hysteretic}) {
+    const auto one = run(1, convention, 5.5);
+    const auto two = run(2, convention, 5.5);
+    const auto three = run(3, convention, 5.5);
+    EXPECT_EQ(one, two);
+    EXPECT_EQ(one, three);
+    EXPECT_NE(one, run(1, convention, 0.0));  // the adhesion did act in these 600 steps
+  }
+  omp_set_num_threads(2);
+}
+
 // The same with the candidate effects' contact law: EEPA (plastic loading and unloading branches, a constant
 // pull-off and an adhesive branch, whose contacts stay active beyond touching) and elastic-plastic rolling.
 TEST(Conservation, ResultIsIndependentOfThreadCountWithPlasticAdhesiveContacts) {

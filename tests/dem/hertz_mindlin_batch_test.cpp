@@ -2,8 +2,9 @@
 // regime: new and continuing contacts, sticking and sliding springs, rolling with and without the stop cap,
 // no rotation, no rolling friction, in each rolling convention (EDEM's own-rotation torque, the relative rotation,
 // LIGGGHTS' cdt); with the constants per lane (several materials) and shared by the batch (one
-// material). And the property the force loop's thread independence rests on: a contact's result does not
-// depend on its lane or on the batch it is in.
+// material). With JKR lanes (EDEM's friction offset and the hysteretic one): adhesive contacts touching and apart
+// (down to delta_c), beside lanes of no surface energy, which take Hertz's force. And the property the force loop's
+// thread independence rests on: a contact's result does not depend on its lane or on the batch it is in.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -22,6 +23,8 @@ struct RandomContact {
   double ri, rj, mi, mj, Ii, Ij;
   bool was_touching;
   int pair;  // material pair index
+  double gamma = 0.0;  // JKR surface energy, J/m^2 (0: Hertz)
+  double body_arm_i = 0.0, body_arm_j = 0.0;  // EDEM's rolling arms to clods' centres of mass, m (0: the spheres')
 };
 
 // Soil on soil and soil on a stiffer, rougher material: two pair constants.
@@ -65,6 +68,25 @@ std::vector<RandomContact> random_contacts(int count, unsigned seed, int one_pai
   return out;
 }
 
+// JKR lanes: three in four adhesive (gamma 5.5 J/m^2, the paper's soil), a third of those apart within delta_c (a
+// gap of up to 0.95 |delta_c|, as the force loop lists them), the rest of no surface energy (touching, Hertz's).
+std::vector<RandomContact> random_jkr_contacts(int count, unsigned seed, const Model& m, int one_pair = -1) {
+  auto out = random_contacts(count, seed, one_pair);
+  std::mt19937_64 rng(seed + 1000);
+  std::uniform_real_distribution<double> pos(0.0, 1.0);
+  for (size_t c = 0; c < out.size(); ++c) {
+    RandomContact& k = out[c];
+    if (c % 4 == 3) continue;
+    k.gamma = 5.5;
+    if (c % 3 != 0) continue;
+    const double R_star = k.ri * k.rj / (k.ri + k.rj);
+    const double delta_c = kernels::jkr_critical_overlap(m.pair_constants[static_cast<size_t>(k.pair)].E_star, R_star, k.gamma);
+    const double overlap = 0.95 * pos(rng) * delta_c;  // <= 0
+    k.d = k.d.normalized() * (k.ri + k.rj - overlap);
+  }
+  return out;
+}
+
 void put(HertzMindlinBatch& b, const RandomContact& k, const Model& m) {
   const int l = b.size++;
   const PairConstants& c = m.pair_constants[static_cast<size_t>(k.pair)];
@@ -83,12 +105,14 @@ void put(HertzMindlinBatch& b, const RandomContact& k, const Model& m) {
     EXPECT_EQ(b.shared, &c) << "a batch with shared constants holds contacts of one material pair only";
   }
   b.was_touching[l] = k.was_touching ? 1.0 : 0.0;
+  b.surface_energy[l] = k.gamma;
+  if (b.body_arms) b.rolling_arm_i[l] = k.body_arm_i, b.rolling_arm_j[l] = k.body_arm_j;
   b.sx[l] = k.s.x(), b.sy[l] = k.s.y(), b.sz[l] = k.s.z();
 }
 
-template <RollingPart R>
+template <RollingPart R, CohesionPart C = CohesionPart::None>
 ContactResult reference(const RandomContact& k, const Model& m, ContactHistory& h) {
-  using Law = StaticLaw<DampingPart::HertzRestitution, TangentialPart::MindlinNoSlip, R>;
+  using Law = StaticLaw<DampingPart::HertzRestitution, TangentialPart::MindlinNoSlip, R, C>;
   const double dist = k.d.norm();
   const Vec3 n = k.d / dist;
   const double overlap = k.ri + k.rj - dist;
@@ -103,10 +127,11 @@ ContactResult reference(const RandomContact& k, const Model& m, ContactHistory& 
   const RollingConvention conv = m.law.rolling_convention;
   g.radius_i = conv == RollingConvention::Edem ? g.arm_i : conv == RollingConvention::Liggghts ? g.R_star : k.ri;
   g.radius_j = conv == RollingConvention::Edem ? g.arm_j : conv == RollingConvention::Liggghts ? g.R_star : k.rj;
+  if (conv == RollingConvention::Edem && k.body_arm_i > 0.0) g.radius_i = k.body_arm_i, g.radius_j = k.body_arm_j;
   g.inv_inertia_i = 1.0 / k.Ii;
   g.inv_inertia_j = 1.0 / k.Ij;
   g.rolling_inertia = 0.0;
-  g.surface_energy_J_m2 = 0.0;
+  g.surface_energy_J_m2 = k.gamma;
   ContactKinematics kin;
   kin.relative_velocity = k.v - (g.arm_i * k.wi + g.arm_j * k.wj).cross(n);
   kin.relative_angular_velocity = k.wi - k.wj;
@@ -120,6 +145,17 @@ ContactResult reference(const RandomContact& k, const Model& m, ContactHistory& 
 // |a - b| within rel of the larger magnitude (round-off: a few ulps of the terms summed)
 void expect_close(const Vec3& a, const Vec3& b, double scale, const char* what, int c) {
   for (int e = 0; e < 3; ++e) EXPECT_NEAR(a[e], b[e], 1e-12 * scale) << what << " component " << e << " contact " << c;
+}
+
+// Lane l of an evaluated batch against the reference's result r and history h (contact c).
+void expect_lane_matches(const HertzMindlinBatch& b, int l, const ContactResult& r, const ContactHistory& h, int c) {
+  const double fscale = r.force_on_i.norm() + 1e-30;
+  const double tscale = r.torque_on_i.norm() + r.torque_on_j.norm() + 1e-30;
+  expect_close(Vec3(b.fx[l], b.fy[l], b.fz[l]), r.force_on_i, fscale, "force", c);
+  expect_close(Vec3(b.tix[l], b.tiy[l], b.tiz[l]), r.torque_on_i, tscale, "torque on i", c);
+  expect_close(Vec3(b.tjx[l], b.tjy[l], b.tjz[l]), r.torque_on_j, tscale, "torque on j", c);
+  expect_close(Vec3(b.sx[l], b.sy[l], b.sz[l]), h.tangential_displacement, h.tangential_displacement.norm() + 1e-30,
+               "spring", c);
 }
 
 // shared_pair >= 0: all contacts of that pair, its constants shared by the batch
@@ -139,13 +175,7 @@ void check_against_reference(unsigned seed, int shared_pair = -1,
       const int c = static_cast<int>(first) + l;
       ContactHistory h;
       const ContactResult r = reference<Rolling>(contacts[static_cast<size_t>(c)], m, h);
-      const double fscale = r.force_on_i.norm() + 1e-30;
-      const double tscale = r.torque_on_i.norm() + r.torque_on_j.norm() + 1e-30;
-      expect_close(Vec3(b.fx[l], b.fy[l], b.fz[l]), r.force_on_i, fscale, "force", c);
-      expect_close(Vec3(b.tix[l], b.tiy[l], b.tiz[l]), r.torque_on_i, tscale, "torque on i", c);
-      expect_close(Vec3(b.tjx[l], b.tjy[l], b.tjz[l]), r.torque_on_j, tscale, "torque on j", c);
-      expect_close(Vec3(b.sx[l], b.sy[l], b.sz[l]), h.tangential_displacement,
-                   h.tangential_displacement.norm() + 1e-30, "spring", c);
+      expect_lane_matches(b, l, r, h, c);
       // regimes reached: the spring at the Coulomb limit, the rolling torque capped
       const RandomContact& k = contacts[static_cast<size_t>(c)];
       if ((h.tangential_displacement - k.s).norm() > 0.5 * k.s.norm() && k.was_touching && k.s.norm() > 1e-4) ++sliding;
@@ -168,6 +198,68 @@ void check_against_reference(unsigned seed, int shared_pair = -1,
   if (Rolling == RollingPart::ConstantDirectionalTorque) {
     EXPECT_GT(capped, 10);
   }
+}
+
+// The JKR lanes against evaluate_contact with JKR's cohesion part (dem/contact/parts/jkr_cohesion.h) in its convention.
+// body_arms: the contacts are of clod members, EDEM's rolling arms those of their clods (25 to 65 mm)
+template <RollingPart Rolling, BatchCohesion Cohesion>
+void check_jkr_against_reference(unsigned seed, int shared_pair, RollingConvention conv, bool body_arms = false) {
+  Model m = two_material_model();
+  m.law.rolling_convention = conv;
+  constexpr bool kJkr = Cohesion != BatchCohesion::None;
+  m.law.cohesion = kJkr ? CohesionPart::Jkr : CohesionPart::None;
+  m.law.jkr_convention = Cohesion == BatchCohesion::JkrEdem ? JkrConvention::Edem : JkrConvention::Hysteretic;
+  auto contacts = kJkr ? random_jkr_contacts(200, seed, m, shared_pair) : random_contacts(200, seed, shared_pair);
+  if (body_arms) {
+    std::mt19937_64 rng(seed + 2000);
+    std::uniform_real_distribution<double> arm(0.025, 0.065);
+    for (auto& k : contacts) k.body_arm_i = arm(rng), k.body_arm_j = arm(rng);
+  }
+  int apart = 0, hertz = 0, sliding = 0;
+  for (size_t first = 0; first < contacts.size(); first += HertzMindlinBatch::kLanes) {
+    HertzMindlinBatch b;
+    if (shared_pair >= 0) b.shared = &m.pair_constants[static_cast<size_t>(shared_pair)];
+    b.body_arms = body_arms;
+    for (size_t c = first; c < std::min(contacts.size(), first + HertzMindlinBatch::kLanes); ++c) put(b, contacts[c], m);
+    evaluate_hertz_mindlin_batch<Rolling, Cohesion>(b, conv, m.time_step_s);
+    for (int l = 0; l < b.size; ++l) {
+      const int c = static_cast<int>(first) + l;
+      const RandomContact& k = contacts[static_cast<size_t>(c)];
+      ContactHistory h;
+      const ContactResult r = reference<Rolling, kJkr ? CohesionPart::Jkr : CohesionPart::None>(k, m, h);
+      expect_lane_matches(b, l, r, h, c);
+      apart += k.gamma > 0.0 && k.d.norm() > k.ri + k.rj;
+      hertz += k.gamma == 0.0;
+      if ((h.tangential_displacement - k.s).norm() > 0.5 * k.s.norm() && k.was_touching && k.s.norm() > 1e-4) ++sliding;
+    }
+  }
+  if (kJkr) {
+    EXPECT_GT(apart, 20) << "adhesive contacts apart, within delta_c";
+    EXPECT_GT(hertz, 20) << "lanes without surface energy";
+  }
+  EXPECT_GT(sliding, 10);
+}
+
+TEST(HertzMindlinBatch, MatchesTheReferenceLawWithJkrLanesInEachConvention) {
+  using enum RollingConvention;
+  check_jkr_against_reference<RollingPart::ConstantDirectionalTorque, BatchCohesion::JkrEdem>(21, -1, Edem);
+  check_jkr_against_reference<RollingPart::ConstantDirectionalTorque, BatchCohesion::JkrEdem>(22, 0, Edem);
+  check_jkr_against_reference<RollingPart::ConstantDirectionalTorque, BatchCohesion::JkrHysteretic>(23, -1, Edem);
+  check_jkr_against_reference<RollingPart::ConstantDirectionalTorque, BatchCohesion::JkrEdem>(24, -1, Liggghts);
+  check_jkr_against_reference<RollingPart::ConstantDirectionalTorque, BatchCohesion::JkrHysteretic>(25, 0, Relative);
+  check_jkr_against_reference<RollingPart::None, BatchCohesion::JkrEdem>(26, -1, Relative);
+  check_jkr_against_reference<RollingPart::None, BatchCohesion::JkrHysteretic>(27, 0, Relative);
+}
+
+// Rigid clods' members: EDEM's rolling torque takes the arm to the clod's centre of mass (set by the force loop's
+// gather), with and without JKR.
+TEST(HertzMindlinBatch, MatchesTheReferenceLawWithClodMembersRollingArms) {
+  using enum RollingConvention;
+  check_jkr_against_reference<RollingPart::ConstantDirectionalTorque, BatchCohesion::JkrEdem>(41, -1, Edem, true);
+  check_jkr_against_reference<RollingPart::ConstantDirectionalTorque, BatchCohesion::JkrEdem>(42, 0, Edem, true);
+  check_jkr_against_reference<RollingPart::ConstantDirectionalTorque, BatchCohesion::JkrHysteretic>(43, 0, Edem, true);
+  check_jkr_against_reference<RollingPart::ConstantDirectionalTorque, BatchCohesion::None>(44, -1, Edem, true);
+  check_jkr_against_reference<RollingPart::ConstantDirectionalTorque, BatchCohesion::None>(45, 0, Edem, true);
 }
 
 TEST(HertzMindlinBatch, MatchesTheReferenceLawWithConstantTorqueRolling) {
