@@ -1,34 +1,27 @@
 #include "dem/particles.h"
 
+#include "dem/reorder.h"
+
 namespace rollsim::dem {
 
-namespace {
-template <class T>
-void permute_array(std::vector<T>& a, const std::vector<ParticleIndex>& order, std::vector<T>& scratch) {
-  scratch.resize(order.size());  // shorter than a when particles were removed
-  for (size_t k = 0; k < order.size(); ++k) scratch[k] = a[static_cast<size_t>(order[k])];
-  a.swap(scratch);
-}
-}  // namespace
-
-void Particles::permute(const std::vector<ParticleIndex>& order) {
+void Particles::permute(const std::vector<ParticleIndex>& order) {  // shorter than the arrays: particles removed
   std::vector<Vec3> sv;
   std::vector<double> sd;
   std::vector<std::int32_t> si;
   std::vector<ParticleId> sl;
-  permute_array(position, order, sv);
-  permute_array(velocity, order, sv);
-  permute_array(angular_velocity, order, sv);
-  permute_array(force, order, sv);
-  permute_array(torque, order, sv);
-  permute_array(radius, order, sd);
-  permute_array(mass, order, sd);
-  permute_array(inv_mass, order, sd);
-  permute_array(inv_inertia, order, sd);
-  permute_array(material, order, si);
-  permute_array(id, order, sl);
-  permute_array(body, order, si);
-  permute_array(clump, order, si);
+  gather_in_order(position, order, sv);
+  gather_in_order(velocity, order, sv);
+  gather_in_order(angular_velocity, order, sv);
+  gather_in_order(force, order, sv);
+  gather_in_order(torque, order, sv);
+  gather_in_order(radius, order, sd);
+  gather_in_order(mass, order, sd);
+  gather_in_order(inv_mass, order, sd);
+  gather_in_order(inv_inertia, order, sd);
+  gather_in_order(material, order, si);
+  gather_in_order(id, order, sl);
+  gather_in_order(body, order, si);
+  gather_in_order(clump, order, si);
 }
 
 void Particles::reserve(size_t n) {

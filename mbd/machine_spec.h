@@ -100,10 +100,10 @@ struct WorldSettings {
 
 // Throws std::invalid_argument for the first problem found, naming the part.
 void validate(const MachineSpec& machine);
+void validate(const WorldSettings& world);
 
 // What the soil carries of the machine, kg: the hitch slider, the frame (its ballast included) and the rollers; the
 // tractor's prescribed motion carries the rest.
 double carried_mass_kg(const MachineSpec& machine);
-void validate(const WorldSettings& world);
 
 }  // namespace rollsim::mbd

@@ -43,9 +43,20 @@ struct BondBatch {
   bool full() const { return size == kLanes; }
 };
 
-// The spin angle below which the lanes' series for its cosine and sine is exact to rounding (the first term left
+// The spin angle below which the series below for its cosine and sine are exact to rounding (the first term left
 // out, a^8 / 8!, is below 1e-20 for |a| <= 0.01), rad.
 inline constexpr double kBondSeriesSpinLimit = 0.01;
+
+// cos a and sin a by their Taylor series to a^6 and a^7, for |a| <= kBondSeriesSpinLimit: the lanes' and, below that
+// limit, the scalar law's (dem/contact/bonds.cpp)
+[[gnu::always_inline]] inline double series_cos(double a) {
+  const double a2 = a * a;
+  return 1.0 - a2 * (1.0 / 2.0 - a2 * (1.0 / 24.0 - a2 * (1.0 / 720.0)));
+}
+[[gnu::always_inline]] inline double series_sin(double a) {
+  const double a2 = a * a;
+  return a * (1.0 - a2 * (1.0 / 6.0 - a2 * (1.0 / 120.0 - a2 * (1.0 / 5040.0))));
+}
 
 // Evaluates lanes [0, b.size). With `advance` the bonds integrate one step of dt (s); without, the forces of the
 // current state are computed and the state is left as it is.
@@ -83,9 +94,7 @@ template <bool kAdvance>
       // the pair's mean spin about the axis over the step turns the carried vectors with it
       const double angle = 0.5 * ((wix + wjx) * nx + (wiy + wjy) * ny + (wiz + wjz) * nz) * dt;
       b.large_spin[l] = std::abs(angle) > kBondSeriesSpinLimit ? 1.0 : 0.0;
-      const double a2 = angle * angle;
-      const double c = 1.0 - a2 * (1.0 / 2.0 - a2 * (1.0 / 24.0 - a2 * (1.0 / 720.0)));
-      const double s = angle * (1.0 - a2 * (1.0 / 6.0 - a2 * (1.0 / 120.0 - a2 * (1.0 / 5040.0))));
+      const double c = series_cos(angle), s = series_sin(angle);
       const bool turns = angle != 0.0;
       // a vector of the old bond plane brought into the current one: projected with its length kept, then turned
       auto carry = [&](double& ux, double& uy, double& uz) {

@@ -10,6 +10,7 @@
 #include "dem/neighbors/cell_grid.h"
 #include "dem/model.h"
 #include "dem/parallel.h"
+#include "dem/reorder.h"
 
 namespace rollsim::dem {
 
@@ -80,6 +81,10 @@ void BondList::sort_by_particles(size_t n) {
   // particles had been reordered by cell, bond k's ends lay anywhere, and the two loops were bound by cache misses
   // (in a `perf` profile of a settled bed of 321 000 bonds, the per-particle sum's loads were most of its samples).
   const size_t nb = size();
+  auto before = [&](size_t x, size_t y) { return i[x] < i[y] || (i[x] == i[y] && j[x] < j[y]); };
+  bool sorted = true;  // a reorder that kept the particles' order leaves them sorted: nothing to move
+  for (size_t b = 1; b < nb && sorted; ++b) sorted = !before(b, b - 1);
+  if (sorted) return;
   std::vector<std::int32_t> start(n + 1, 0);
   for (size_t b = 0; b < nb; ++b) ++start[static_cast<size_t>(i[b]) + 1];
   std::partial_sum(start.begin(), start.end(), start.begin());
@@ -91,45 +96,28 @@ void BondList::sort_by_particles(size_t n) {
     std::sort(perm.begin() + static_cast<std::ptrdiff_t>(q), perm.begin() + static_cast<std::ptrdiff_t>(first),
               [&](std::int32_t x, std::int32_t y) { return j[static_cast<size_t>(x)] < j[static_cast<size_t>(y)]; });
   }
-  bool sorted = true;
-  for (size_t b = 0; b < nb && sorted; ++b) sorted = perm[b] == static_cast<std::int32_t>(b);
-  if (sorted) return;
-  auto apply = [&](auto& v) {
-    std::remove_reference_t<decltype(v)> out(v.size());
-    for (size_t b = 0; b < nb; ++b) out[b] = v[static_cast<size_t>(perm[b])];
-    v.swap(out);
-  };
-  apply(i), apply(j), apply(normal_force), apply(shear_force), apply(twist_moment), apply(bending_moment);
-  apply(overburden_stress_Pa), apply(force_on_i), apply(torque_on_i), apply(torque_on_j), apply(broken_now);
+  reorder(perm);
+}
+
+void BondList::reorder(const std::vector<std::int32_t>& order) {
+  std::vector<ParticleIndex> si;
+  std::vector<double> sd;
+  std::vector<Vec3> sv;
+  std::vector<std::uint8_t> su;
+  gather_in_order(i, order, si), gather_in_order(j, order, si);
+  gather_in_order(normal_force, order, sd), gather_in_order(twist_moment, order, sd);
+  gather_in_order(overburden_stress_Pa, order, sd);
+  gather_in_order(shear_force, order, sv), gather_in_order(bending_moment, order, sv);
+  gather_in_order(force_on_i, order, sv), gather_in_order(torque_on_i, order, sv), gather_in_order(torque_on_j, order, sv);
+  gather_in_order(broken_now, order, su);
 }
 
 void BondList::remove_broken(size_t n, bool reindex) {
-  size_t w = 0;
-  for (size_t b = 0; b < size(); ++b) {
-    if (broken_now[b]) continue;
-    i[w] = i[b];
-    j[w] = j[b];
-    normal_force[w] = normal_force[b];
-    shear_force[w] = shear_force[b];
-    twist_moment[w] = twist_moment[b];
-    bending_moment[w] = bending_moment[b];
-    overburden_stress_Pa[w] = overburden_stress_Pa[b];
-    force_on_i[w] = force_on_i[b];
-    torque_on_i[w] = torque_on_i[b];
-    torque_on_j[w] = torque_on_j[b];
-    broken_now[w] = 0;
-    ++w;
-  }
-  for (auto* v : {&i, &j}) v->resize(w);
-  normal_force.resize(w);
-  shear_force.resize(w);
-  twist_moment.resize(w);
-  bending_moment.resize(w);
-  overburden_stress_Pa.resize(w);
-  force_on_i.resize(w);
-  torque_on_i.resize(w);
-  torque_on_j.resize(w);
-  broken_now.resize(w);
+  std::vector<std::int32_t> kept;  // in their order
+  kept.reserve(size());
+  for (size_t b = 0; b < size(); ++b)
+    if (!broken_now[b]) kept.push_back(static_cast<std::int32_t>(b));
+  reorder(kept);
   if (reindex) index(n);
 }
 
@@ -221,9 +209,7 @@ struct Spin {
     if (a == 0.0) {
       cos = 1.0, sin = 0.0;
     } else if (std::abs(a) <= kBondSeriesSpinLimit) {
-      const double a2 = a * a;
-      cos = 1.0 - a2 * (1.0 / 2.0 - a2 * (1.0 / 24.0 - a2 * (1.0 / 720.0)));
-      sin = a * (1.0 - a2 * (1.0 / 6.0 - a2 * (1.0 / 120.0 - a2 * (1.0 / 5040.0))));
+      cos = series_cos(a), sin = series_sin(a);
     } else {
       cos = std::cos(a), sin = std::sin(a);
     }
@@ -243,11 +229,12 @@ inline Vec3 carry_into_plane(const Vec3& v, const Vec3& n, const Spin& spin) {
   return u;
 }
 
-// The strengths of bond b: the pair's (moisture applied), plus confinement, times the rate factor at the bond's
-// strain rates (1/s); with neither effect exactly the pair's values, Pa.
-inline void bond_strengths(const BondProperties& prop, double overburden_Pa, double normal_rate, double shear_rate,
-                           double& sigma_c, double& tau_c) {
-  sigma_c = prop.normal_strength_Pa, tau_c = prop.shear_strength_Pa;
+// Whether a bond of these properties, formed under overburden_Pa, breaks at the stresses sigma and tau (Pa) and the
+// strain rates |v_n|/L and |v_t|/L (1/s): its strengths are the pair's (moisture applied), plus confinement, times
+// the rate factor; with neither effect exactly the pair's values.
+inline bool over_strength(const BondProperties& prop, double overburden_Pa, double sigma, double tau, double normal_rate,
+                          double shear_rate) {
+  double sigma_c = prop.normal_strength_Pa, tau_c = prop.shear_strength_Pa;
   if (prop.confinement_strength_ratio > 0.0) {
     sigma_c += prop.confinement_strength_ratio * overburden_Pa;
     tau_c += prop.confinement_strength_ratio * overburden_Pa;
@@ -257,6 +244,15 @@ inline void bond_strengths(const BondProperties& prop, double overburden_Pa, dou
     sigma_c *= rate_strength_factor(C, normal_rate, ref);
     tau_c *= rate_strength_factor(C, shear_rate, ref);
   }
+  return sigma > sigma_c || tau > tau_c;
+}
+
+// Bond b breaks: marked for removal, its forces zero.
+inline void mark_broken(BondList& bl, size_t b) {
+  bl.broken_now[b] = 1;
+  bl.force_on_i[b].setZero();
+  bl.torque_on_i[b].setZero();
+  bl.torque_on_j[b].setZero();
 }
 
 }  // namespace
@@ -291,13 +287,8 @@ bool evaluate_bond(const Model& model, const Particles& p, BondList& bl, size_t 
     mt -= wt * (prop.normal_stiffness_N_m3 * 0.5 * J * dt);
     const double sigma = -fn / A + 2.0 * mt.norm() * R / J;
     const double tau = ft.norm() / A + std::abs(mn) * R / J;
-    double sigma_c, tau_c;
-    bond_strengths(prop, bl.overburden_stress_Pa[b], std::abs(vn) / dist, vt.norm() / dist, sigma_c, tau_c);
-    if (sigma > sigma_c || tau > tau_c) {
-      bl.broken_now[b] = 1;
-      bl.force_on_i[b].setZero();
-      bl.torque_on_i[b].setZero();
-      bl.torque_on_j[b].setZero();
+    if (over_strength(prop, bl.overburden_stress_Pa[b], sigma, tau, std::abs(vn) / dist, vt.norm() / dist)) {
+      mark_broken(bl, b);
       return true;
     }
     bl.normal_force[b] = fn;
@@ -319,7 +310,6 @@ namespace {
 std::int64_t evaluate_bond_batch(const Model& model, const Particles& p, BondList& bl, size_t first, size_t last,
                                  double dt) {
   BondBatch batch;  // 25 kB on the thread's stack
-  const size_t nm = model.materials.size();
   for (size_t b = first; b < last; ++b) {
     const size_t i = static_cast<size_t>(bl.i[b]), j = static_cast<size_t>(bl.j[b]);
     const int l = batch.size++;
@@ -332,8 +322,7 @@ std::int64_t evaluate_bond_batch(const Model& model, const Particles& p, BondLis
     const Vec3& wj = p.angular_velocity[j];
     batch.wix[l] = wi.x(), batch.wiy[l] = wi.y(), batch.wiz[l] = wi.z();
     batch.wjx[l] = wj.x(), batch.wjy[l] = wj.y(), batch.wjz[l] = wj.z();
-    const BondProperties& prop =
-        model.pair_constants[static_cast<size_t>(p.material[i]) * nm + static_cast<size_t>(p.material[j])].bond;
+    const BondProperties& prop = model.pair(p.material[i], p.material[j]).bond;
     batch.bond_radius[l] = prop.radius_m;
     batch.normal_stiffness[l] = prop.normal_stiffness_N_m3, batch.shear_stiffness[l] = prop.shear_stiffness_N_m3;
     batch.fn[l] = bl.normal_force[b], batch.mn[l] = bl.twist_moment[b];
@@ -356,17 +345,11 @@ std::int64_t evaluate_bond_batch(const Model& model, const Particles& p, BondLis
         broken += evaluate_bond(model, p, bl, b, dt) ? 1 : 0;
         continue;
       }
-      const size_t i = static_cast<size_t>(bl.i[b]), j = static_cast<size_t>(bl.j[b]);
-      const BondProperties& prop =
-          model.pair_constants[static_cast<size_t>(p.material[i]) * nm + static_cast<size_t>(p.material[j])].bond;
-      double sigma_c, tau_c;
-      bond_strengths(prop, bl.overburden_stress_Pa[b], batch.normal_rate[l], batch.shear_rate[l], sigma_c, tau_c);
-      if (batch.sigma[l] > sigma_c || batch.tau[l] > tau_c) {
-        bl.broken_now[b] = 1;
+      const BondProperties& prop = model.pair(p.material[static_cast<size_t>(bl.i[b])], p.material[static_cast<size_t>(bl.j[b])]).bond;
+      if (over_strength(prop, bl.overburden_stress_Pa[b], batch.sigma[l], batch.tau[l], batch.normal_rate[l],
+                        batch.shear_rate[l])) {
+        mark_broken(bl, b);
         ++broken;
-        bl.force_on_i[b].setZero();
-        bl.torque_on_i[b].setZero();
-        bl.torque_on_j[b].setZero();
         continue;
       }
       bl.normal_force[b] = batch.fn[l];

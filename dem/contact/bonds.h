@@ -60,6 +60,8 @@ struct BondList {
   void remap(const std::vector<ParticleIndex>& order, size_t old_count);
   // Sorts the bonds by (i, j), every per-bond array with them, for particle_count particles (not re-indexed).
   void sort_by_particles(size_t particle_count);
+  // Every per-bond array gathered by order (bond indices; shorter than size() drops the others; not re-indexed).
+  void reorder(const std::vector<std::int32_t>& order);
   // Removes the bonds marked broken_now, keeping the order of the others; re-indexes unless told not to.
   void remove_broken(size_t particle_count, bool reindex = true);
 };

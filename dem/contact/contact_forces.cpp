@@ -83,6 +83,33 @@ inline void set_rolling_geometry(const Model& model, const Particles& p, const V
   }
 }
 
+// Whether listed pair kk (i, j), its centres dist2 = |x_i - x_j|^2 apart and its radii summing to radius_sum, is a
+// contact: touching, or with JKR apart within the JKR part's reach (parts/jkr_cohesion.h: EDEM's form attracts from
+// delta_c on approach, the hysteretic one holds a made contact down to it). Sets gamma, the contact's surface energy
+// (JKR only). A pair that stopped being a contact loses its history here. Shared by evaluate_pair and the batch's
+// gather, so that both list the same contacts.
+template <class Law>
+inline bool pair_in_contact(const Model& model, const Particles& p, PairList& pl, size_t i, size_t j, size_t kk,
+                            double dist2, double radius_sum, double& gamma) {
+  gamma = 0.0;
+  if (dist2 < radius_sum * radius_sum) {
+    if constexpr (Law::cohesion == CohesionPart::Jkr) gamma = contact_surface_energy(model, p, i, j);
+    return true;
+  }
+  if constexpr (Law::cohesion == CohesionPart::Jkr) {
+    if (JkrCohesion::may_hold_apart(model.law.jkr_convention, pl.touching[kk] != 0)) {
+      gamma = contact_surface_energy(model, p, i, j);
+      if (JkrCohesion::within_reach(model.pair(p.material[i], p.material[j]), gamma, pl.r_star[kk], dist2, radius_sum))
+        return true;
+    }
+  }
+  if (pl.touching[kk]) {  // contact broken: its history goes with it
+    pl.touching[kk] = 0;
+    pl.history[kk] = ContactHistory{};
+  }
+  return false;
+}
+
 // One pair of the half list at the current positions: updates its touching flag and history and, when the
 // pair is in contact, fills r and returns true.
 //
@@ -101,26 +128,8 @@ template <class Law>
   const double rsum = ri + rj;
   const bool was_touching = pl.touching[kk] != 0;
   const size_t pair_ij = static_cast<size_t>(p.material[i]) * nm + static_cast<size_t>(p.material[j]);
-  [[maybe_unused]] double gamma = 0.0;  // JKR: surface energy of this contact
-  if (dist2 >= rsum * rsum) {
-    // a JKR contact may exist apart, to the negative overlap delta_c (the JKR part's rules: parts/jkr_cohesion.h)
-    bool holds = false;
-    if constexpr (Law::cohesion == CohesionPart::Jkr) {
-      if (JkrCohesion::may_hold_apart(model.law.jkr_convention, was_touching)) {
-        gamma = contact_surface_energy(model, p, i, j);
-        holds = JkrCohesion::within_reach(model.pair_constants[pair_ij], gamma, pl.r_star[kk], dist2, rsum);
-      }
-    }
-    if (!holds) {
-      if (was_touching) {  // contact broken: its history goes with it
-        pl.touching[kk] = 0;
-        pl.history[kk] = ContactHistory{};
-      }
-      return false;
-    }
-  } else {
-    if constexpr (Law::cohesion == CohesionPart::Jkr) gamma = contact_surface_energy(model, p, i, j);
-  }
+  double gamma;  // JKR: surface energy of this contact
+  if (!pair_in_contact<Law>(model, p, pl, i, j, kk, dist2, rsum, gamma)) return false;
   const double dist = std::sqrt(dist2);
   const Vec3 nrm = d * (1.0 / dist);
   const double overlap = rsum - dist;
@@ -205,8 +214,7 @@ inline constexpr bool kBatched = Law::normal == NormalPart::Hertz &&
                                  (Law::rolling == RollingPart::None ||
                                   Law::rolling == RollingPart::ConstantDirectionalTorque);
 
-// Puts pair kk of row i in the batch if it is a contact (touching, or with JKR within its reach apart: the same rules
-// as evaluate_pair's); a pair that stopped being one loses its history here.
+// Puts pair kk of row i in the batch if it is a contact (pair_in_contact, as evaluate_pair).
 template <class Law>
 inline void add_to_batch(const Model& model, const Particles& p, const Vec3* clump_com, PairList& pl, size_t i,
                          size_t kk, HertzMindlinBatch& b) {
@@ -215,27 +223,8 @@ inline void add_to_batch(const Model& model, const Particles& p, const Vec3* clu
   const double ri = p.radius[i], rj = p.radius[j];
   const double rsum = ri + rj;
   const double dist2 = d.squaredNorm();
-  [[maybe_unused]] double gamma = 0.0;  // JKR: the contact's surface energy
-  if (dist2 >= rsum * rsum) {
-    bool holds = false;
-    if constexpr (Law::cohesion == CohesionPart::Jkr) {
-      if (JkrCohesion::may_hold_apart(model.law.jkr_convention, pl.touching[kk] != 0)) {
-        gamma = contact_surface_energy(model, p, i, j);
-        const size_t pair_ij =
-            static_cast<size_t>(p.material[i]) * model.materials.size() + static_cast<size_t>(p.material[j]);
-        holds = JkrCohesion::within_reach(model.pair_constants[pair_ij], gamma, pl.r_star[kk], dist2, rsum);
-      }
-    }
-    if (!holds) {
-      if (pl.touching[kk]) {  // contact broken: its history goes with it
-        pl.touching[kk] = 0;
-        pl.history[kk] = ContactHistory{};
-      }
-      return;
-    }
-  } else {
-    if constexpr (Law::cohesion == CohesionPart::Jkr) gamma = contact_surface_energy(model, p, i, j);
-  }
+  double gamma;  // JKR: the contact's surface energy
+  if (!pair_in_contact<Law>(model, p, pl, i, j, kk, dist2, rsum, gamma)) return;
   const int l = b.size++;
   if constexpr (Law::cohesion == CohesionPart::Jkr) b.surface_energy[l] = gamma;
   if (b.body_arms) {
@@ -323,8 +312,8 @@ struct CrossPairsInBatch {
 // Phase 1: the block's cross pairs, results kept per pair.
 template <class Law>
 [[gnu::flatten]] void cross_pairs_of_block(const Model& model, const Particles& p, const Vec3* clump_com, PairList& pl,
-                                           RowBlock b, HertzMindlinBatch& batch, bool use_batch) {
-  if constexpr (kBatched<Law>) if (use_batch) {
+                                           RowBlock b, HertzMindlinBatch& batch) {
+  if constexpr (kBatched<Law>) {
     auto keep = [&](int l, const Vec3& f, const Vec3& ti, const Vec3& tj) {
       const size_t kk = static_cast<size_t>(batch.pair[l]);
       pl.force_on_i[kk] = f;
@@ -351,7 +340,7 @@ template <class Law>
 // rows, scattered.
 template <class Law>
 [[gnu::flatten]] void pairs_of_block(const Model& model, Particles& p, const Vec3* clump_com, PairList& pl, RowBlock b,
-                                     HertzMindlinBatch& batch, bool use_batch) {
+                                     HertzMindlinBatch& batch) {
   const std::int32_t first_pair = pl.row_start[b.begin];
   for (size_t j = b.begin; j < b.end; ++j) {
     double fx = p.mass[j] * model.gravity.x(), fy = p.mass[j] * model.gravity.y(), fz = p.mass[j] * model.gravity.z();
@@ -369,7 +358,7 @@ template <class Law>
     p.force[j] = Vec3(fx, fy, fz);
     p.torque[j] = Vec3(tx, ty, tz);
   }
-  if constexpr (kBatched<Law>) if (use_batch) {
+  if constexpr (kBatched<Law>) {
     auto scatter = [&](int l, const Vec3& f, const Vec3& ti, const Vec3& tj) {
       const size_t i = static_cast<size_t>(batch.i[l]), j = static_cast<size_t>(batch.j[l]);
       p.force[i] += f;
@@ -552,7 +541,6 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
   }
   // the batch kernel serves spheres and clod members alike; with EDEM's rolling convention a clod member's rolling
   // arm is its clod's (set_rolling_geometry), which the gather then computes per pair (body_arms)
-  const bool use_batch = kBatched<Law>;
   const bool body_arms = Law::rolling == RollingPart::ConstantDirectionalTorque && !s.clumps.empty() &&
                          model.law.rolling_convention == RollingConvention::Edem;
   const Vec3* clump_com = s.clumps.position.data();
@@ -567,10 +555,10 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
     if (!tuned) equal.prepare(omp_get_num_threads());
     const auto [row_begin, row_end] = (tuned ? blocks : equal).rows(pl.row_start, static_cast<size_t>(n), t);
     const RowBlock block{row_begin, row_end};
-    HertzMindlinBatch batch;  // 20 kB on the thread's stack
+    HertzMindlinBatch batch;  // 22 kB on the thread's stack
     batch.shared = shared_constants;
     batch.body_arms = body_arms;
-    cross_pairs_of_block<Law>(model, p, clump_com, pl, block, batch, use_batch);
+    cross_pairs_of_block<Law>(model, p, clump_com, pl, block, batch);
     if (tuned) cross_done[static_cast<size_t>(t)].store(1, std::memory_order_release);
     // the block's wall contacts while the earlier blocks finish their cross pairs; kept, and added after the
     // pairs (the fixed order: pairs, then walls)
@@ -591,7 +579,7 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
     } else {
 #pragma omp barrier
     }
-    pairs_of_block<Law>(model, p, clump_com, pl, block, batch, use_batch);
+    pairs_of_block<Law>(model, p, clump_com, pl, block, batch);
     // the block's particles are complete (only earlier rows reach them): walls, then the closing half kick
     for (const WallWrench& w : walls) {
       p.force[w.particle] += w.force;

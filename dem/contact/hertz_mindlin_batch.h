@@ -141,7 +141,7 @@ template <RollingPart Rolling, RollingConvention Conv, bool kShared, BatchCohesi
       fn_elastic = adhesive ? f_jkr : 4.0 / 3.0 * E_star * a_hertz * overlap_hertz;
       // EDEM: the repulsive part 4 E* a^3 / (3 R*); hysteretic: 2 F_pull-off (parts/jkr_cohesion.h)
       const double offset = Cohesion == BatchCohesion::JkrEdem
-                                ? 4.0 * E_star * a_jkr * a_jkr * a_jkr / (3.0 * R_star) - f_jkr
+                                ? kernels::jkr_repulsive_force(E_star, R_star, a_jkr) - f_jkr
                                 : 2.0 * kernels::jkr_pull_off_force(R_star, gamma_jkr);
       friction_offset = adhesive ? offset : 0.0;
     } else {
@@ -243,32 +243,32 @@ template <RollingPart Rolling, RollingConvention Conv, bool kShared, BatchCohesi
 // may be apart down to delta_c. dt: s.
 template <RollingPart Rolling, BatchCohesion Cohesion = BatchCohesion::None>
 inline void evaluate_hertz_mindlin_batch(HertzMindlinBatch& b, RollingConvention conv, double dt) {
-  auto with = [&](auto c) {
+  // arms: the clods' rolling arms from the caller (EDEM's convention with rigid clumps only)
+  auto with = [&](auto c, auto arms) {
     constexpr RollingConvention C = decltype(c)::value;
+    constexpr bool kBodyArms = decltype(arms)::value;
     if (b.shared != nullptr)
-      evaluate_hertz_mindlin_lanes<Rolling, C, true, Cohesion>(b, dt);
+      evaluate_hertz_mindlin_lanes<Rolling, C, true, Cohesion, kBodyArms>(b, dt);
     else
-      evaluate_hertz_mindlin_lanes<Rolling, C, false, Cohesion>(b, dt);
+      evaluate_hertz_mindlin_lanes<Rolling, C, false, Cohesion, kBodyArms>(b, dt);
   };
   if constexpr (Rolling == RollingPart::None) {
-    with(std::integral_constant<RollingConvention, RollingConvention::Relative>{});  // no rolling: one copy
+    with(std::integral_constant<RollingConvention, RollingConvention::Relative>{}, std::false_type{});  // no rolling
   } else {
     switch (conv) {
-      case RollingConvention::Edem:
-        if (b.body_arms) {  // rigid clods: the arms to the bodies' centres of mass, from the caller
-          if (b.shared != nullptr)
-            evaluate_hertz_mindlin_lanes<Rolling, RollingConvention::Edem, true, Cohesion, true>(b, dt);
-          else
-            evaluate_hertz_mindlin_lanes<Rolling, RollingConvention::Edem, false, Cohesion, true>(b, dt);
-          break;
-        }
-        with(std::integral_constant<RollingConvention, RollingConvention::Edem>{});
+      case RollingConvention::Edem: {
+        constexpr std::integral_constant<RollingConvention, RollingConvention::Edem> edem{};
+        if (b.body_arms)  // rigid clods: the arms to the bodies' centres of mass
+          with(edem, std::true_type{});
+        else
+          with(edem, std::false_type{});
         break;
+      }
       case RollingConvention::Liggghts:
-        with(std::integral_constant<RollingConvention, RollingConvention::Liggghts>{});
+        with(std::integral_constant<RollingConvention, RollingConvention::Liggghts>{}, std::false_type{});
         break;
       case RollingConvention::Relative:
-      default: with(std::integral_constant<RollingConvention, RollingConvention::Relative>{}); break;
+      default: with(std::integral_constant<RollingConvention, RollingConvention::Relative>{}, std::false_type{}); break;
     }
   }
 }

@@ -34,9 +34,15 @@ namespace rollsim::dem::kernels {
   return halley(halley(halley(y)));
 }
 
+// The repulsive (Hertzian) part of the JKR force at contact radius a, 4 E* a^3 / (3 R*): EDEM's normal force for the
+// Coulomb and rolling limits of a JKR contact   [N]
+inline double jkr_repulsive_force(double E_star, double R_star, double a) {
+  return 4.0 * E_star * a * a * a / (3.0 * R_star);
+}
+
 // JKR normal force at contact radius a   [N]
 inline double jkr_force(double E_star, double R_star, double gamma, double a) {
-  return -4.0 * std::sqrt(std::numbers::pi * gamma * E_star) * a * std::sqrt(a) + 4.0 * E_star * a * a * a / (3.0 * R_star);
+  return -4.0 * std::sqrt(std::numbers::pi * gamma * E_star) * a * std::sqrt(a) + jkr_repulsive_force(E_star, R_star, a);
 }
 
 // Overlap at contact radius a   [m]

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <numbers>
 #include <random>
 
 #include "dem/contact/bond_batch.h"
@@ -15,13 +16,10 @@ using namespace rollsim::dem;
 
 namespace {
 
+constexpr double kBondRadius = 0.0035;  // m
+
 BondProperties random_bond_properties(bool effects) {
-  BondProperties b;
-  b.normal_stiffness_N_m3 = 1.65e8;
-  b.shear_stiffness_N_m3 = 1.2e8;
-  b.normal_strength_Pa = 6.0e4;
-  b.shear_strength_Pa = 8.0e4;
-  b.radius_m = 0.0035;
+  BondProperties b = fixtures::bond(1.65e8, 1.2e8, 6.0e4, 8.0e4, kBondRadius);
   if (effects) {
     b.confinement_strength_ratio = 0.3;
     b.confinement_bulk_density_kg_m3 = 1300.0;
@@ -60,14 +58,17 @@ Bed random_bonds(unsigned seed, bool effects) {
     for (int e = 0; e < 2; ++e) {
       const size_t q = p.size() - 1 - static_cast<size_t>(e);
       p.velocity[q] = vec(k % 5 == 0 ? 0.5 : 0.01);
-      // spins: none, slow (the series), and fast enough that the step's angle passes 0.01 rad (the scalar law)
-      p.angular_velocity[q] = k % 7 == 0 ? Vec3(Vec3::Zero()) : vec(k % 4 == 0 ? 400.0 : 2.0);
+      // spins: none, slow (the series), and fast about the bond's axis, so that the step's angle passes 0.01 rad
+      // (the scalar law)
+      p.angular_velocity[q] = k % 7 == 0   ? Vec3(Vec3::Zero())
+                              : k % 4 == 0 ? Vec3(axis * (200.0 + 300.0 * pos(rng)) + vec(50.0))
+                                           : vec(2.0);
     }
     BondList& bl = bed.state.bonds;
     bl.add(2 * k, 2 * k + 1, /*overburden=*/effects ? 2000.0 * pos(rng) : 0.0);
     const size_t b = bl.size() - 1;
     const double level = k % 3 == 0 ? 0.0 : k % 3 == 1 ? 0.05 : 2.5;  // of a force that reaches the strength
-    const double R = 0.0035, A = 3.14159 * R * R;
+    const double A = std::numbers::pi * kBondRadius * kBondRadius;
     bl.normal_force[b] = level * 6.0e4 * A * u(rng);
     bl.shear_force[b] = vec(level * 8.0e4 * A * 0.5);
     bl.twist_moment[b] = level * 1e-4 * u(rng);
@@ -90,9 +91,11 @@ void check(unsigned seed, bool effects, bool advance) {
   // the reference first, bond by bond (it marks the broken ones without removing them)
   int broke = 0, fast = 0;
   for (size_t b = 0; b < reference.state.bonds.size(); ++b) broke += evaluate_bond(reference.model, reference.state.particles, reference.state.bonds, b, dt);
-  for (size_t q = 0; q < batched.state.particles.size(); q += 2) {
-    const Vec3 w = batched.state.particles.angular_velocity[q] + batched.state.particles.angular_velocity[q + 1];
-    fast += 0.5 * w.norm() * batched.model.time_step_s > kBondSeriesSpinLimit;  // some of these spin about the axis
+  for (size_t q = 0; q < batched.state.particles.size(); q += 2) {  // the pair's spin about its axis over the step
+    const Particles& p = batched.state.particles;
+    const Vec3 n = (p.position[q] - p.position[q + 1]).normalized();
+    const double angle = 0.5 * (p.angular_velocity[q] + p.angular_velocity[q + 1]).dot(n) * batched.model.time_step_s;
+    fast += std::abs(angle) > kBondSeriesSpinLimit;
   }
   // the batched law keeps the broken bonds' forces at zero and removes them at the end: compare before the removal by
   // reading the bonds that stay against the reference's unbroken ones, in order
@@ -117,11 +120,11 @@ void check(unsigned seed, bool effects, bool advance) {
     ++g;
   }
   EXPECT_EQ(g, got.size());
-  std::printf("%d of %zu bonds broke, %d pairs spin past the series range\n", broke, want.size(), fast);
+  std::printf("%d of %zu bonds broke, %d spin past the series range about their axis\n", broke, want.size(), fast);
   if (advance) {
     EXPECT_GT(broke, 10) << "bonds that break";
     EXPECT_LT(broke, 100);
-    EXPECT_GT(fast, 10) << "bonds spinning beyond the series' range";
+    EXPECT_GT(fast, 10) << "bonds spinning beyond the series' range (the scalar law's)";
   }
 }
 

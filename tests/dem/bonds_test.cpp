@@ -28,16 +28,6 @@ size_t index_of(const Particles& p, ParticleId id) {
   return 0;
 }
 
-BondProperties test_bond(double Sn, double St, double sigma_c, double tau_c, double R_B) {
-  BondProperties b;
-  b.normal_stiffness_N_m3 = Sn;
-  b.shear_stiffness_N_m3 = St;
-  b.normal_strength_Pa = sigma_c;
-  b.shear_strength_Pa = tau_c;
-  b.radius_m = R_B;
-  return b;
-}
-
 Model bonded_model(const BondProperties& bond, double restitution, double friction, double dt) {
   PairProperties props{restitution, friction, 0.0, 0.0, bond};
   ContactLaw law = fixtures::law(DampingPart::HertzRestitution, TangentialPart::MindlinNoSlip, RollingPart::None);
@@ -81,7 +71,7 @@ std::vector<Sample> pull(const BondProperties& bond, const Vec3& velocity, std::
 
 TEST(Bonds, AxialStiffnessIsSnA) {
   const double Sn = 2.1e8, R_B = 0.004, A = pi * R_B * R_B;
-  const auto path = pull(test_bond(Sn, 3.0e8, 1e9, 1e9, R_B), Vec3(1e-3, 0, 0), 500, 1e-5);
+  const auto path = pull(fixtures::bond(Sn, 3.0e8, 1e9, 1e9, R_B), Vec3(1e-3, 0, 0), 500, 1e-5);
   const Sample& last = path.back();
   const double k = -last.force.x() / last.displacement;
   std::printf("bond axial stiffness %.6e N/m, S_n A = %.6e N/m (error %.2e %%)\n", k, Sn * A, 100 * (k / (Sn * A) - 1));
@@ -92,7 +82,7 @@ TEST(Bonds, AxialStiffnessIsSnA) {
 TEST(Bonds, ShearStiffnessIsStA) {
   const double St = 3.0e8, R_B = 0.004, A = pi * R_B * R_B;
   // 5 um of shear on a 10 mm bond: the axis turns by 5e-4 rad, a second-order effect
-  const auto path = pull(test_bond(2.1e8, St, 1e9, 1e9, R_B), Vec3(0, 1e-3, 0), 500, 1e-5);
+  const auto path = pull(fixtures::bond(2.1e8, St, 1e9, 1e9, R_B), Vec3(0, 1e-3, 0), 500, 1e-5);
   const Sample& last = path.back();
   const double k = -last.force.y() / last.displacement;
   std::printf("bond shear stiffness %.6e N/m, S_t A = %.6e N/m (error %.2e %%)\n", k, St * A, 100 * (k / (St * A) - 1));
@@ -102,7 +92,7 @@ TEST(Bonds, ShearStiffnessIsStA) {
 TEST(Bonds, TensionBreakAtSigmaC) {
   const double Sn = 1e9, R_B = 0.004, A = pi * R_B * R_B, sigma_c = 2e5;
   // break at a stretch of sigma_c / S_n = 0.2 mm, reached in 2000 steps
-  const auto path = pull(test_bond(Sn, Sn, sigma_c, 10 * sigma_c, R_B), Vec3(1e-2, 0, 0), 3000, 1e-5);
+  const auto path = pull(fixtures::bond(Sn, Sn, sigma_c, 10 * sigma_c, R_B), Vec3(1e-2, 0, 0), 3000, 1e-5);
   size_t last_held = 0;
   while (last_held + 1 < path.size() && path[last_held + 1].broken == 0) ++last_held;
   ASSERT_LT(last_held + 1, path.size()) << "the bond never broke";
@@ -117,7 +107,7 @@ TEST(Bonds, TensionBreakAtSigmaC) {
 TEST(Bonds, ShearBreakAtTauC) {
   const double St = 1e9, R_B = 0.004, A = pi * R_B * R_B, tau_c = 1e5;
   // break at a shear displacement of tau_c / S_t = 0.1 mm (axis turned by 0.01 rad)
-  const auto path = pull(test_bond(St, St, 10 * tau_c, tau_c, R_B), Vec3(0, 1e-2, 0), 2000, 1e-5);
+  const auto path = pull(fixtures::bond(St, St, 10 * tau_c, tau_c, R_B), Vec3(0, 1e-2, 0), 2000, 1e-5);
   size_t last_held = 0;
   while (last_held + 1 < path.size() && path[last_held + 1].broken == 0) ++last_held;
   ASSERT_LT(last_held + 1, path.size()) << "the bond never broke";
@@ -139,7 +129,7 @@ TEST(Bonds, ChainBendsLikeAnEulerBernoulliCantilever) {
   const int N = 10;
   const double L0 = 2.02 * kRadius, L = N * L0, R_B = kRadius, Sn = 1e8;
   const double J = 0.5 * pi * std::pow(R_B, 4), EI = Sn * 0.5 * J * L0;
-  Model m = bonded_model(test_bond(Sn, Sn, 1e12, 1e12, R_B), 0.5, 0.5, 1e-4);
+  Model m = bonded_model(fixtures::bond(Sn, Sn, 1e12, 1e12, R_B), 0.5, 0.5, 1e-4);
   m.law.bond_contact_radius_factor = 1.2;  // neighbours at 2.02 r bond, next neighbours at 4.04 r do not
   State s;
   for (int k = 0; k <= N; ++k) s.particles.add(k, Vec3(k * L0, 0, 0), kRadius, 2680.0, 0, /*body=*/0);
@@ -179,7 +169,7 @@ namespace {
 std::pair<double, std::int64_t> unconfined_compressive_strength(double sigma_c) {
   const int cells = 3;
   const double a = 2 * std::sqrt(2.0) * kRadius;  // FCC lattice constant: nearest neighbours touch
-  Model m = bonded_model(test_bond(1e9, 1e9, sigma_c, sigma_c, kRadius), 0.5, 0.3, 1e-5);
+  Model m = bonded_model(fixtures::bond(1e9, 1e9, sigma_c, sigma_c, kRadius), 0.5, 0.3, 1e-5);
   State s;
   const Vec3 basis[4] = {Vec3(0, 0, 0), Vec3(0.5, 0.5, 0), Vec3(0.5, 0, 0.5), Vec3(0, 0.5, 0.5)};
   std::int64_t id = 0;
@@ -240,7 +230,7 @@ TEST(Bonds, UnconfinedCompressiveStrengthGrowsWithSigmaC) {
 TEST(Bonds, BrokenBondCountsGoToTheRunFile) {
   const auto file = std::filesystem::temp_directory_path() / "rollsim_bond_series_test.h5";
   const double Sn = 1e9, R_B = 0.004, sigma_c = 2e5;
-  Model m = bonded_model(test_bond(Sn, Sn, sigma_c, 10 * sigma_c, R_B), 0.5, 0.5, 1e-5);
+  Model m = bonded_model(fixtures::bond(Sn, Sn, sigma_c, 10 * sigma_c, R_B), 0.5, 0.5, 1e-5);
   // a row of 5 spheres (1 um apart) moved apart at prescribed speeds: the four bonds stretch at 0.01, 0.02, 0.03 and
   // 0.04 m/s and break one after the other (at a stretch of sigma_c / S_n = 0.2 mm)
   State s;

@@ -81,12 +81,7 @@ std::string distribution(const DropResult& r, const ClodTemplate& t) {
 }  // namespace
 
 TEST(ClodBreakage, NinetyMillimetreClodStaysWholeBelowAThresholdHeightAndBreaksAbove) {
-  BondProperties bond;
-  bond.normal_stiffness_N_m3 = 1e8;
-  bond.shear_stiffness_N_m3 = 1e8;
-  bond.normal_strength_Pa = 5e4;
-  bond.shear_strength_Pa = 5e4;
-  bond.radius_m = 0.004;
+  const BondProperties bond = fixtures::bond(1e8, 1e8, 5e4, 5e4, 0.004);
   const ClodTemplate& t = clod_90mm();
   std::printf("90 mm clod: %zu spheres of 10 mm, solid fraction %.3f\n", t.size(), t.solid_fraction());
   // "whole": the largest piece keeps at least 80 % of the clod

@@ -23,6 +23,17 @@ inline Model two_material_model(const PairProperties& props, const ContactLaw& l
   return m;
 }
 
+// A parallel bond: stiffnesses S_n, S_t (N/m^3), strengths sigma_c, tau_c (Pa), disc radius R_B (m); no effects.
+inline BondProperties bond(double Sn, double St, double sigma_c, double tau_c, double R_B) {
+  BondProperties b;
+  b.normal_stiffness_N_m3 = Sn;
+  b.shear_stiffness_N_m3 = St;
+  b.normal_strength_Pa = sigma_c;
+  b.shear_strength_Pa = tau_c;
+  b.radius_m = R_B;
+  return b;
+}
+
 inline ContactLaw law(DampingPart d, TangentialPart t, RollingPart r) {
   ContactLaw l;
   l.damping = d;

@@ -46,7 +46,7 @@ struct JkrCohesion {
     if (convention == JkrConvention::Edem) {
       // EDEM: the Coulomb and rolling limits take the repulsive part of the JKR force, 4 E* a^3 / (3 R*); at zero
       // load it is 4 F_pull-off, twice the 2 F_pull-off of the hysteretic form's |F + 2 F_pull-off|
-      r.fn_friction_offset = 4.0 * c.E_star * a * a * a / (3.0 * g.R_star) - r.fn_elastic;
+      r.fn_friction_offset = kernels::jkr_repulsive_force(c.E_star, g.R_star, a) - r.fn_elastic;
     } else {
       // Thornton & Yin (1991), as LAMMPS granular does: |F_n + 2 F_pull-off| >= F_pull-off > 0 on the stable
       // branch, so an adhesive contact resists sliding and rolling even at zero or tensile load
