@@ -70,6 +70,15 @@ class Pipeline {
     return out;
   }
 
+  // The stage's whole design `copies` times (replicate_design), said in its title: "..., 30 runs" becomes
+  // "..., 30 runs x 4 replicates = 120 runs".
+  static void replicate(StageResult& stage, int copies) {
+    if (copies <= 1) return;
+    const Eigen::Index once = stage.design.runs();
+    replicate_design(stage.design, copies);
+    stage.title += fmt::format(" x {} replicates = {} runs", copies, once * copies);
+  }
+
   // Design on the active factors -> design.csv -> sweep (inactive factors fixed at their centre) -> results.
   support::CsvTable sweep(StageResult& stage, int stage_index, const std::map<std::string, std::string>& extra_sets = {}) {
     std::filesystem::create_directories(stage.dir);
@@ -148,6 +157,7 @@ class Pipeline {
       stage.title = fmt::format("Screening: two-level factorial, {} runs", stage.design.runs());
     }
     if (cfg.centre_points > 0) add_centre_points(stage.design, cfg.centre_points);
+    replicate(stage, cfg.replicates);
     stage.results = sweep(stage, folder_index());
     stage.fit = fit(stage, ModelOrder::linear);
     // Keep the factors whose main effect is significant; the others stay at their centre from now on.
@@ -294,6 +304,7 @@ class Pipeline {
       add_centre_points(stage.design, cfg.centre_points);
       stage.title = fmt::format("Response surface: {}-level factorial, {} runs", cfg.levels, stage.design.runs());
     }
+    replicate(stage, cfg.replicates);
     stage.results = sweep(stage, folder_index());
     stage.fit = fit(stage, cfg.model);
     OptimizationRequest request;

@@ -17,8 +17,16 @@ using support::expect_keys;
 using support::Range;
 using Section = support::YamlSection;
 
+// How many times a stage's whole design is run (`replicates`, default 1): a response that scatters between
+// seeds (a pile's packing) needs replicates at every point, not only at the centre.
+int read_replicates(const Section& s) {
+  const int replicates = s.optional<int>("replicates", 1);
+  if (replicates < 1) s.fail("replicates", fmt::format("replicates must be at least 1 (got {})", replicates));
+  return replicates;
+}
+
 ScreeningStage read_screening(const Section& s) {
-  expect_keys(s, {"design", "runs", "generators", "fraction", "centre_points", "significance"});
+  expect_keys(s, {"design", "runs", "generators", "fraction", "centre_points", "replicates", "significance"});
   ScreeningStage stage;
   stage.design = s.optional<std::string>("design", stage.design);
   if (stage.design != "plackett_burman" && stage.design != "fractional_factorial" && stage.design != "full_factorial") {
@@ -28,6 +36,7 @@ ScreeningStage read_screening(const Section& s) {
   stage.generators = s.optional<std::vector<std::string>>("generators", {});
   stage.fraction = s.optional<int>("fraction", 1);
   stage.centre_points = s.optional<int>("centre_points", 0);
+  stage.replicates = read_replicates(s);
   stage.significance = s.optional<double>("significance", stage.significance);
   if (!(stage.significance > 0.0 && stage.significance < 1.0)) s.fail("significance", "significance must be in (0, 1)");
   return stage;
@@ -54,7 +63,7 @@ SteepestAscentStage read_path(const Section& s) {
 }
 
 ResponseSurfaceStage read_surface(const Section& s) {
-  expect_keys(s, {"design", "alpha", "centre_points", "levels", "model"});
+  expect_keys(s, {"design", "alpha", "centre_points", "levels", "model", "replicates"});
   ResponseSurfaceStage stage;
   stage.design = s.optional<std::string>("design", stage.design);
   if (stage.design != "central_composite" && stage.design != "box_behnken" && stage.design != "full_factorial") {
@@ -68,6 +77,7 @@ ResponseSurfaceStage read_surface(const Section& s) {
   }
   stage.centre_points = s.optional<int>("centre_points", stage.centre_points);
   stage.levels = s.optional<int>("levels", stage.levels);
+  stage.replicates = read_replicates(s);
   return stage;
 }
 

@@ -28,6 +28,7 @@ struct ScreeningStage {
   std::vector<std::string> generators;     // fractional factorial (empty: the textbook ones for `fraction`)
   int fraction = 1;
   int centre_points = 0;
+  int replicates = 1;                      // the whole design run this many times, each run at its own seed
   double significance = 0.05;              // factors with p below this stay active
 };
 
@@ -44,6 +45,7 @@ struct ResponseSurfaceStage {
   AlphaChoice alpha;
   int centre_points = 5;
   int levels = 3;                            // for full_factorial
+  int replicates = 1;                        // the whole design run this many times, each run at its own seed
   ModelOrder model = ModelOrder::quadratic;
 };
 

@@ -148,7 +148,11 @@ PileAngle measure_pile_angle(std::span<const Vec3> positions_m, std::span<const 
         f.points.push_back(a.boundary[k]);
     }
     f.detached_columns = static_cast<std::size_t>(side < 0 ? k + 1 : n - k);
-    if (o.fit_points == PileFitPoints::contour && pile.size() > 1) {
+    // With one flank asked for (a box test: the side the baffle opened), a crest with nothing beyond it is a fill
+    // that stood where the baffle held it: its face comes straight down from the crest column, 90 deg, not "no
+    // angle". With both flanks, a side without columns is the edge of what was seen, not a face.
+    const bool face_at_crest = o.flanks != PileFlanks::both;
+    if (o.fit_points == PileFitPoints::contour && (pile.size() > 1 || face_at_crest)) {
       // the contour comes down to the plate at the toe's outer edge, as it does in a photograph: a block that
       // stands alone still shows its face
       f.points = contour_points(pile, side, o.column_width_m, o.contour_step_m.value_or(0.25 * o.column_width_m),

@@ -19,6 +19,7 @@ struct Design {
   std::vector<std::string> dummy_names;  // Plackett-Burman columns left unassigned (their effects estimate error)
   Eigen::MatrixXd dummy_coded;           // runs x dummies
   std::vector<int> run_order;          // run_order[i]: standard-order index (0-based) of the i-th run to make
+  std::vector<int> block;              // per run: its replicate of the design (1-based); empty: one replicate
 
   Eigen::Index runs() const { return coded.rows(); }
   Eigen::MatrixXd real() const;        // runs x factors in real units, standard order
@@ -36,6 +37,12 @@ void randomize_run_order(Design& design, std::uint64_t seed);
 std::string design_csv_text(const Design& design);
 void write_design_csv(const Design& design, const std::filesystem::path& path);
 
+// The whole design repeated `copies` times (each run of it at `copies` seeds, as a replicated design is in
+// Design-Expert): the copies follow each other in standard order, so that the first `runs()` rows are one whole
+// design and a calibration stopped part-way has whole replicates; `block` numbers them. The replicates give the fit
+// its pure error at every point, which a chaotic response (one packing of a pile) needs at more than the centre.
+// copies 1 leaves the design as it is.
+void replicate_design(Design& design, int copies);
 // Appends n centre runs.
 void add_centre_points(Design& design, int count);
 

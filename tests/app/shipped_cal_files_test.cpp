@@ -97,6 +97,10 @@ TEST(ShippedCalFiles, TheStackingCalibrationRunsEndToEnd) {
   EXPECT_EQ(calibrate(dir, "stacking_angle_jkr.cal.yaml", "stacking_chain.yaml", kStackingScene, "2-verification"),
             4u);  // verify.replicates
   EXPECT_TRUE(fs::exists(dir / "out" / "1-response-surface" / "fit.json"));
+  // the CAL file's replicated design: its 30 runs at 4 seeds, each its own
+  const std::string design = read_text(dir / "out" / "1-response-surface" / "design.csv");
+  EXPECT_EQ(std::count(design.begin(), design.end(), '\n'), 1 + 120);
+  EXPECT_NE(design.find(",centre,4,"), std::string::npos);
 }
 
 TEST(ShippedCalFiles, TheFirmnessCalibrationRunsEndToEnd) {

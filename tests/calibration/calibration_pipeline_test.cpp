@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <fstream>
+#include <cmath>
+#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -179,6 +181,62 @@ TEST_F(Calibrate, TheWholeCurveIsFittedByWeightedLeastSquaresAndVerified) {
   const std::string report = support::read_text_file(result.report);
   EXPECT_NE(report.find("Result of the whole-curve fit"), std::string::npos);
   EXPECT_NE(report.find("`needle.deeper_kPa`"), std::string::npos);
+}
+
+// A replicated response-surface design (the pile's angle scatters between packings): each of the CCD's runs at
+// three seeds, every run its own seed, the fit's pure error from all the replicates (df = runs - distinct
+// points) and the lack of fit tested against it; the noise's sd comes back as the pure error's root mean square.
+TEST_F(Calibrate, ReplicatedDesignRunsEveryPointAtItsOwnSeedsAndTakesPureErrorFromThem) {
+  scene({{"pile.angle_deg", "15 + 40 * mu_s + 20 * mu_r - 10 * (mu_s - 0.6) ^ 2"}}, 0.0, 1.5);
+  write("pile.cal.yaml", R"(name: replicated stacking calibration
+scene: scene.yaml
+response: {key: pile.angle_deg, name: angle_deg}
+target: {value: 39.0}
+jobs: 2
+factors:
+  - {name: mu_s, key: mu_s, low: 0.3, high: 0.9}
+  - {name: mu_r, key: mu_r, low: 0.05, high: 0.15}
+response_surface: {design: central_composite, alpha: rotatable, centre_points: 3, replicates: 3}
+verify: {replicates: 2}
+bootstrap: {replicates: 50}
+)");
+  const CalibrationSpec spec = read_calibration_spec(path("pile.cal.yaml"));
+  EXPECT_EQ(spec.response_surface.replicates, 3);
+  CalibrationRunOptions options;
+  options.out_dir = path("out");
+  options.runner = sweep_testing::fake_runner();
+  const CalibrationResult result = run_calibration(spec, options);
+  const StageResult& surface = result.stages[0];
+  ASSERT_EQ(surface.kind, "response_surface");
+  EXPECT_EQ(surface.design.runs(), 33);  // (4 factorial + 4 axial + 3 centre) x 3
+  EXPECT_NE(surface.title.find("11 runs x 3 replicates = 33 runs"), std::string::npos) << surface.title;
+  const auto seeds = surface.results.numbers(surface.results.column("seed"));
+  EXPECT_EQ(std::set<double>(seeds.begin(), seeds.end()).size(), 33u);
+  EXPECT_EQ(surface.results.number(32, surface.results.column("block")), 3.0);
+  const AnovaTable& anova = surface.fit->anova;
+  ASSERT_TRUE(anova.pure_error.has_value());
+  ASSERT_TRUE(anova.lack_of_fit.has_value());
+  EXPECT_EQ(anova.pure_error->df, 33 - 9);  // 9 distinct points: 4 factorial, 4 axial, the centre
+  EXPECT_EQ(anova.lack_of_fit->df, 9 - 6);  // distinct points less the quadratic's 6 terms
+  EXPECT_NEAR(std::sqrt(*anova.pure_error->ms), 1.5, 0.6);
+  EXPECT_GT(*anova.lack_of_fit->p, 0.001);  // the response is quadratic: no lack of fit beyond chance
+  ASSERT_TRUE(result.verification.has_value());
+  EXPECT_NEAR(result.verification->mean, 39.0, 3.0);
+  // Resumed, not one run is repeated.
+  const auto runs_before = events().size();
+  run_calibration(spec, options);
+  EXPECT_EQ(events().size(), runs_before);
+
+  std::string text = support::read_text_file(path("pile.cal.yaml"));
+  text.replace(text.find("replicates: 3"), 13, "replicates: 0");
+  write("zero.cal.yaml", text);
+  try {
+    read_calibration_spec(path("zero.cal.yaml"));
+    FAIL() << "no error";
+  } catch (const support::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("zero.cal.yaml:9:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("replicates must be at least 1"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(Calibrate, UnknownKeyInTheCalFileIsAnErrorWithFileLineAndColumn) {

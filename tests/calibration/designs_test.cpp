@@ -7,6 +7,7 @@
 #include <set>
 
 #include "support/csv_table.h"
+#include "support/input_error.h"
 #include "calibration/designs/design_box_behnken.h"
 #include "calibration/designs/design_central_composite.h"
 #include "calibration/designs/design_factorial.h"
@@ -159,6 +160,44 @@ TEST(CentralComposite, FourFactorRotatableDesignIsThePapersTable5) {
           << "run " << r + 1 << " " << names[f];
     }
   }
+}
+
+// A replicated design: the whole design again after itself, as many times as asked, each copy a block, so that
+// the first 30 runs of a CCD x 4 are one whole CCD. Every point then has pure error (4 runs at each factorial
+// and axial point of Table 5's design, 24 at its centre), and the quadratic model stays estimable.
+TEST(ReplicatedDesign, EveryRunRepeatedInWholeCopiesNumberedAsBlocks) {
+  Design d = central_composite(unit_factors(4), {AlphaKind::rotatable, 0.0}, 6);
+  const Design once = d;
+  replicate_design(d, 1);
+  EXPECT_EQ(d.runs(), 30);
+  EXPECT_TRUE(d.block.empty());
+  EXPECT_EQ(design_csv_text(d).find("block"), std::string::npos);  // an unreplicated design's file as before
+
+  replicate_design(d, 4);
+  ASSERT_EQ(d.runs(), 120);
+  ASSERT_EQ(d.block.size(), 120u);
+  ASSERT_EQ(d.point_type.size(), 120u);
+  for (Eigen::Index r = 0; r < 120; ++r) {
+    EXPECT_EQ(d.coded.row(r), once.coded.row(r % 30)) << r;
+    EXPECT_EQ(d.point_type[static_cast<std::size_t>(r)], once.point_type[static_cast<std::size_t>(r % 30)]);
+    EXPECT_EQ(d.block[static_cast<std::size_t>(r)], 1 + r / 30) << r;
+  }
+  const Eigen::MatrixXd X = model_matrix(model_terms(4, ModelOrder::quadratic), d.coded);
+  EXPECT_EQ(Eigen::FullPivLU<Eigen::MatrixXd>(X).rank(), 15);
+  // design.csv carries the block, which the sweep does not take for a scene setting
+  const support::CsvTable csv = support::parse_csv(design_csv_text(d), "design.csv");
+  ASSERT_EQ(csv.row_count(), 120u);
+  EXPECT_EQ(csv.number(119, csv.column("block")), 4.0);
+  EXPECT_EQ(csv.number(30, csv.column("std_order")), 31.0);
+
+  // Centre points added afterwards join the last block; replicating a replicated design numbers on.
+  add_centre_points(d, 2);
+  EXPECT_EQ(d.block.back(), 4);
+  Design twice = once;
+  replicate_design(twice, 2);
+  replicate_design(twice, 2);
+  EXPECT_EQ(twice.block.back(), 4);
+  EXPECT_THROW(replicate_design(twice, 0), support::InputError);
 }
 
 TEST(BoxBehnken, RunCountsThreeLevelsAndEstimableQuadraticForThreeToSevenFactors) {

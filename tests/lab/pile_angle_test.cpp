@@ -179,6 +179,19 @@ TEST(PileAngle, AStandingFaceIsInTheContourFitAndNamed) {
   ASSERT_TRUE(alone.right.line.has_value());
   EXPECT_DOUBLE_EQ(alone.right.line->angle_deg(), 90.0);
   EXPECT_GT(alone.right.toe->x_m, 0.38);  // the block's last column
+  // A fill that stood in the box with its top rising to the baffle's line: the crest is the last column, nothing
+  // lies beyond it. Measuring the open side of a box, the face comes straight down from the crest (the reduced
+  // stacking chain's centre runs at seeds 58 and 115 ended so and gave no angle, which stopped the calibration).
+  std::vector<Vec3> leaning;
+  std::vector<double> leaning_radii;
+  fill_under(leaning, leaning_radii, r, 0.4, [](double x) { return 0.2 + x; });
+  EXPECT_FALSE(measure_pile_angle(leaning, leaning_radii, o).right.line.has_value());  // both flanks: an edge
+  o.flanks = PileFlanks::right;  // the box test's: the side the baffle opened
+  const PileAngle crest_at_face = measure_pile_angle(leaning, leaning_radii, o);
+  EXPECT_GT(crest_at_face.crest.x_m, 0.38);
+  EXPECT_TRUE(crest_at_face.right.columns.empty());
+  ASSERT_TRUE(crest_at_face.right.line.has_value());
+  EXPECT_DOUBLE_EQ(crest_at_face.right.line->angle_deg(), 90.0);
 }
 
 // Clods that ran out one deep onto the plate and still touch each other and the pile: an apron as high as one
