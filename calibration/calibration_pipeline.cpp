@@ -103,6 +103,7 @@ class Pipeline {
     s.base_seed = spec_.base_seed + seeds_per_stage * stage_index;
     s.runner = options_.runner;
     s.jobs = options_.jobs > 0 ? options_.jobs : spec_.jobs;
+    s.responses_checked = options_.responses_checked;
     const SweepPlan plan = plan_sweep(s);
     spdlog::info("calibrate: {} ({} runs)", stage.title, plan.rows.size());
     const SweepSummary summary = options_.slurm ? run_sweep_slurm(plan, options_.slurm_options) : run_sweep_local(plan);

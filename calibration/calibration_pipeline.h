@@ -22,6 +22,7 @@ struct CalibrationRunOptions {
   std::filesystem::path out_dir;
   std::filesystem::path runner;  // the simulator (rollsim itself) or a wrapper/test stand-in
   int jobs = 0;                  // 0: the CAL file's
+  bool responses_checked = false;  // the response keys were found in the scene's plan (SweepSpec::responses_checked)
   bool slurm = false;
   SlurmOptions slurm_options;
 };

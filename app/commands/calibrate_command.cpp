@@ -33,9 +33,11 @@ void add_calibrate_command(CLI::App& root) {
       const cal::CalibrationSpec spec = cal::read_calibration_spec(o->cal_file);
       // run by rollsim itself: the scene compiled and the response keys found among what its runs write, before
       // any run starts (a --runner may run something else, which only its first run can tell)
-      if (o->execution.runner.empty())
-        for (const auto& line : rollsim::app::check_calibration_plan(spec)) std::cout << line << "\n";
       cal::CalibrationRunOptions options;
+      if (o->execution.runner.empty()) {
+        for (const auto& line : rollsim::app::check_calibration_plan(spec)) std::cout << line << "\n";
+        options.responses_checked = true;  // so each stage's first run need not go alone
+      }
       std::string stem = std::filesystem::path(o->cal_file).stem().string();
       if (const auto dot = stem.find('.'); dot != std::string::npos) stem = stem.substr(0, dot);
       options.out_dir = o->out.empty() ? std::filesystem::path("run") / ("calibrate-" + stem) : std::filesystem::path(o->out);

@@ -72,6 +72,7 @@ void add_sweep_command(CLI::App& root) {
         std::vector<std::string> keys;
         for (const auto& r : spec.responses) keys.push_back(r.key);
         rollsim::app::check_sweep_plan(spec.scene, spec.fixed_sets, keys);
+        spec.responses_checked = true;  // so the first run need not go alone
       }
       const cal::SweepPlan plan = cal::plan_sweep(spec);
       const cal::SweepSummary summary = o->execution.slurm() ? cal::run_sweep_slurm(plan, o->execution.slurm_options())

@@ -28,6 +28,9 @@ struct SweepSpec {
   std::int64_t base_seed = 1;                     // row n gets base_seed + n - 1 (unless the design has a seed column)
   std::filesystem::path runner;                   // executable run as `runner run SCENE -o DIR --set ...`
   int jobs = 1;                                   // runs at once (local) or the array's throttle (Slurm)
+  // true: the response keys were found among those the scene's runs write (a dry compile, app/scene_plan.h), so
+  // the first run need not go alone to show them (a --runner's own runs can tell only by running)
+  bool responses_checked = false;
 };
 
 struct SweepRow {

@@ -43,7 +43,7 @@ SweepSummary run_sweep_local(const SweepPlan& plan) {
                pending.size(), plan.spec.jobs);
   // A response key the runs cannot produce is refused at once, not after the whole batch: from a finished row's
   // summary when there is one, else from the first row, run alone before the others start.
-  bool responses_checked = false;
+  bool responses_checked = plan.spec.responses_checked;
   for (std::size_t i = 0; i < before.size() && !responses_checked; ++i) {
     const auto file = plan.rows[i].dir / "summary.json";
     if (before[i].state == RowState::pending || !std::filesystem::exists(file)) continue;

@@ -170,6 +170,27 @@ TEST_F(Sweep, MissingResponseIsRefusedAfterTheFirstRunNamingTheKeysThatExist) {
   EXPECT_EQ(starts().at("row-0001"), 1);  // not run again
 }
 
+// When the caller has found the response keys in the scene's plan (rollsim's own sweep and calibrate compile the
+// scene first), the first run need not go alone: the batch starts `jobs` runs at once. Without it the first run
+// ends before the second starts.
+TEST_F(Sweep, ResponsesCheckedBeforehandLetTheFirstRunsStartTogether) {
+  SweepSpec s = spec(scene({{"pile.angle_deg", "mu_s"}}, 0.3), design_rows(4), 2);
+  run_sweep_local(plan_sweep(s));
+  auto log = events();
+  ASSERT_GE(log.size(), 3u);
+  EXPECT_EQ(log[0], std::make_pair(std::string("start"), std::string("row-0001")));
+  EXPECT_EQ(log[1], std::make_pair(std::string("end"), std::string("row-0001")));  // alone: it shows the keys
+
+  std::filesystem::remove_all(s.out_dir);
+  std::filesystem::remove(path("invocations.log"));
+  s.responses_checked = true;
+  run_sweep_local(plan_sweep(s));
+  log = events();
+  ASSERT_GE(log.size(), 2u);
+  EXPECT_EQ(log[0].first, "start");
+  EXPECT_EQ(log[1].first, "start");  // rows 1 and 2 together
+}
+
 TEST_F(Sweep, ReplicateRowsGetDistinctSeedsAndSoDifferentResponses) {
   SweepSpec s = spec(scene({{"pile.angle_deg", "40"}}, 0.0, 1.0),
                      "run,point_type,mu_s\n1,centre,0.5\n2,centre,0.5\n3,centre,0.5\n", 3);
