@@ -39,8 +39,9 @@ SceneBenchmarkResult run_scene_benchmark(const SceneBenchmarkOptions& o) {
     compiled.state = std::move(saved);
   }
   dem::Simulation sim(std::move(compiled.model), std::move(compiled.state));
-  sim.advance(o.warmup_steps);
   SceneBenchmarkResult r;
+  r.memory.start_stepping();  // the scene's reading and its state file apart: the stepping's own peak
+  sim.advance(o.warmup_steps);
   r.scene_name = spec.name;
   r.threads = omp_get_max_threads();
   r.time_step_s = sim.model().time_step_s;
@@ -67,8 +68,7 @@ SceneBenchmarkResult run_scene_benchmark(const SceneBenchmarkOptions& o) {
   r.listed_pairs_per_particle = static_cast<double>(s.pairs.partner.size()) / n;
   r.bonds = static_cast<std::int64_t>(s.bonds.size());
   r.clumps = static_cast<std::int64_t>(s.clumps.size());
-  r.peak_memory_MB = static_cast<double>(end.ru_maxrss) / 1024.0;  // KiB on Linux
-  r.peak_memory_bytes_per_particle = static_cast<double>(end.ru_maxrss) * 1024.0 / n;
+  r.memory.finish(s);
   return r;
 }
 
@@ -89,13 +89,11 @@ std::string format_scene_benchmark(const SceneBenchmarkResult& r) {
       "bonds: {}\n"
       "clumps: {}\n"
       "neighbor_rebuilds_timed: {}\n"
-      "steps_per_neighbor_rebuild: {:.1f}\n"
-      "peak_memory_MB: {:.1f}\n"
-      "peak_memory_bytes_per_particle: {:.0f}\n",
+      "steps_per_neighbor_rebuild: {:.1f}\n",
       r.particle_steps_per_s, r.particle_steps_per_s / r.threads, r.scene_name, r.threads, r.particles, r.time_step_s,
       p.steps, r.timed_wall_s, r.timed_cpu_s, r.contacts_per_particle, r.listed_pairs_per_particle, r.bonds, r.clumps,
-      p.neighbor_rebuilds, p.neighbor_rebuilds > 0 ? static_cast<double>(p.steps) / static_cast<double>(p.neighbor_rebuilds) : 0.0,
-      r.peak_memory_MB, r.peak_memory_bytes_per_particle);
+      p.neighbor_rebuilds, p.neighbor_rebuilds > 0 ? static_cast<double>(p.steps) / static_cast<double>(p.neighbor_rebuilds) : 0.0);
+  out += r.memory.lines();
   const double total = p.total_s() > 0 ? p.total_s() : 1.0;
   auto part = [&](const char* name, double seconds) {
     out += fmt::format("time_{}_s: {:.4g} ({:.1f} %)\n", name, seconds, 100.0 * seconds / total);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/benchmark_memory.h"
 #include "dem/step_profile.h"
 
 namespace rollsim::app {
@@ -32,8 +33,7 @@ struct SceneBenchmarkResult {
   double contacts_per_particle = 0.0;  // touching pairs counted at both ends, plus wall contacts
   double listed_pairs_per_particle = 0.0;
   std::int64_t bonds = 0, clumps = 0;
-  double peak_memory_MB = 0.0;         // resident set high-water mark of the process
-  double peak_memory_bytes_per_particle = 0.0;
+  BenchmarkMemory memory;              // the process's peak, the timed steps' peak, the state's arrays by part
   dem::StepProfile profile;            // of the timed steps
 };
 

@@ -14,12 +14,6 @@ namespace rollsim::app {
 
 namespace {
 
-double peak_memory_MB() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
-}
-
 double process_cpu_s() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -99,6 +93,7 @@ BenchmarkResult run_settled_bed_benchmark(const BenchmarkOptions& o) {
   Model timed_model = sim.model();
   timed_model.time_step_s = 1e-5;
   Simulation timed(std::move(timed_model), std::move(sim.state()));
+  r.memory.start_stepping();
   timed.advance(o.warmup_steps);
   const auto rebuilds_before = timed.neighbors().stats().rebuilds;
   t0 = std::chrono::steady_clock::now();
@@ -117,7 +112,7 @@ BenchmarkResult run_settled_bed_benchmark(const BenchmarkOptions& o) {
       static_cast<double>(r.particles);
   for (size_t i = 0; i < s.particles.size(); ++i)
     r.bed_height_m = std::max(r.bed_height_m, s.particles.position[i].z() + s.particles.radius[i]);
-  r.peak_memory_MB = peak_memory_MB();
+  r.memory.finish(s);
   return r;
 }
 
@@ -134,11 +129,11 @@ std::string format_benchmark(const BenchmarkResult& r) {
       "particle_steps_per_cpu_s: {:.4g}\n"
       "settle_wall_s: {:.3f}\n"
       "neighbor_rebuilds_timed: {}\n"
-      "bed_height_m: {:.4f}\n"
-      "peak_memory_MB: {:.1f}\n",
+      "bed_height_m: {:.4f}\n",
       r.particle_steps_per_s, r.particle_steps_per_s / r.threads, r.threads, r.thread_binding, r.particles, r.contacts_per_particle,
       r.timed_wall_s, r.timed_cpu_s,
-      static_cast<double>(r.particles) * static_cast<double>(r.timed_steps) / r.timed_cpu_s, r.settle_wall_s, r.neighbor_rebuilds, r.bed_height_m, r.peak_memory_MB);
+      static_cast<double>(r.particles) * static_cast<double>(r.timed_steps) / r.timed_cpu_s, r.settle_wall_s, r.neighbor_rebuilds, r.bed_height_m) +
+         r.memory.lines();
 }
 
 }  // namespace rollsim::app

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <string>
 
+#include "app/benchmark_memory.h"
+
 namespace rollsim::app {
 
 struct BenchmarkOptions {
@@ -27,7 +29,7 @@ struct BenchmarkResult {
   std::int64_t timed_steps = 0;
   double particle_steps_per_s = 0;
   double contacts_per_particle = 0;  // particle-particle (counted at both ends) plus particle-wall
-  double peak_memory_MB = 0;         // resident set high-water mark of the process
+  BenchmarkMemory memory;            // the process's peak, the timed steps' peak, the state's arrays by part
   std::int64_t neighbor_rebuilds = 0;
   double bed_height_m = 0;           // highest particle top after settling
 };

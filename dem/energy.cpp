@@ -86,7 +86,7 @@ EnergyBreakdown compute_energy(const Model& model, const State& s) {
       const bool one_body = p.body[i] >= 0 && p.body[i] == p.body[j];
       const double gamma = jkr && !one_body ? c.surface_energy_J_m2 : 0.0;
       if (gamma > 0.0 ? !pl.touching[kk] : overlap <= 0.0) continue;
-      contact(c, R_star, overlap, gamma, pl.history[kk]);
+      contact(c, R_star, overlap, gamma, pl.history.get(kk));
     }
   }
   std::vector<geometry::SurfacePoint> points;

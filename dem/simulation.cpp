@@ -30,6 +30,10 @@ Simulation::Simulation(Model model, State state)
   if (model_.pair_constants.empty()) model_.finalize();
   neighbors_.set_contact_range_extra(contact_range_extra_m(model_, state_.particles));
   neighbors_.set_remove_outside(model_.remove_outside);
+  // the pairs keep the history slots of this law's parts only: the rolling spring's torque for EPSD rolling, the
+  // normal part's value for EEPA (a settled Hertz-Mindlin bed: 24 bytes a pair instead of 56)
+  state_.pairs.history.keep(part_keeps_history(ContactSlot::Rolling, static_cast<int>(model_.law.rolling)),
+                            part_keeps_history(ContactSlot::Normal, static_cast<int>(model_.law.normal)));
   if (state_.walls.size() != model_.walls.size()) {  // a fresh run (a restart brings its wall states)
     state_.walls.assign(model_.walls.size(), WallState{});
     for (size_t w = 0; w < model_.walls.size(); ++w) {

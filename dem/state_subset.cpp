@@ -113,14 +113,12 @@ State state_subset(const State& s, const std::vector<ParticleIndex>& keep) {
         np.partner.push_back(j);
         np.r_star.push_back(pl.r_star[ee]);
         np.m_star.push_back(pl.m_star[ee]);
-        np.history.push_back(pl.history[ee]);
+        np.history.push_back(pl.history.get(ee));
         np.touching.push_back(pl.touching[ee]);
       }
       np.row_start[k + 1] = static_cast<std::int32_t>(np.partner.size());
     }
-    np.force_on_i.assign(np.partner.size(), Vec3::Zero());
-    np.torque_on_i.assign(np.partner.size(), Vec3::Zero());
-    np.torque_on_j.assign(np.partner.size(), Vec3::Zero());
+    np.cross_slot.assign(np.partner.size(), 0);
     np.build_columns(q.size());
   }
   if (s.wall_contacts.row_start.size() == p.size() + 1)

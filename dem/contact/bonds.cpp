@@ -28,7 +28,19 @@ void BondList::add(ParticleIndex a, ParticleIndex b, double overburden_stress) {
   broken_now.push_back(0);
 }
 
+namespace {
+// Gives back a vector's spare capacity once it is more than a quarter of its size: bonds are appended one by one
+// at formation (the doubling growth leaves up to half of each array unused: 80 MB for the field bed's 321 410
+// bonds where 52 MB hold them) and reordered through one scratch buffer that hands its capacity on; removing a few
+// broken bonds leaves less than that, so a step where bonds break does not copy every array.
+template <class T>
+void give_back_slack(std::vector<T>& v) {
+  if (v.capacity() > v.size() + v.size() / 4) v.shrink_to_fit();
+}
+}  // namespace
+
 void BondList::index(size_t n) {
+  for_each_array([](auto& v) { give_back_slack(v); });
   row_start.assign(n + 1, 0);
   for (size_t b = 0; b < size(); ++b) {
     ++row_start[static_cast<size_t>(i[b]) + 1];
@@ -100,6 +112,7 @@ void BondList::sort_by_particles(size_t n) {
 }
 
 void BondList::reorder(const std::vector<std::int32_t>& order) {
+  // one scratch buffer per element type, handed from array to array
   std::vector<ParticleIndex> si;
   std::vector<double> sd;
   std::vector<Vec3> sv;

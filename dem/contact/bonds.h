@@ -64,6 +64,12 @@ struct BondList {
   void reorder(const std::vector<std::int32_t>& order);
   // Removes the bonds marked broken_now, keeping the order of the others; re-indexes unless told not to.
   void remove_broken(size_t particle_count, bool reindex = true);
+  // f(array) for every per-bond array (not the per-particle index).
+  template <class F>
+  void for_each_array(F&& f) {
+    f(i), f(j), f(normal_force), f(shear_force), f(twist_moment), f(bending_moment), f(overburden_stress_Pa);
+    f(force_on_i), f(torque_on_i), f(torque_on_j), f(broken_now);
+  }
 };
 
 // Creates the bonds: every pair of particles of one body (Particles::body >= 0) with bond properties for their

@@ -105,7 +105,7 @@ inline bool pair_in_contact(const Model& model, const Particles& p, PairList& pl
   }
   if (pl.touching[kk]) {  // contact broken: its history goes with it
     pl.touching[kk] = 0;
-    pl.history[kk] = ContactHistory{};
+    pl.history.clear_at(kk);
   }
   return false;
 }
@@ -151,8 +151,9 @@ template <class Law>
   const Vec3 surface_spin = g.arm_i * p.angular_velocity[i] + g.arm_j * p.angular_velocity[j];
   kin.relative_velocity = p.velocity[i] - p.velocity[j] - surface_spin.cross(nrm);
   kin.relative_angular_velocity = p.angular_velocity[i] - p.angular_velocity[j];
-  r = evaluate_contact<Law>(model.law, model.pair_constants[pair_ij], g, kin, pl.history[kk], was_touching,
-                            model.time_step_s);
+  ContactHistory h = pl.history.get(kk);
+  r = evaluate_contact<Law>(model.law, model.pair_constants[pair_ij], g, kin, h, was_touching, model.time_step_s);
+  pl.history.set(kk, h);
   pl.touching[kk] = 1;
   return true;
 }
@@ -256,7 +257,7 @@ inline void add_to_batch(const Model& model, const Particles& p, const Vec3* clu
     b.friction_static[l] = c.friction_static, b.friction_rolling[l] = c.friction_rolling;
   }
   b.was_touching[l] = pl.touching[kk] ? 1.0 : 0.0;
-  const Vec3& s = pl.history[kk].tangential_displacement;
+  const Vec3& s = pl.history.tangential(kk);
   b.sx[l] = s.x(), b.sy[l] = s.y(), b.sz[l] = s.z();
   b.pair[l] = static_cast<std::int32_t>(kk);
   b.i[l] = static_cast<std::int32_t>(i);
@@ -284,7 +285,7 @@ inline void flush_batch(const Model& model, PairList& pl, HertzMindlinBatch& b, 
   for (int l = 0; l < b.size; ++l) {
     const size_t kk = static_cast<size_t>(b.pair[l]);
     pl.touching[kk] = 1;
-    pl.history[kk].tangential_displacement = Vec3(b.sx[l], b.sy[l], b.sz[l]);
+    pl.history.tangential(kk) = Vec3(b.sx[l], b.sy[l], b.sz[l]);
     before(l);
     use(l, Vec3(b.fx[l], b.fy[l], b.fz[l]), Vec3(b.tix[l], b.tiy[l], b.tiz[l]), Vec3(b.tjx[l], b.tjy[l], b.tjz[l]));
   }
@@ -309,16 +310,38 @@ struct CrossPairsInBatch {
   bool full() const { return size == kCapacity; }
 };
 
-// Phase 1: the block's cross pairs, results kept per pair.
+// Where block `block` of `blocks` keeps the results of its cross pairs (PairList::cross, cross_slot).
+struct CrossStore {
+  PairList::CrossResults* own;  // this block's list
+  std::int32_t block, blocks;
+  std::int32_t keep(PairList& pl, size_t kk, const Vec3& f, const Vec3& ti, const Vec3& tj) const {
+    const std::int32_t slot = own->push(f, ti, tj) * blocks + block;
+    pl.cross_slot[kk] = slot;
+    return slot;
+  }
+};
+// The kept result of cross pair kk (in touch this step), wherever its block kept it.
+inline const Vec3& cross_force_on_i(const PairList& pl, size_t kk, std::int32_t blocks) {
+  const std::int32_t s = pl.cross_slot[kk];
+  return pl.cross[static_cast<size_t>(s % blocks)].force_on_i[static_cast<size_t>(s / blocks)];
+}
+inline const Vec3& cross_torque_on_i(const PairList& pl, size_t kk, std::int32_t blocks) {
+  const std::int32_t s = pl.cross_slot[kk];
+  return pl.cross[static_cast<size_t>(s % blocks)].torque_on_i[static_cast<size_t>(s / blocks)];
+}
+inline const Vec3& cross_torque_on_j(const PairList& pl, size_t kk, std::int32_t blocks) {
+  const std::int32_t s = pl.cross_slot[kk];
+  return pl.cross[static_cast<size_t>(s % blocks)].torque_on_j[static_cast<size_t>(s / blocks)];
+}
+
+// Phase 1: the block's cross pairs, results kept in the block's own list.
 template <class Law>
 [[gnu::flatten]] void cross_pairs_of_block(const Model& model, const Particles& p, const Vec3* clump_com, PairList& pl,
-                                           RowBlock b, HertzMindlinBatch& batch) {
+                                           RowBlock b, HertzMindlinBatch& batch, const CrossStore& store) {
+  store.own->clear();
   if constexpr (kBatched<Law>) {
     auto keep = [&](int l, const Vec3& f, const Vec3& ti, const Vec3& tj) {
-      const size_t kk = static_cast<size_t>(batch.pair[l]);
-      pl.force_on_i[kk] = f;
-      pl.torque_on_i[kk] = ti;
-      pl.torque_on_j[kk] = tj;
+      store.keep(pl, static_cast<size_t>(batch.pair[l]), f, ti, tj);
     };
     for_each_cross_pair(pl, b, [&](size_t i, size_t kk) {
       add_to_batch<Law>(model, p, clump_com, pl, i, kk, batch);
@@ -330,9 +353,7 @@ template <class Law>
   for_each_cross_pair(pl, b, [&](size_t i, size_t kk) {
     ContactResult r;
     if (!evaluate_pair<Law>(model, p, clump_com, pl, i, kk, r)) return;
-    pl.force_on_i[kk] = r.force_on_i;
-    pl.torque_on_i[kk] = r.torque_on_i;
-    pl.torque_on_j[kk] = r.torque_on_j;
+    store.keep(pl, kk, r.force_on_i, r.torque_on_i, r.torque_on_j);
   });
 }
 
@@ -340,7 +361,7 @@ template <class Law>
 // rows, scattered.
 template <class Law>
 [[gnu::flatten]] void pairs_of_block(const Model& model, Particles& p, const Vec3* clump_com, PairList& pl, RowBlock b,
-                                     HertzMindlinBatch& batch) {
+                                     HertzMindlinBatch& batch, std::int32_t blocks) {
   const std::int32_t first_pair = pl.row_start[b.begin];
   for (size_t j = b.begin; j < b.end; ++j) {
     double fx = p.mass[j] * model.gravity.x(), fy = p.mass[j] * model.gravity.y(), fz = p.mass[j] * model.gravity.z();
@@ -350,8 +371,8 @@ template <class Law>
       if (k >= first_pair) break;  // increasing pair index: the rest are this block's
       const size_t kk = static_cast<size_t>(k);
       if (!pl.touching[kk]) continue;
-      const Vec3& f = pl.force_on_i[kk];
-      const Vec3& t = pl.torque_on_j[kk];
+      const Vec3& f = cross_force_on_i(pl, kk, blocks);
+      const Vec3& t = cross_torque_on_j(pl, kk, blocks);
       fx -= f.x(), fy -= f.y(), fz -= f.z();
       tx += t.x(), ty += t.y(), tz += t.z();
     }
@@ -371,8 +392,8 @@ template <class Law>
     auto kept_before = [&](int l) {  // the cross pairs that come before lane l, with their kept results
       for (; next_cross < cross.size && cross.before_lane[next_cross] <= l; ++next_cross) {
         const size_t i = static_cast<size_t>(cross.row[next_cross]), kk = static_cast<size_t>(cross.pair[next_cross]);
-        p.force[i] += pl.force_on_i[kk];
-        p.torque[i] += pl.torque_on_i[kk];
+        p.force[i] += cross_force_on_i(pl, kk, blocks);
+        p.torque[i] += cross_torque_on_i(pl, kk, blocks);
       }
     };
     auto flush = [&] {
@@ -412,8 +433,8 @@ template <class Law>
       const size_t j = static_cast<size_t>(pl.partner[kk]);
       if (j >= b.end) {  // a cross pair, evaluated in phase 1
         if (!pl.touching[kk]) continue;
-        const Vec3& f = pl.force_on_i[kk];
-        const Vec3& t = pl.torque_on_i[kk];
+        const Vec3& f = cross_force_on_i(pl, kk, blocks);
+        const Vec3& t = cross_torque_on_i(pl, kk, blocks);
         fx += f.x(), fy += f.y(), fz += f.z();
         tx += t.x(), ty += t.y(), tz += t.z();
         continue;
@@ -546,11 +567,13 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
   const Vec3* clump_com = s.clumps.position.data();
   // cross_done[t]: thread t's cross pairs are evaluated (a block needs the earlier blocks' before its rows)
   std::vector<std::atomic<int>> cross_done(static_cast<size_t>(team));
+  if (pl.cross.size() < static_cast<size_t>(team)) pl.cross.resize(static_cast<size_t>(team));
 #pragma omp parallel num_threads(team)
   {
     const double t_start = omp_get_wtime();
     const int t = omp_get_thread_num();
-    const bool tuned = omp_get_num_threads() == team;
+    const int team_now = omp_get_num_threads();
+    const bool tuned = team_now == team;
     ThreadBlocks equal;  // a smaller team than asked for (rare): equal pair counts
     if (!tuned) equal.prepare(omp_get_num_threads());
     const auto [row_begin, row_end] = (tuned ? blocks : equal).rows(pl.row_start, static_cast<size_t>(n), t);
@@ -558,7 +581,8 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
     HertzMindlinBatch batch;  // 22 kB on the thread's stack
     batch.shared = shared_constants;
     batch.body_arms = body_arms;
-    cross_pairs_of_block<Law>(model, p, clump_com, pl, block, batch);
+    const CrossStore store{&pl.cross[static_cast<size_t>(t)], t, team_now};
+    cross_pairs_of_block<Law>(model, p, clump_com, pl, block, batch, store);
     if (tuned) cross_done[static_cast<size_t>(t)].store(1, std::memory_order_release);
     // the block's wall contacts while the earlier blocks finish their cross pairs; kept, and added after the
     // pairs (the fixed order: pairs, then walls)
@@ -579,7 +603,7 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
     } else {
 #pragma omp barrier
     }
-    pairs_of_block<Law>(model, p, clump_com, pl, block, batch);
+    pairs_of_block<Law>(model, p, clump_com, pl, block, batch, team_now);
     // the block's particles are complete (only earlier rows reach them): walls, then the closing half kick
     for (const WallWrench& w : walls) {
       p.force[w.particle] += w.force;

@@ -1,8 +1,8 @@
 #pragma once
-// Per-contact history: the state a contact carries from step to step. One fixed record holds the slots
-// of every part (LAMMPS concatenates per-part slots with offsets instead; with five slots and a handful of
-// parts a fixed record is simpler, lets the compiler keep it in registers, and costs a few bytes per pair
-// for parts not in use — see docs/architecture.md).
+// Per-contact history: the state a contact carries from step to step. One record type holds the slots of
+// every part (LAMMPS concatenates per-part slots with offsets instead; with five slots and a handful of parts a
+// record is simpler and lets the compiler keep it in registers). The pair list stores it slot by slot, only the
+// slots the law's parts keep (dem/neighbors/pair_histories.h; docs/architecture.md, "Memory").
 //
 // Whether a contact is touching is kept beside the records, one byte per contact (PairList::touching),
 // so the force loop reads a record only for contacts that are in touch.

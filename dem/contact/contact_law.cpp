@@ -34,6 +34,12 @@ const std::vector<ContactPartInfo>& part_table() {
   return table;
 }
 
+bool part_keeps_history(ContactSlot slot, int value) {
+  for (const auto& part : part_table())
+    if (part.slot == slot && part.value == value) return !part.history.empty();
+  return false;
+}
+
 std::string_view slot_name(ContactSlot slot) {
   switch (slot) {
     case ContactSlot::Normal: return "normal";

@@ -58,6 +58,9 @@ std::string_view slot_name(ContactSlot slot);
 
 // Looks a part up by slot and name; throws std::invalid_argument listing the allowed names.
 const ContactPartInfo& find_part(ContactSlot slot, std::string_view name);
+// Whether the part with this enum value in this slot keeps a per-contact history (its descriptor declares one):
+// the pair list stores only the slots the law's parts keep (dem/neighbors/pair_histories.h).
+bool part_keeps_history(ContactSlot slot, int value);
 
 // The law's part in a slot.
 const ContactPartInfo& part_in_use(const ContactLaw& law, ContactSlot slot);

@@ -107,7 +107,7 @@ void write_neighbor_lists(const std::filesystem::path& file, const State& s, con
   w.array(pl.partner);
   w.array(pl.r_star);
   w.array(pl.m_star);
-  w.array(pl.history);
+  w.array(pl.history.records());  // whole records: the file does not depend on the slots a law keeps
   w.array(pl.touching);
   const WallContactList& wc = s.wall_contacts;
   w.array(wc.row_start);
@@ -143,7 +143,7 @@ void read_neighbor_lists(const std::filesystem::path& file, State& s, NeighborSe
   const std::size_t pairs = pl.partner.size();
   pl.r_star = r.array<double>("r_star", pairs);
   pl.m_star = r.array<double>("m_star", pairs);
-  pl.history = r.array<ContactHistory>("pair histories", pairs);
+  pl.history.assign(r.array<ContactHistory>("pair histories", pairs));
   pl.touching = r.array<std::uint8_t>("pair touching", pairs);
   if (pl.row_start.size() != n + 1 || pl.r_star.size() != pairs || pl.m_star.size() != pairs ||
       pl.history.size() != pairs || pl.touching.size() != pairs ||
@@ -151,9 +151,7 @@ void read_neighbor_lists(const std::filesystem::path& file, State& s, NeighborSe
     r.fail("pair list sizes disagree");
   for (ParticleIndex j : pl.partner)
     if (j < 0 || static_cast<std::size_t>(j) >= n) r.fail("a partner index out of range");
-  pl.force_on_i.assign(pairs, Vec3::Zero());
-  pl.torque_on_i.assign(pairs, Vec3::Zero());
-  pl.torque_on_j.assign(pairs, Vec3::Zero());
+  pl.cross_slot.assign(pairs, 0);
   pl.build_columns(n);
   WallContactList wc;
   wc.row_start = r.array<std::int32_t>("wall-contact rows", n + 1);

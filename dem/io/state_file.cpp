@@ -135,7 +135,7 @@ void write_state_file(const std::filesystem::path& file, const State& s, RunMeta
       const auto kk = static_cast<size_t>(k);
       if (!pl.touching[kk]) continue;
       std::vector<double> row = {id(i), id(static_cast<size_t>(pl.partner[kk]))};
-      put_history(row, pl.history[kk]);
+      put_history(row, pl.history.get(kk));
       pairs.row(row);
     }
   SeriesOut walls{w, kWallContacts, names({"id", "wall", "feature"})};
@@ -278,7 +278,7 @@ State read_state_file(const std::filesystem::path& file) {
     pl.partner[k] = entries[k].j;
     pl.r_star[k] = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
     pl.m_star[k] = pair_reduced_mass(p.inv_mass[i], p.inv_mass[j]);
-    pl.history[k] = entries[k].h;
+    pl.history.set(k, entries[k].h);
     pl.touching[k] = 1;
   }
   pl.build_columns(n);

@@ -186,7 +186,7 @@ void NeighborSearch::build_pairs(const Particles& p, PairList& pairs, const Pair
     const auto last = old.partner.begin() + old.row_start[static_cast<size_t>(lo) + 1];
     const auto it = std::lower_bound(first, last, hi);
     if (it == last || *it != hi) return false;
-    out = old.history[static_cast<size_t>(it - old.partner.begin())];
+    out = old.history.get(static_cast<size_t>(it - old.partner.begin()));
     touching = old.touching[static_cast<size_t>(it - old.partner.begin())];
     if (flipped) out.flip();
     return true;
@@ -226,6 +226,7 @@ void NeighborSearch::build_pairs(const Particles& p, PairList& pairs, const Pair
     }
   };
 
+  pairs.history.keep_as(old.history);  // the law's slots, as before the rebuild
   pairs.row_start.assign(static_cast<size_t>(n) + 1, 0);
 #pragma omp parallel for schedule(static) if (n >= kParallelMinItems)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -247,7 +248,7 @@ void NeighborSearch::build_pairs(const Particles& p, PairList& pairs, const Pair
       ContactHistory h;
       std::uint8_t touching = 0;
       if (!old_history(i_old, order[static_cast<size_t>(j)], h, touching)) h = ContactHistory{};
-      pairs.history[static_cast<size_t>(k)] = h;
+      pairs.history.set(static_cast<size_t>(k), h);
       pairs.touching[static_cast<size_t>(k)] = touching;
       ++k;
     });

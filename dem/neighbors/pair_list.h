@@ -7,7 +7,7 @@
 #include <numeric>
 #include <vector>
 
-#include "dem/contact/contact_history.h"
+#include "dem/neighbors/pair_histories.h"
 #include "dem/types.h"
 
 namespace rollsim::dem {
@@ -21,12 +21,25 @@ struct PairList {
   std::vector<double> r_star;           // m, effective radius r_i r_j / (r_i + r_j), fixed for the pair
   std::vector<double> m_star;           // kg, effective mass, fixed for the pair
   // state carried across steps
-  std::vector<ContactHistory> history;
+  PairHistories history;  // the slots the law keeps (dem/neighbors/pair_histories.h)
   std::vector<std::uint8_t> touching;  // 1: in contact at the last force evaluation
-  // per-step results, written for the pairs that cross a thread block boundary only
-  std::vector<Vec3> force_on_i;   // N, on i; j receives the opposite
-  std::vector<Vec3> torque_on_i;  // N m
-  std::vector<Vec3> torque_on_j;  // N m
+  // per-step results of the pairs that cross a thread block boundary only (a few per cent of them, none on one
+  // thread): kept by the block that evaluates them, in its own list, and found through cross_slot, so that the
+  // other pairs carry 4 bytes for it instead of the 72 of three vectors
+  struct CrossResults {
+    std::vector<Vec3> force_on_i;   // N, on i; j receives the opposite
+    std::vector<Vec3> torque_on_i;  // N m
+    std::vector<Vec3> torque_on_j;  // N m
+    void clear() { force_on_i.clear(), torque_on_i.clear(), torque_on_j.clear(); }
+    std::int32_t push(const Vec3& f, const Vec3& ti, const Vec3& tj) {
+      force_on_i.push_back(f), torque_on_i.push_back(ti), torque_on_j.push_back(tj);
+      return static_cast<std::int32_t>(force_on_i.size() - 1);
+    }
+  };
+  std::vector<CrossResults> cross;  // one per thread block of the force loop
+  // per pair: slot * blocks + block of its kept result in `cross`; written this step only for the cross pairs in
+  // touch, and read only for those
+  std::vector<std::int32_t> cross_slot;
 
   size_t size() const { return partner.size(); }
   void resize_pairs(size_t n) {
@@ -35,9 +48,7 @@ struct PairList {
     m_star.resize(n);
     history.resize(n);
     touching.resize(n);
-    force_on_i.resize(n);
-    torque_on_i.resize(n);
-    torque_on_j.resize(n);
+    cross_slot.resize(n);
   }
   // The transpose from the rows (pairs in which a particle is the partner), increasing pair index within each
   // column, for n particles.

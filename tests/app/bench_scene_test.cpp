@@ -53,6 +53,10 @@ TEST(BenchScene, PrintsTheFiguresAndTheStepsParts) {
   EXPECT_EQ(f.at("particles"), 40.0);
   EXPECT_EQ(f.at("timed_steps"), 30.0);
   EXPECT_GT(f.at("peak_memory_bytes_per_particle"), 0.0);
+  // the state's arrays, which grow with the bed: within the process's peak, and the pairs and particles hold some
+  EXPECT_GT(f.at("memory_bytes_per_particle"), 0.0);
+  EXPECT_LT(f.at("memory_bytes_per_particle"), f.at("peak_memory_bytes_per_particle"));
+  if (f.count("stepping_peak_memory_MB")) EXPECT_GT(f.at("stepping_peak_memory_MB"), 0.0);
   // the parts lie within the timed steps, each counted once: their seconds add up to no more than the timed wall
   // time (each printed to 4 significant digits), and the contacts take some
   double parts_s = 0.0;

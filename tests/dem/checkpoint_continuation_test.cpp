@@ -39,9 +39,9 @@ void expect_same_state(const State& a, const State& b) {
   EXPECT_EQ(a.pairs.touching, b.pairs.touching);
   ASSERT_EQ(a.pairs.history.size(), b.pairs.history.size());
   for (std::size_t k = 0; k < a.pairs.history.size(); ++k) {
-    EXPECT_EQ(a.pairs.history[k].tangential_displacement, b.pairs.history[k].tangential_displacement) << k;
-    EXPECT_EQ(a.pairs.history[k].rolling_torque, b.pairs.history[k].rolling_torque) << k;
-    EXPECT_EQ(a.pairs.history[k].normal_state, b.pairs.history[k].normal_state) << k;  // EEPA plastic overlap
+    EXPECT_EQ(a.pairs.history.get(k).tangential_displacement, b.pairs.history.get(k).tangential_displacement) << k;
+    EXPECT_EQ(a.pairs.history.get(k).rolling_torque, b.pairs.history.get(k).rolling_torque) << k;
+    EXPECT_EQ(a.pairs.history.get(k).normal_state, b.pairs.history.get(k).normal_state) << k;  // EEPA plastic overlap
   }
   EXPECT_EQ(a.bonds.overburden_stress_Pa, b.bonds.overburden_stress_Pa);
   EXPECT_EQ(a.wall_contacts.touching, b.wall_contacts.touching);
@@ -101,7 +101,7 @@ TEST_P(CheckpointContinuation, SavedStateGoesOnBitForBit) {
   if (GetParam().kind == ClodKind::Rigid) EXPECT_GT(live.state().clumps.size(), 0u);
   if (GetParam().effects) {
     // the carried values are there to compare: plastic overlaps and overburden stresses above zero
-    const auto& h = live.state().pairs.history;
+    const auto h = live.state().pairs.history.records();
     EXPECT_TRUE(std::any_of(h.begin(), h.end(), [](const ContactHistory& c) { return c.normal_state > 0.0; }));
     const auto& o = live.state().bonds.overburden_stress_Pa;
     EXPECT_TRUE(std::any_of(o.begin(), o.end(), [](double s) { return s > 0.0; }));

@@ -85,10 +85,10 @@ TEST(NeighborSearch, HistoryFollowsPairsThroughReordering) {
   auto& p = s.particles;
   for (size_t i = 0; i < p.size(); ++i)
     for (auto k = s.pairs.row_start[i]; k < s.pairs.row_start[i + 1]; ++k) {
-      auto& h = s.pairs.history[static_cast<size_t>(k)];
+      auto& h = s.pairs.history.tangential(static_cast<size_t>(k));
       const size_t j = static_cast<size_t>(s.pairs.partner[static_cast<size_t>(k)]);
       s.pairs.touching[static_cast<size_t>(k)] = 1;
-      h.tangential_displacement = Vec3(static_cast<double>(p.id[i]), static_cast<double>(p.id[j]), 1.0);
+      h = Vec3(static_cast<double>(p.id[i]), static_cast<double>(p.id[j]), 1.0);
     }
   // shuffle the particles (as if they had moved a lot) and rebuild: the ordering changes
   std::vector<ParticleIndex> shuffle(p.size());
@@ -101,7 +101,7 @@ TEST(NeighborSearch, HistoryFollowsPairsThroughReordering) {
   size_t checked = 0;
   for (size_t i = 0; i < p.size(); ++i)
     for (auto k = s.pairs.row_start[i]; k < s.pairs.row_start[i + 1]; ++k) {
-      const auto& h = s.pairs.history[static_cast<size_t>(k)];
+      const auto h = s.pairs.history.get(static_cast<size_t>(k));
       const size_t j = static_cast<size_t>(s.pairs.partner[static_cast<size_t>(k)]);
       ASSERT_TRUE(s.pairs.touching[static_cast<size_t>(k)]);
       const Vec3 t = h.tangential_displacement;

@@ -59,7 +59,7 @@ TEST(StateSubset, ContactsBetweenKeptParticlesAndWallContactsGoWithTheirHistorie
   pl.resize_pairs(3);
   pl.partner = {1, 2, 3};
   for (int e = 0; e < 3; ++e) {
-    pl.history[static_cast<size_t>(e)].tangential_displacement = Vec3(e + 1.0, 0, 0);
+    pl.history.tangential(static_cast<size_t>(e)) = Vec3(e + 1.0, 0, 0);
     pl.touching[static_cast<size_t>(e)] = 1;
   }
   pl.build_columns(4);
@@ -72,7 +72,7 @@ TEST(StateSubset, ContactsBetweenKeptParticlesAndWallContactsGoWithTheirHistorie
   const State t = state_subset(s, {0, 1, 3});
   ASSERT_EQ(t.pairs.row_start, (std::vector<std::int32_t>{0, 1, 2, 2}));
   ASSERT_EQ(t.pairs.partner, (std::vector<ParticleIndex>{1, 2}));  // 0-1, and 1-3 as 1-2; 1-2 went with particle 2
-  EXPECT_EQ(t.pairs.history[1].tangential_displacement.x(), 3.0);
+  EXPECT_EQ(t.pairs.history.get(1).tangential_displacement.x(), 3.0);
   EXPECT_EQ(t.pairs.touching[1], 1);
   EXPECT_EQ(t.pairs.col_start.size(), 4u);
   ASSERT_EQ(t.wall_contacts.row_start, (std::vector<std::int32_t>{0, 0, 0, 1}));
