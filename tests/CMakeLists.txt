@@ -1,4 +1,4 @@
-# ctest labels: `fast` for every test that took 2 s or less on a 2-core machine (497 tests, about a minute in all
+# ctest labels: `fast` for every test that took 2 s or less on a 2-core machine (502 tests, about a minute in all
 # with -j 2), `slow` for those below (42 tests, about 400 s: whole scenes through the executable, calibration chains,
 # the discrepancy loop). `ctest --test-dir build -L fast` is the quick check while coding. A new test is fast
 # unless it is named here; measured with the suite's own timings (ctest's "Passed ... sec").

@@ -314,24 +314,21 @@ struct CrossPairsInBatch {
 struct CrossStore {
   PairList::CrossResults* own;  // this block's list
   std::int32_t block, blocks;
-  std::int32_t keep(PairList& pl, size_t kk, const Vec3& f, const Vec3& ti, const Vec3& tj) const {
-    const std::int32_t slot = own->push(f, ti, tj) * blocks + block;
-    pl.cross_slot[kk] = slot;
-    return slot;
+  void keep(PairList& pl, size_t kk, const Vec3& f, const Vec3& ti, const Vec3& tj) const {
+    pl.cross_slot[kk] = own->push(f, ti, tj) * blocks + block;
   }
 };
-// The kept result of cross pair kk (in touch this step), wherever its block kept it.
-inline const Vec3& cross_force_on_i(const PairList& pl, size_t kk, std::int32_t blocks) {
+// The kept result of cross pair kk (in touch this step), wherever its block kept it: its list and place in it.
+struct KeptCrossResult {
+  const PairList::CrossResults& list;
+  size_t at;
+  const Vec3& force_on_i() const { return list.force_on_i[at]; }
+  const Vec3& torque_on_i() const { return list.torque_on_i[at]; }
+  const Vec3& torque_on_j() const { return list.torque_on_j[at]; }
+};
+inline KeptCrossResult kept_cross_result(const PairList& pl, size_t kk, std::int32_t blocks) {
   const std::int32_t s = pl.cross_slot[kk];
-  return pl.cross[static_cast<size_t>(s % blocks)].force_on_i[static_cast<size_t>(s / blocks)];
-}
-inline const Vec3& cross_torque_on_i(const PairList& pl, size_t kk, std::int32_t blocks) {
-  const std::int32_t s = pl.cross_slot[kk];
-  return pl.cross[static_cast<size_t>(s % blocks)].torque_on_i[static_cast<size_t>(s / blocks)];
-}
-inline const Vec3& cross_torque_on_j(const PairList& pl, size_t kk, std::int32_t blocks) {
-  const std::int32_t s = pl.cross_slot[kk];
-  return pl.cross[static_cast<size_t>(s % blocks)].torque_on_j[static_cast<size_t>(s / blocks)];
+  return {pl.cross[static_cast<size_t>(s % blocks)], static_cast<size_t>(s / blocks)};
 }
 
 // Phase 1: the block's cross pairs, results kept in the block's own list.
@@ -371,8 +368,9 @@ template <class Law>
       if (k >= first_pair) break;  // increasing pair index: the rest are this block's
       const size_t kk = static_cast<size_t>(k);
       if (!pl.touching[kk]) continue;
-      const Vec3& f = cross_force_on_i(pl, kk, blocks);
-      const Vec3& t = cross_torque_on_j(pl, kk, blocks);
+      const KeptCrossResult kept = kept_cross_result(pl, kk, blocks);
+      const Vec3& f = kept.force_on_i();
+      const Vec3& t = kept.torque_on_j();
       fx -= f.x(), fy -= f.y(), fz -= f.z();
       tx += t.x(), ty += t.y(), tz += t.z();
     }
@@ -392,8 +390,9 @@ template <class Law>
     auto kept_before = [&](int l) {  // the cross pairs that come before lane l, with their kept results
       for (; next_cross < cross.size && cross.before_lane[next_cross] <= l; ++next_cross) {
         const size_t i = static_cast<size_t>(cross.row[next_cross]), kk = static_cast<size_t>(cross.pair[next_cross]);
-        p.force[i] += cross_force_on_i(pl, kk, blocks);
-        p.torque[i] += cross_torque_on_i(pl, kk, blocks);
+        const KeptCrossResult kept = kept_cross_result(pl, kk, blocks);
+        p.force[i] += kept.force_on_i();
+        p.torque[i] += kept.torque_on_i();
       }
     };
     auto flush = [&] {
@@ -433,8 +432,9 @@ template <class Law>
       const size_t j = static_cast<size_t>(pl.partner[kk]);
       if (j >= b.end) {  // a cross pair, evaluated in phase 1
         if (!pl.touching[kk]) continue;
-        const Vec3& f = cross_force_on_i(pl, kk, blocks);
-        const Vec3& t = cross_torque_on_i(pl, kk, blocks);
+        const KeptCrossResult kept = kept_cross_result(pl, kk, blocks);
+        const Vec3& f = kept.force_on_i();
+        const Vec3& t = kept.torque_on_i();
         fx += f.x(), fy += f.y(), fz += f.z();
         tx += t.x(), ty += t.y(), tz += t.z();
         continue;
