@@ -30,10 +30,7 @@ Simulation::Simulation(Model model, State state)
   if (model_.pair_constants.empty()) model_.finalize();
   neighbors_.set_contact_range_extra(contact_range_extra_m(model_, state_.particles));
   neighbors_.set_remove_outside(model_.remove_outside);
-  // the pairs keep the history slots of this law's parts only: the rolling spring's torque for EPSD rolling, the
-  // normal part's value for EEPA (a settled Hertz-Mindlin bed: 24 bytes a pair instead of 56)
-  state_.pairs.history.keep(part_keeps_history(ContactSlot::Rolling, static_cast<int>(model_.law.rolling)),
-                            part_keeps_history(ContactSlot::Normal, static_cast<int>(model_.law.normal)));
+  keep_law_history_slots();
   if (state_.walls.size() != model_.walls.size()) {  // a fresh run (a restart brings its wall states)
     state_.walls.assign(model_.walls.size(), WallState{});
     for (size_t w = 0; w < model_.walls.size(); ++w) {
@@ -140,6 +137,14 @@ void Simulation::write_neighbor_lists(const std::filesystem::path& file) const {
 
 void Simulation::read_neighbor_lists(const std::filesystem::path& file) {
   io::read_neighbor_lists(file, state_, neighbors_);
+  keep_law_history_slots();  // the file holds whole records
+}
+
+void Simulation::keep_law_history_slots() {
+  // the pairs keep the history slots of this law's parts only: the rolling spring's torque for EPSD rolling, the
+  // normal part's value for EEPA (a settled Hertz-Mindlin bed: 24 bytes a pair instead of 56)
+  state_.pairs.history.keep(part_keeps_history(ContactSlot::Rolling, static_cast<int>(model_.law.rolling)),
+                            part_keeps_history(ContactSlot::Normal, static_cast<int>(model_.law.normal)));
 }
 
 void Simulation::advance(std::int64_t steps) {

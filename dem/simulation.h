@@ -62,6 +62,8 @@ class Simulation {
   }
 
  private:
+  // The pair list stores the history slots the law's parts keep (dem/neighbors/pair_histories.h).
+  void keep_law_history_slots();
   void update_walls(double t);
   // max_displacement_m < 0: measure it here.
   void rebuild_if_needed(bool force, double max_displacement_m = -1.0);

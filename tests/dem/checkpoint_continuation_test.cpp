@@ -113,6 +113,10 @@ TEST_P(CheckpointContinuation, SavedStateGoesOnBitForBit) {
   Simulation resumed(m, io::read_state_file(dir / "state.h5"));
   resumed.read_neighbor_lists(dir / "lists.bin");
   resumed.set_time_origin(live.time_origin_s(), live.time_origin_step());
+  // the lists read back keep the history slots of this law's parts only, as the live run's do
+  EXPECT_EQ(resumed.state().pairs.history.keeps_normal_state(), GetParam().effects);  // EEPA's plastic overlap
+  EXPECT_EQ(resumed.state().pairs.history.keeps_rolling_torque(), live.state().pairs.history.keeps_rolling_torque());
+  EXPECT_EQ(resumed.state().pairs.history.keeps_normal_state(), live.state().pairs.history.keeps_normal_state());
 
   live.advance(250);
   resumed.advance(250);
