@@ -15,9 +15,7 @@ std::size_t capacity_bytes(const Vectors&... v) {
 
 MemoryFootprint memory_footprint(const State& s) {
   MemoryFootprint m;
-  const Particles& p = s.particles;
-  m.particles = capacity_bytes(p.position, p.velocity, p.angular_velocity, p.force, p.torque, p.radius, p.mass,
-                               p.inv_mass, p.inv_inertia, p.material, p.id, p.body, p.clump);
+  s.particles.for_each_array([&](const auto& a) { m.particles += capacity_bytes(a); });
   const PairList& pl = s.pairs;
   m.pairs = capacity_bytes(pl.row_start, pl.partner, pl.col_start, pl.col_pair, pl.r_star, pl.m_star, pl.touching,
                            pl.cross_slot) +
@@ -27,9 +25,8 @@ MemoryFootprint memory_footprint(const State& s) {
   m.wall_contacts = capacity_bytes(wc.row_start, wc.wall, wc.feature, wc.history, wc.touching, wc.force_on_wall,
                                    wc.contact_point, wc.couple_on_wall);
   const BondList& b = s.bonds;
-  m.bonds = capacity_bytes(b.i, b.j, b.normal_force, b.shear_force, b.twist_moment, b.bending_moment,
-                           b.overburden_stress_Pa, b.force_on_i, b.torque_on_i, b.torque_on_j, b.broken_now, b.row_start,
-                           b.entry_bond, b.entry_sign);
+  b.for_each_array([&](const auto& a) { m.bonds += capacity_bytes(a); });
+  m.bonds += capacity_bytes(b.row_start, b.entry_bond, b.entry_sign);  // the per-particle index
   const ClumpList& c = s.clumps;
   m.clumps = capacity_bytes(c.mass, c.principal_inertia, c.position, c.orientation, c.velocity, c.angular_momentum,
                             c.force, c.torque, c.body, c.member_start, c.member, c.member_offset);

@@ -65,6 +65,23 @@ struct Particles {
   void permute(const std::vector<ParticleIndex>& order);
 
   void reserve(size_t n);
+
+  // f(array) for every per-particle array, the one list of them (permute, reserve, dem/memory_footprint.cpp).
+  template <class F>
+  void for_each_array(F&& f) {
+    each_array(*this, f);
+  }
+  template <class F>
+  void for_each_array(F&& f) const {
+    each_array(*this, f);
+  }
+
+ private:
+  template <class Self, class F>
+  static void each_array(Self& s, F& f) {
+    f(s.position), f(s.velocity), f(s.angular_velocity), f(s.force), f(s.torque), f(s.radius), f(s.mass);
+    f(s.inv_mass), f(s.inv_inertia), f(s.material), f(s.id), f(s.body), f(s.clump);
+  }
 };
 
 }  // namespace rollsim::dem

@@ -111,19 +111,7 @@ void BondList::sort_by_particles(size_t n) {
   reorder(perm);
 }
 
-void BondList::reorder(const std::vector<std::int32_t>& order) {
-  // one scratch buffer per element type, handed from array to array
-  std::vector<ParticleIndex> si;
-  std::vector<double> sd;
-  std::vector<Vec3> sv;
-  std::vector<std::uint8_t> su;
-  gather_in_order(i, order, si), gather_in_order(j, order, si);
-  gather_in_order(normal_force, order, sd), gather_in_order(twist_moment, order, sd);
-  gather_in_order(overburden_stress_Pa, order, sd);
-  gather_in_order(shear_force, order, sv), gather_in_order(bending_moment, order, sv);
-  gather_in_order(force_on_i, order, sv), gather_in_order(torque_on_i, order, sv), gather_in_order(torque_on_j, order, sv);
-  gather_in_order(broken_now, order, su);
-}
+void BondList::reorder(const std::vector<std::int32_t>& order) { gather_all_in_order(*this, order); }
 
 void BondList::remove_broken(size_t n, bool reindex) {
   std::vector<std::int32_t> kept;  // in their order

@@ -64,11 +64,22 @@ struct BondList {
   void reorder(const std::vector<std::int32_t>& order);
   // Removes the bonds marked broken_now, keeping the order of the others; re-indexes unless told not to.
   void remove_broken(size_t particle_count, bool reindex = true);
-  // f(array) for every per-bond array (not the per-particle index).
+  // f(array) for every per-bond array (not the per-particle index), the one list of them (reorder, index,
+  // dem/memory_footprint.cpp).
   template <class F>
   void for_each_array(F&& f) {
-    f(i), f(j), f(normal_force), f(shear_force), f(twist_moment), f(bending_moment), f(overburden_stress_Pa);
-    f(force_on_i), f(torque_on_i), f(torque_on_j), f(broken_now);
+    each_array(*this, f);
+  }
+  template <class F>
+  void for_each_array(F&& f) const {
+    each_array(*this, f);
+  }
+
+ private:
+  template <class Self, class F>
+  static void each_array(Self& s, F& f) {
+    f(s.i), f(s.j), f(s.normal_force), f(s.shear_force), f(s.twist_moment), f(s.bending_moment);
+    f(s.overburden_stress_Pa), f(s.force_on_i), f(s.torque_on_i), f(s.torque_on_j), f(s.broken_now);
   }
 };
 

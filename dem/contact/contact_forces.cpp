@@ -575,7 +575,7 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
     const int team_now = omp_get_num_threads();
     const bool tuned = team_now == team;
     ThreadBlocks equal;  // a smaller team than asked for (rare): equal pair counts
-    if (!tuned) equal.prepare(omp_get_num_threads());
+    if (!tuned) equal.prepare(team_now);
     const auto [row_begin, row_end] = (tuned ? blocks : equal).rows(pl.row_start, static_cast<size_t>(n), t);
     const RowBlock block{row_begin, row_end};
     HertzMindlinBatch batch;  // 22 kB on the thread's stack
