@@ -1,16 +1,12 @@
 #include "app/checkpoint.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include "app/synced_file.h"
 #include "dem/io/io_error.h"
 #include "dem/io/state_file.h"
+#include "support/atomic_file.h"
 
 namespace rollsim::app {
 
@@ -18,16 +14,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// H5Fclose does not sync: the state file is synced here before it is renamed into place.
+// H5Fclose does not sync: the state file is synced here before its directory is renamed into place.
 void sync_file(const fs::path& file) {
-  const int fd = ::open(file.c_str(), O_RDONLY);
-  if (fd < 0 || ::fsync(fd) != 0) {
-    if (fd >= 0) ::close(fd);
-    throw dem::io::OutputError(file, std::string("cannot sync: ") + std::strerror(errno));
-  }
-  ::close(fd);
+  if (const std::string why = support::try_sync_file(file); !why.empty()) throw dem::io::OutputError(file, why);
 }
 
+// A checkpoint is a directory of three files swapped in whole (checkpoint.new -> checkpoint, the previous one kept
+// as checkpoint.old until then): a directory rename, which the whole-file writes of support/ do not cover.
 void rename_or_throw(const fs::path& from, const fs::path& to) {
   std::error_code ec;
   fs::rename(from, to, ec);

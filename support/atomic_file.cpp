@@ -21,8 +21,10 @@ namespace {
 
 std::string errno_text(int error) { return std::strerror(error); }
 
-// fsync of a file's data, through a descriptor of its own; "" when done.
-std::string sync_file(const std::filesystem::path& file) {
+}  // namespace
+
+// through a descriptor of its own
+std::string try_sync_file(const std::filesystem::path& file) {
   const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return "cannot open " + file.filename().string() + " to sync it: " + errno_text(errno);
   const bool synced = ::fsync(fd) == 0;
@@ -30,8 +32,6 @@ std::string sync_file(const std::filesystem::path& file) {
   ::close(fd);
   return synced ? "" : "cannot sync " + file.filename().string() + ": " + errno_text(error);
 }
-
-}  // namespace
 
 std::string try_write_file_atomically(const std::filesystem::path& path, std::string_view contents) {
   std::filesystem::path partial = path;
@@ -65,7 +65,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 }
 
 std::string try_replace_file(const std::filesystem::path& partial, const std::filesystem::path& path) {
-  if (std::string why = sync_file(partial); !why.empty()) return why;
+  if (std::string why = try_sync_file(partial); !why.empty()) return why;
   if (std::rename(partial.c_str(), path.c_str()) != 0)
     return "cannot rename " + partial.filename().string() + " into place: " + errno_text(errno);
   return "";

@@ -19,6 +19,10 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 // `path`, after an fsync of its data; "" when done, else why (the partial file is left for the caller to remove).
 std::string try_replace_file(const std::filesystem::path& partial, const std::filesystem::path& path);
 
+// fsync of a file's data (a file a library wrote and closed itself: HDF5's H5Fclose does not sync); "" when done,
+// else why.
+std::string try_sync_file(const std::filesystem::path& file);
+
 // The whole file as a string; throws InputError naming the file when it cannot be read.
 std::string read_text_file(const std::filesystem::path& path);
 

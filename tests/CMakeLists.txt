@@ -1,4 +1,4 @@
-# ctest labels: `fast` for every test that took 2 s or less on a 2-core machine (502 tests, about a minute in all
+# ctest labels: `fast` for every test that took 2 s or less on a 2-core machine (504 tests, about a minute in all
 # with -j 2), `slow` for those below (42 tests, about 400 s: whole scenes through the executable, calibration chains,
 # the discrepancy loop). `ctest --test-dir build -L fast` is the quick check while coding. A new test is fast
 # unless it is named here; measured with the suite's own timings (ctest's "Passed ... sec").
@@ -56,3 +56,7 @@ add_subdirectory(calibration)
 add_subdirectory(lab)
 add_subdirectory(discrepancy)
 add_subdirectory(app)
+# the fuzz targets replayed on their corpora (a libFuzzer build, ROLLSIM_FUZZ=ON, adds the folder itself)
+if(NOT ROLLSIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake ninja-build pkg-config python3
   libbullet-dev libeigen3-dev libassimp-dev libhdf5-dev libgtest-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libboost-math-dev libspdlog-dev libfmt-dev nlohmann-json3-dev hdf5-tools slurm-wlm munge
-  librsvg2-bin)
+  librsvg2-bin python3-h5py)
 if [[ "${1:-}" == "--peers" ]]; then packages+=(liggghts lammps openmpi-bin); fi
 
 tools/install_packages.sh "${packages[@]}"

@@ -32,20 +32,28 @@ TriangleMesh plane_patch(const InfinitePlane& plane, const Aabb& region) {
   return TriangleMesh(std::move(corners), {Triangle{0, 1, 2}, Triangle{0, 2, 3}});
 }
 
+// The output mesh of each shape, in its local frame.
+struct DisplayMeshOf {
+  const Aabb& region;
+  double tolerance;
+  TriangleMesh operator()(const InfinitePlane& s) const { return plane_patch(s, region); }
+  TriangleMesh operator()(const TriangleMesh& s) const { return s; }
+  // every other shape by its own tessellate(): with the chord tolerance where it is curved (cylinder, frustum),
+  // without where it is flat (plate, box); a new shape declares its own beside its geometry
+  template <class AnalyticShape>
+  TriangleMesh operator()(const AnalyticShape& s) const {
+    if constexpr (requires { tessellate(s, tolerance); }) {
+      return tessellate(s, tolerance);
+    } else {
+      return tessellate(s);
+    }
+  }
+};
+
 }  // namespace
 
 TriangleMesh display_mesh(const Shape& shape, const Aabb& region_local, double chord_tolerance_m) {
-  struct Visitor {
-    const Aabb& region;
-    double tolerance;
-    TriangleMesh operator()(const InfinitePlane& s) const { return plane_patch(s, region); }
-    TriangleMesh operator()(const RectanglePlate& s) const { return tessellate(s); }
-    TriangleMesh operator()(const Box& s) const { return tessellate(s); }
-    TriangleMesh operator()(const Cylinder& s) const { return tessellate(s, tolerance); }
-    TriangleMesh operator()(const Frustum& s) const { return tessellate(s, tolerance); }
-    TriangleMesh operator()(const TriangleMesh& s) const { return s; }
-  };
-  return std::visit(Visitor{region_local, chord_tolerance_m}, shape);
+  return std::visit(DisplayMeshOf{region_local, chord_tolerance_m}, shape);
 }
 
 }  // namespace rollsim::dem::geometry

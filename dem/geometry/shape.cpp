@@ -18,24 +18,24 @@ bool parallel(const Vec3& axis, const Vec3& direction) {
   return n > 0.0 && axis.cross(direction).norm() <= 1e-12 * n;
 }
 // Any line along a plane's normal maps the plane onto itself; cylinders and frustums turn about local z
-// through the origin, which is the axis the caller's rotation passes through.
-struct Symmetry {
-  const Vec3& axis;
-  bool operator()(const InfinitePlane& p) const { return parallel(axis, p.normal); }
-  bool operator()(const RectanglePlate&) const { return false; }
-  bool operator()(const Box&) const { return false; }
-  bool operator()(const Cylinder&) const { return parallel(axis, Vec3::UnitZ()); }
-  bool operator()(const Frustum&) const { return parallel(axis, Vec3::UnitZ()); }
-  bool operator()(const TriangleMesh&) const { return false; }
+// through the origin, which is the axis the caller's rotation passes through. Every other shape (a new one
+// included, unless it adds its line here) has no such axis.
+struct SymmetryAxis {
+  std::optional<Vec3> operator()(const InfinitePlane& p) const { return p.normal.normalized(); }
+  std::optional<Vec3> operator()(const Cylinder&) const { return Vec3::UnitZ(); }
+  std::optional<Vec3> operator()(const Frustum&) const { return Vec3::UnitZ(); }
+  template <class OtherShape>
+  std::optional<Vec3> operator()(const OtherShape&) const {
+    return std::nullopt;
+  }
 };
 }  // namespace
 
-bool is_rotation_symmetric(const Shape& shape, const Vec3& axis_local) { return std::visit(Symmetry{axis_local}, shape); }
+std::optional<Vec3> symmetry_axis(const Shape& shape) { return std::visit(SymmetryAxis{}, shape); }
 
-std::optional<Vec3> symmetry_axis(const Shape& shape) {
-  if (const auto* plane = std::get_if<InfinitePlane>(&shape)) return plane->normal.normalized();
-  if (std::holds_alternative<Cylinder>(shape) || std::holds_alternative<Frustum>(shape)) return Vec3::UnitZ();
-  return std::nullopt;
+bool is_rotation_symmetric(const Shape& shape, const Vec3& axis_local) {
+  const std::optional<Vec3> axis = symmetry_axis(shape);
+  return axis && parallel(axis_local, *axis);
 }
 
 }  // namespace rollsim::dem::geometry

@@ -1,5 +1,6 @@
 // The bonds in the 3-D output (output.bonds): each bond of a clod as the segment between the two spheres it joins,
 // with its forces, in every snapshot of run.h5 and as the time series "bonds" of run.xdmf.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -59,6 +60,16 @@ TEST(BondOutput, EveryBondIsASegmentBetweenTheSpheresItJoinsWithItsForces) {
   EXPECT_NE(xml.find("TopologyType=\"Polyline\" NumberOfElements=\"" + std::to_string(count) + "\" NodesPerElement=\"2\""),
             std::string::npos);
   EXPECT_NE(xml.find("<Attribute Name=\"normal_force_N\" AttributeType=\"Scalar\" Center=\"Cell\">"), std::string::npos);
+
+  // h5py reads the same segments
+  expect_h5py_prints(dir.path(),
+                     "import sys, h5py\n"
+                     "with h5py.File(sys.argv[1], 'r') as f:\n"
+                     "    snaps = sorted(f['snapshots'], key=int)\n"
+                     "    b = f['snapshots'][snaps[-1]]['bonds']\n"
+                     "    print('bonds', *b['ends'].shape, b['normal_force_N'].shape[0], b['shear_force_N'].shape[0],\n"
+                     "          'largest %.6e' % abs(b['normal_force_N'][()]).max(), 'end')\n",
+                     "out/run.h5", fmt::format("bonds {} 2 {} {} largest {:.6e} end", count, count, count, largest));
 
   // off by default
   const CliResult off = run_rollsim({"run", "scene.yaml", "-o", "off"}, dir.path());

@@ -1,8 +1,10 @@
 #pragma once
 // Runs the real rollsim executable (built before app_tests, at ROLLSIM_BINARY_DIR/rollsim) with its
 // stdout and stderr captured, and writes scene files for it.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +23,35 @@ inline std::string shell_quoted(const std::string& word) {
   std::string out = "'";
   for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return out + "'";
+}
+
+// The first Python 3 on the PATH, or Debian's own (a PATH may put another one first), that imports h5py
+// (python3-h5py, installed by tools/setup.sh); "" if none.
+inline std::string python_with_h5py() {
+  for (const char* python : {"python3", "/usr/bin/python3"})
+    if (std::system((std::string(python) + " -c 'import h5py' > /dev/null 2>&1").c_str()) == 0) return python;
+  return "";
+}
+
+// Runs `script` (Python, the file as sys.argv[1]) on `h5_file` with h5py in `working_dir` and expects it to exit 0
+// with `expected` in its output; where no Python here has h5py, prints a note and checks nothing.
+inline void expect_h5py_prints(const std::filesystem::path& working_dir, const std::string& script,
+                               const std::string& h5_file, const std::string& expected) {
+  const std::string python = python_with_h5py();
+  if (python.empty()) {
+    std::printf("[ note ] no python3 with h5py (Debian: python3-h5py): the h5py read is not checked\n");
+    return;
+  }
+  std::ofstream(working_dir / "read_h5py.py") << script;
+  std::string command = "cd ";
+  command.append(shell_quoted(working_dir.string())).append(" && ").append(python).append(" read_h5py.py ");
+  command.append(shell_quoted(h5_file)).append(" > h5py.txt 2>&1");
+  const int status = std::system(command.c_str());
+  std::ifstream in(working_dir / "h5py.txt");
+  std::ostringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(status, 0) << text.str();
+  EXPECT_NE(text.str().find(expected), std::string::npos) << "expected '" << expected << "', h5py read: " << text.str();
 }
 
 // `rollsim ARGS...`, run in `working_dir`; the captured output goes through a file there.

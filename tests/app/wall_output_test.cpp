@@ -76,6 +76,23 @@ TEST(WallOutput, AKinematicRollersSurfaceIsCarriedAndTurnedAsItsMotionSays) {
   for (const char* wall : {"end_wall", "floor", "roller", "side_far", "side_near"})
     EXPECT_NE(xml.find(std::string("<Grid Name=\"wall_") + wall + "\""), std::string::npos) << wall;
 
+  // h5py, as docs/output-format.md reads the file: the same snapshots and the roller's mesh in each
+  const auto last = dem::io::read_particle_snapshot(h5, n - 1);
+  const auto& last_roller = wall_named(last, "roller");
+  expect_h5py_prints(dir.path(),
+                     "import sys, h5py\n"
+                     "with h5py.File(sys.argv[1], 'r') as f:\n"
+                     "    snaps = sorted(f['snapshots'], key=int)\n"
+                     "    last = f['snapshots'][snaps[-1]]\n"
+                     "    roller = last['walls/roller']\n"
+                     "    print('snapshots', len(snaps), 'particles', last['position'].shape[0],\n"
+                     "          'walls', len(last['walls']), 'roller', *roller['points'].shape,\n"
+                     "          *roller['triangles'].shape, 'end')\n",
+                     "out/run.h5",
+                     "snapshots " + std::to_string(n) + " particles " + std::to_string(last.count) + " walls 5 roller " +
+                         std::to_string(last_roller.points_m.size() / 3) + " 3 " +
+                         std::to_string(last_roller.triangles.size() / 3) + " 3 end");
+
   // output.walls: false leaves them out
   const CliResult off = run_rollsim({"run", scene, "-o", "off", "--set", "time.duration_s=0.01", "--set",
                                      "output.walls=false"},

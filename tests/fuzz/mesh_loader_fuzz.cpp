@@ -1,7 +1,7 @@
 // libFuzzer target: the mesh loader (dem/geometry/mesh_loader.h: assimp, then weld, clean-up and topology) on
 // arbitrary bytes, written to a temporary file with an .stl name (assimp picks ASCII or binary STL by the
-// content). Every input must load or end in a MeshLoadError: no crash, no sanitizer report, no hang. Built and
-// run only by tools/fuzz.sh.
+// content). Every input must load or end in a MeshLoadError: no crash, no sanitizer report, no hang. Fuzzed by
+// tools/fuzz.sh; the normal build replays its corpus through it (replay_main.cpp).
 #include <unistd.h>
 
 #include <cstddef>

@@ -1,6 +1,6 @@
 // libFuzzer target: the scene reader (app/yaml_document.h + app/scene_spec.h) on arbitrary bytes. Every input
-// must end in a SceneError (or be a valid scene): no crash, no sanitizer report, no hang. Built and run only by
-// tools/fuzz.sh (clang -fsanitize=fuzzer,address,undefined), never by the normal build.
+// must end in a SceneError (or be a valid scene): no crash, no sanitizer report, no hang. Fuzzed by tools/fuzz.sh
+// (clang -fsanitize=fuzzer,address,undefined); the normal build replays its corpus through it (replay_main.cpp).
 #include <cstddef>
 #include <cstdint>
 #include <string>
