@@ -17,10 +17,11 @@
 #include "lab/compression_test.h"
 #include "lab/paper_comparison.h"
 
-
 namespace rollsim::app {
 
 namespace {
+
+using support::format_number;
 
 using nlohmann::json;
 
@@ -90,10 +91,14 @@ json CompressionMeasurement::run(const MeasureContext& context, LabOutput& out) 
     bar.update(static_cast<std::int64_t>(f * 1000), f);
   });
   bar.finish(1000, 1.0);
-  std::string csv = "time_s,platen_z_m,force_N,strain,stress_kPa,loading\n";
+  std::vector<std::vector<std::string>> rows;
+  rows.reserve(r.force_N.size());
   for (std::size_t k = 0; k < r.force_N.size(); ++k)
-    csv += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{}\n", r.time_s[k], r.platen_z_m[k], r.force_N[k], r.strain[k],
-                       r.force_N[k] / r.area_m2 / 1e3, int(r.loading[k]));
+    rows.push_back({format_number(r.time_s[k]), format_number(r.platen_z_m[k]), format_number(r.force_N[k]),
+                    format_number(r.strain[k]), format_number(r.force_N[k] / r.area_m2 / 1e3),
+                    std::to_string(int(r.loading[k]))});
+  const std::string csv =
+      support::csv_text({"time_s", "platen_z_m", "force_N", "strain", "stress_kPa", "loading"}, rows);
   out.write("compression.csv", csv);
   out.write("stress_strain.svg", lab::stress_strain_svg(r, "unconfined compression: stress against strain"));
   json at_strain = json::object();

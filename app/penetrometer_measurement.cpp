@@ -18,10 +18,11 @@
 #include "lab/paper_comparison.h"
 #include "lab/penetrometer.h"
 
-
 namespace rollsim::app {
 
 namespace {
+
+using support::format_number;
 
 using nlohmann::json;
 
@@ -216,14 +217,19 @@ json PenetrometerMeasurement::run_one(const MeasureContext& context, const lab::
   // with S = pi r^2 (the figures the calibration reads), below the soil's surface under the needle (the hand
   // instrument's), and the needle's travel from its start; and S the cone's wetted section.
   const double area = std::numbers::pi * s.needle_radius_m * s.needle_radius_m;
-  std::string csv = "tip_z_m,force_N,depth_m,depth_below_surface_m,travel_m,firmness_kPa,wetted_section_m2,firmness_wetted_kPa\n";
+  std::vector<std::vector<std::string>> rows;
+  rows.reserve(r.tip_z_m.size());
   for (std::size_t k = 0; k < r.tip_z_m.size(); ++k) {
     const double depth = r.curve.contact_z_m - r.tip_z_m[k];
     const double wetted = lab::wetted_section_m2(depth, s.needle_radius_m, s.cone_half_angle_deg);
-    csv += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{}\n", r.tip_z_m[k], r.force_N[k], depth,
-                       r.surface_z_m - r.tip_z_m[k], r.start_z_m - r.tip_z_m[k], r.force_N[k] / area / 1e3, wetted,
-                       wetted > 0 ? fmt::format("{:.9g}", r.force_N[k] / wetted / 1e3) : std::string());
+    rows.push_back({format_number(r.tip_z_m[k]), format_number(r.force_N[k]), format_number(depth),
+                    format_number(r.surface_z_m - r.tip_z_m[k]), format_number(r.start_z_m - r.tip_z_m[k]),
+                    format_number(r.force_N[k] / area / 1e3), format_number(wetted),
+                    wetted > 0 ? format_number(r.force_N[k] / wetted / 1e3) : std::string()});
   }
+  const std::string csv = support::csv_text({"tip_z_m", "force_N", "depth_m", "depth_below_surface_m", "travel_m",
+                                             "firmness_kPa", "wetted_section_m2", "firmness_wetted_kPa"},
+                                            rows);
   out.write(prefix + "penetration.csv", csv);
   std::vector<std::pair<double, double>> measured;
   if (m.measured_file) {
@@ -242,20 +248,21 @@ json PenetrometerMeasurement::run_one(const MeasureContext& context, const lab::
   };
   json at_depth = at_depths(r.curve);
   // the bonds the push broke, and how many of them within two needle radii of the axis (at the tip's path)
-  std::string broken = "x_m,y_m,z_m,from_axis_m,below_surface_m,broken_by_30mm\n";
+  std::vector<std::vector<std::string>> broken_rows;
   std::size_t near_axis = 0, by_30mm = 0;
   std::vector<double> from_axis, below_surface;
   std::vector<bool> early;
   for (const auto& b : r.broken_bonds) {
-    broken += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{}\n", b.centre_m.x(), b.centre_m.y(), b.centre_m.z(),
-                          b.from_axis_m, b.below_surface_m, b.by_30mm ? 1 : 0);
+    broken_rows.push_back({format_number(b.centre_m.x()), format_number(b.centre_m.y()), format_number(b.centre_m.z()),
+                           format_number(b.from_axis_m), format_number(b.below_surface_m), b.by_30mm ? "1" : "0"});
     if (b.from_axis_m <= 2.0 * s.needle_radius_m) ++near_axis;
     by_30mm += b.by_30mm;
     from_axis.push_back(b.from_axis_m);
     below_surface.push_back(b.below_surface_m);
     early.push_back(b.by_30mm);
   }
-  out.write(prefix + "broken_bonds.csv", broken);
+  out.write(prefix + "broken_bonds.csv",
+            support::csv_text({"x_m", "y_m", "z_m", "from_axis_m", "below_surface_m", "broken_by_30mm"}, broken_rows));
   if (r.bonds_at_push > 0)
     out.write(prefix + "broken_bonds.svg",
                lab::broken_bonds_svg(from_axis, below_surface, early, "bonds broken by the needle, where they were"));

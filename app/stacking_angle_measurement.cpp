@@ -21,6 +21,8 @@ namespace rollsim::app {
 
 namespace {
 
+using support::format_number;
+
 using nlohmann::json;
 
 lab::PileAngleOptions read_options(const YamlSection& pile) {
@@ -77,18 +79,18 @@ json StackingAngleMeasurement::run(const MeasureContext& context, LabOutput& out
   const lab::PileAngle a = lab::measure_pile_angle(bed.position, bed.radius, o);
   const std::pair<const char*, const lab::PileFlank*> named_flanks[] = {{"left", &a.left}, {"right", &a.right}};
   // every column's top, and which flank's pile it belongs to (empty: the crest, or detached beyond a gap)
-  std::string csv = "x_m,z_m,flank\n";
   auto flank_of = [&](const lab::BoundaryPoint& b) {
     for (const auto& [name, f] : named_flanks)
       if (std::find(f->columns.begin(), f->columns.end(), b.column) != f->columns.end()) return name;
     return "";
   };
-  for (const auto& b : a.boundary) csv += fmt::format("{:.9g},{:.9g},{}\n", b.x_m, b.z_m, flank_of(b));
-  out.write("pile_boundary.csv", csv);
-  std::string fitted = "x_m,z_m,flank\n";  // the points each flank's line went through
+  std::vector<std::vector<std::string>> boundary;
+  for (const auto& b : a.boundary) boundary.push_back({format_number(b.x_m), format_number(b.z_m), flank_of(b)});
+  out.write("pile_boundary.csv", support::csv_text({"x_m", "z_m", "flank"}, boundary));
+  std::vector<std::vector<std::string>> fitted;  // the points each flank's line went through
   for (const auto& [name, f] : named_flanks)
-    for (const auto& p : f->points) fitted += fmt::format("{:.9g},{:.9g},{}\n", p.x_m, p.z_m, name);
-  out.write("pile_fit_points.csv", fitted);
+    for (const auto& p : f->points) fitted.push_back({format_number(p.x_m), format_number(p.z_m), name});
+  out.write("pile_fit_points.csv", support::csv_text({"x_m", "z_m", "flank"}, fitted));
   out.write("pile_side_view.svg",
              lab::pile_side_view_svg(a, bed.position, bed.radius, lab::kStackingAngleMeasuredDeg));
   json result;
