@@ -2,6 +2,7 @@
 # Side-by-side settled-bed benchmark: rollsim and LIGGGHTS 3.8 on the same deck (tools/bench/README.md), the same
 # initial packing and the same machine, in one run.
 #   tools/bench_peers.sh [N=20k|100k] [REPEATS=3]
+#   tools/bench_peers.sh scenes [REPEATS=5]     every shipped scene beside the benchmark (tools/bench/scenes.sh)
 # Prints particle-steps per second for 1 thread/rank on each of the first two CPUs of the affinity mask and for
 # 2 threads/ranks on both, with the ratios; each figure is the median of REPEATS timed runs taken in turn (every
 # code and placement once per round), so that a slow spell of a shared machine falls on every code alike.
@@ -14,6 +15,7 @@
 # tools/setup.sh --peers.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+if [[ ${1:-} == scenes ]]; then exec tools/bench/scenes.sh "${@:2}"; fi
 size=${1:-20k}
 repeats=${2:-3}
 root=$(pwd)
