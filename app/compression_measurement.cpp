@@ -21,7 +21,7 @@ namespace rollsim::app {
 
 namespace {
 
-using support::format_number;
+using support::number_cells;
 
 using nlohmann::json;
 
@@ -94,9 +94,8 @@ json CompressionMeasurement::run(const MeasureContext& context, LabOutput& out) 
   std::vector<std::vector<std::string>> rows;
   rows.reserve(r.force_N.size());
   for (std::size_t k = 0; k < r.force_N.size(); ++k)
-    rows.push_back({format_number(r.time_s[k]), format_number(r.platen_z_m[k]), format_number(r.force_N[k]),
-                    format_number(r.strain[k]), format_number(r.force_N[k] / r.area_m2 / 1e3),
-                    std::to_string(int(r.loading[k]))});
+    rows.push_back(number_cells({r.time_s[k], r.platen_z_m[k], r.force_N[k], r.strain[k],
+                                 r.force_N[k] / r.area_m2 / 1e3, r.loading[k] ? 1.0 : 0.0}));
   const std::string csv =
       support::csv_text({"time_s", "platen_z_m", "force_N", "strain", "stress_kPa", "loading"}, rows);
   out.write("compression.csv", csv);

@@ -23,6 +23,7 @@ namespace rollsim::app {
 namespace {
 
 using support::format_number;
+using support::number_cells;
 
 using nlohmann::json;
 
@@ -222,10 +223,9 @@ json PenetrometerMeasurement::run_one(const MeasureContext& context, const lab::
   for (std::size_t k = 0; k < r.tip_z_m.size(); ++k) {
     const double depth = r.curve.contact_z_m - r.tip_z_m[k];
     const double wetted = lab::wetted_section_m2(depth, s.needle_radius_m, s.cone_half_angle_deg);
-    rows.push_back({format_number(r.tip_z_m[k]), format_number(r.force_N[k]), format_number(depth),
-                    format_number(r.surface_z_m - r.tip_z_m[k]), format_number(r.start_z_m - r.tip_z_m[k]),
-                    format_number(r.force_N[k] / area / 1e3), format_number(wetted),
-                    wetted > 0 ? format_number(r.force_N[k] / wetted / 1e3) : std::string()});
+    rows.push_back(number_cells({r.tip_z_m[k], r.force_N[k], depth, r.surface_z_m - r.tip_z_m[k],
+                                 r.start_z_m - r.tip_z_m[k], r.force_N[k] / area / 1e3, wetted}));
+    rows.back().push_back(wetted > 0 ? format_number(r.force_N[k] / wetted / 1e3) : std::string());
   }
   const std::string csv = support::csv_text({"tip_z_m", "force_N", "depth_m", "depth_below_surface_m", "travel_m",
                                              "firmness_kPa", "wetted_section_m2", "firmness_wetted_kPa"},
@@ -253,8 +253,8 @@ json PenetrometerMeasurement::run_one(const MeasureContext& context, const lab::
   std::vector<double> from_axis, below_surface;
   std::vector<bool> early;
   for (const auto& b : r.broken_bonds) {
-    broken_rows.push_back({format_number(b.centre_m.x()), format_number(b.centre_m.y()), format_number(b.centre_m.z()),
-                           format_number(b.from_axis_m), format_number(b.below_surface_m), b.by_30mm ? "1" : "0"});
+    broken_rows.push_back(number_cells({b.centre_m.x(), b.centre_m.y(), b.centre_m.z(), b.from_axis_m,
+                                        b.below_surface_m, b.by_30mm ? 1.0 : 0.0}));
     if (b.from_axis_m <= 2.0 * s.needle_radius_m) ++near_axis;
     by_30mm += b.by_30mm;
     from_axis.push_back(b.from_axis_m);

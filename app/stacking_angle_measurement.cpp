@@ -21,7 +21,7 @@ namespace rollsim::app {
 
 namespace {
 
-using support::format_number;
+using support::number_cells;
 
 using nlohmann::json;
 
@@ -85,11 +85,17 @@ json StackingAngleMeasurement::run(const MeasureContext& context, LabOutput& out
     return "";
   };
   std::vector<std::vector<std::string>> boundary;
-  for (const auto& b : a.boundary) boundary.push_back({format_number(b.x_m), format_number(b.z_m), flank_of(b)});
+  for (const auto& b : a.boundary) {
+    boundary.push_back(number_cells({b.x_m, b.z_m}));
+    boundary.back().push_back(flank_of(b));
+  }
   out.write("pile_boundary.csv", support::csv_text({"x_m", "z_m", "flank"}, boundary));
   std::vector<std::vector<std::string>> fitted;  // the points each flank's line went through
   for (const auto& [name, f] : named_flanks)
-    for (const auto& p : f->points) fitted.push_back({format_number(p.x_m), format_number(p.z_m), name});
+    for (const auto& p : f->points) {
+      fitted.push_back(number_cells({p.x_m, p.z_m}));
+      fitted.back().push_back(name);
+    }
   out.write("pile_fit_points.csv", support::csv_text({"x_m", "z_m", "flank"}, fitted));
   out.write("pile_side_view.svg",
              lab::pile_side_view_svg(a, bed.position, bed.radius, lab::kStackingAngleMeasuredDeg));

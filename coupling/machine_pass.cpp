@@ -5,10 +5,10 @@
 
 #include <chrono>
 #include <cmath>
-#include <string>
-#include <vector>
 #include <limits>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "dem/energy.h"
 #include "dem/simulation.h"
@@ -309,20 +309,17 @@ MachinePassResult run_machine_pass(dem::Model model, dem::State settled, const M
   return pass.finish();
 }
 
-// Every table written whole under a temporary name and renamed into place (support::write_csv), its numbers in
-// the shortest text that reads back as the same double.
+// Every table written whole under a temporary name and renamed into place (support::write_csv, which makes the
+// folder), its numbers in the shortest text that reads back as the same double.
 void MachinePassResult::write_csv(const std::filesystem::path& dir) const {
-  using support::format_number;
-  std::filesystem::create_directories(dir);
+  using support::number_cells;
   for (std::size_t c = 0; c < series.size(); ++c) {
     std::vector<std::vector<std::string>> rows;
     rows.reserve(series[c].size());
     for (const auto& r : series[c])
-      rows.push_back({format_number(r.time_s), format_number(r.position_m.x()), format_number(r.position_m.y()),
-                      format_number(r.position_m.z()), format_number(r.sinkage_m), format_number(r.draft_N),
-                      format_number(r.lateral_N), format_number(r.vertical_N), format_number(r.drive_torque_N_m),
-                      format_number(r.drive_power_W), format_number(r.spin_rad_s), format_number(r.forward_speed_m_s),
-                      format_number(r.slip), format_number(r.soil_power_W), format_number(r.floor_load_N)});
+      rows.push_back(number_cells({r.time_s, r.position_m.x(), r.position_m.y(), r.position_m.z(), r.sinkage_m,
+                                   r.draft_N, r.lateral_N, r.vertical_N, r.drive_torque_N_m, r.drive_power_W,
+                                   r.spin_rad_s, r.forward_speed_m_s, r.slip, r.soil_power_W, r.floor_load_N}));
     support::write_csv(dir / ("body_" + body_names[c] + ".csv"),
                        {"time_s", "x_m", "y_m", "z_m", "sinkage_m", "draft_N", "lateral_N", "vertical_N",
                         "drive_torque_N_m", "drive_power_W", "spin_rad_s", "forward_speed_m_s", "slip",
@@ -332,19 +329,19 @@ void MachinePassResult::write_csv(const std::filesystem::path& dir) const {
   std::vector<std::vector<std::string>> profile_rows;
   for (std::size_t l = 0; l < before.size(); ++l)
     for (std::size_t k = 0; k < before[l].distance_m.size(); ++k)
-      profile_rows.push_back(
-          {std::to_string(l), format_number(before[l].distance_m[k]), format_number(before[l].height_m[k]),
-           format_number(l < after.size() ? after[l].height_m[k] : std::numeric_limits<double>::quiet_NaN())});
+      profile_rows.push_back(number_cells({static_cast<double>(l), before[l].distance_m[k], before[l].height_m[k],
+                                           l < after.size() ? after[l].height_m[k]
+                                                            : std::numeric_limits<double>::quiet_NaN()}));
   support::write_csv(dir / "profiles.csv", {"line", "distance_m", "height_before_m", "height_after_m"}, profile_rows);
   std::vector<std::vector<std::string>> summary_rows;
-  for (const auto& s : summaries)
-    summary_rows.push_back({s.name, format_number(s.mean_sinkage_m), format_number(s.max_sinkage_m),
-                            format_number(s.mean_draft_N), format_number(s.mean_vertical_N),
-                            format_number(s.mean_drive_torque_N_m), format_number(s.mean_drive_power_W),
-                            format_number(s.mean_slip), format_number(s.mean_soil_power_W),
-                            format_number(s.max_frequency_ratio), format_number(s.max_added_mass_ratio),
-                            format_number(s.bekker_compaction_resistance_N), format_number(s.mean_floor_load_N),
-                            format_number(s.floor_share)});
+  for (const auto& s : summaries) {
+    summary_rows.push_back({s.name});
+    for (std::string& cell : number_cells({s.mean_sinkage_m, s.max_sinkage_m, s.mean_draft_N, s.mean_vertical_N,
+                                           s.mean_drive_torque_N_m, s.mean_drive_power_W, s.mean_slip,
+                                           s.mean_soil_power_W, s.max_frequency_ratio, s.max_added_mass_ratio,
+                                           s.bekker_compaction_resistance_N, s.mean_floor_load_N, s.floor_share}))
+      summary_rows.back().push_back(std::move(cell));
+  }
   support::write_csv(dir / "machine_summary.csv",
                      {"body", "mean_sinkage_m", "max_sinkage_m", "mean_draft_N", "mean_vertical_N",
                       "mean_drive_torque_N_m", "mean_drive_power_W", "mean_slip", "mean_soil_power_W",

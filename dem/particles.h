@@ -7,6 +7,7 @@
 #include <numbers>
 #include <vector>
 
+#include "dem/array_set.h"
 #include "dem/types.h"
 
 namespace rollsim::dem {
@@ -18,7 +19,7 @@ inline double pair_reduced_mass(double inv_mass_i, double inv_mass_j) {
   return inv > 0.0 ? 1.0 / inv : 0.0;
 }
 
-struct Particles {
+struct Particles : ArraySet<Particles> {
   // hot
   std::vector<Vec3> position;          // m, world frame
   std::vector<Vec3> velocity;          // m/s
@@ -66,17 +67,7 @@ struct Particles {
 
   void reserve(size_t n);
 
-  // f(array) for every per-particle array, the one list of them (permute, reserve, dem/memory_footprint.cpp).
-  template <class F>
-  void for_each_array(F&& f) {
-    each_array(*this, f);
-  }
-  template <class F>
-  void for_each_array(F&& f) const {
-    each_array(*this, f);
-  }
-
- private:
+  // every per-particle array, the one list of them (for_each_array: permute, reserve, dem/memory_footprint.cpp)
   template <class Self, class F>
   static void each_array(Self& s, F& f) {
     f(s.position), f(s.velocity), f(s.angular_velocity), f(s.force), f(s.torque), f(s.radius), f(s.mass);

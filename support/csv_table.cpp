@@ -197,4 +197,11 @@ std::string format_number(double value) {
   return fmt::format("{}", value);
 }
 
+std::vector<std::string> number_cells(std::initializer_list<double> values) {
+  std::vector<std::string> cells;
+  cells.reserve(values.size());
+  for (const double v : values) cells.push_back(format_number(v));
+  return cells;
+}
+
 }  // namespace rollsim::support

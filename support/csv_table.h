@@ -4,6 +4,7 @@
 // text columns (point type) next to numeric ones.
 #include <cstddef>
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -50,5 +51,7 @@ void write_csv(const std::filesystem::path& path, const std::vector<std::string>
 
 // Shortest text that reads back as the same double ("0.1", "2500000", "1e-07").
 std::string format_number(double value);
+// A row of numbers as cells, each by format_number (a flag 0 or 1 is written "0" or "1").
+std::vector<std::string> number_cells(std::initializer_list<double> values);
 
 }  // namespace rollsim::support

@@ -16,6 +16,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [[ ${1:-} == scenes ]]; then exec tools/bench/scenes.sh "${@:2}"; fi
+source tools/bench/common.sh
 size=${1:-20k}
 repeats=${2:-3}
 root=$(pwd)
@@ -32,7 +33,6 @@ python3 "$bench_dir/make_packing.py" $n $lx $ly $h 0.6 "$work/init_$size.data" 1
 cp "$bench_dir"/*.lig "$work/"
 mkdir -p "$work/run"
 
-rate() { awk '/^particle_steps_per_s:/ {print $2}'; }
 lig_rate() { awk -v n=$n '/^Loop time/ {t=$4; s=$9} END {printf "%.4g", n * s / t}'; }
 
 # rollsim: settle once, then time 1 and 2 threads from the same settled bed
@@ -40,9 +40,7 @@ lig_rate() { awk -v n=$n '/^Loop time/ {t=$4; s=$9} END {printf "%.4g", n * s / 
   --write-settled "$work/settled_$size.data" > /dev/null
 (cd "$work" && liggghts -in settle.lig -var N $size -var NSET $settle > settle.log 2>&1)
 
-# the first two CPUs this process may run on: the 1-thread runs are pinned to each, the 2-thread runs to both
-read -r cpu_a cpu_b < <(python3 -c 'import os; c = sorted(os.sched_getaffinity(0)); print(c[0], c[1] if len(c) > 1 else c[0])')
-both=$cpu_a,$cpu_b
+# the 1-thread runs are pinned to each of the first two CPUs (cpu_a, cpu_b: tools/bench/common.sh), the 2-thread runs to both
 # rollsim's two threads are pinned one per core (OMP_PLACES=cores), as Open MPI pins LIGGGHTS' ranks by default
 rollsim_rate() {  # CPUS THREADS
   taskset -c "$1" env OMP_PROC_BIND=close OMP_PLACES=cores ./build/rollsim bench settled-bed \
@@ -56,8 +54,6 @@ liggghts_rate() {  # CPUS RANKS
       -var N $size -var NSTEP 3000 2>&1 | tail -n 40 | lig_rate)
   fi
 }
-median() { printf '%s\n' "$@" | sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1])}'; }
-calc() { awk "BEGIN {print $1}"; }
 RA=() RB=() R2=() LA=() LB=() L2=()
 for ((k = 1; k <= repeats; ++k)); do
   RA+=("$(rollsim_rate $cpu_a 1)") RB+=("$(rollsim_rate $cpu_b 1)") R2+=("$(rollsim_rate $both 2)")

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dem/array_set.h"
 #include "dem/particles.h"
 #include "dem/types.h"
 
@@ -22,7 +23,7 @@ namespace rollsim::dem {
 
 struct Model;
 
-struct BondList {
+struct BondList : ArraySet<BondList> {
   // structure: particle indices (current order) of each bond, i < j
   std::vector<ParticleIndex> i, j;
   // state carried across steps (quantities on i; j receives the opposite)
@@ -64,18 +65,8 @@ struct BondList {
   void reorder(const std::vector<std::int32_t>& order);
   // Removes the bonds marked broken_now, keeping the order of the others; re-indexes unless told not to.
   void remove_broken(size_t particle_count, bool reindex = true);
-  // f(array) for every per-bond array (not the per-particle index), the one list of them (reorder, index,
-  // dem/memory_footprint.cpp).
-  template <class F>
-  void for_each_array(F&& f) {
-    each_array(*this, f);
-  }
-  template <class F>
-  void for_each_array(F&& f) const {
-    each_array(*this, f);
-  }
-
- private:
+  // every per-bond array (not the per-particle index), the one list of them (for_each_array: reorder, index,
+  // dem/memory_footprint.cpp)
   template <class Self, class F>
   static void each_array(Self& s, F& f) {
     f(s.i), f(s.j), f(s.normal_force), f(s.shear_force), f(s.twist_moment), f(s.bending_moment);

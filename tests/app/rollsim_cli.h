@@ -33,27 +33,6 @@ inline std::string python_with_h5py() {
   return "";
 }
 
-// Runs `script` (Python, the file as sys.argv[1]) on `h5_file` with h5py in `working_dir` and expects it to exit 0
-// with `expected` in its output; where no Python here has h5py, prints a note and checks nothing.
-inline void expect_h5py_prints(const std::filesystem::path& working_dir, const std::string& script,
-                               const std::string& h5_file, const std::string& expected) {
-  const std::string python = python_with_h5py();
-  if (python.empty()) {
-    std::printf("[ note ] no python3 with h5py (Debian: python3-h5py): the h5py read is not checked\n");
-    return;
-  }
-  std::ofstream(working_dir / "read_h5py.py") << script;
-  std::string command = "cd ";
-  command.append(shell_quoted(working_dir.string())).append(" && ").append(python).append(" read_h5py.py ");
-  command.append(shell_quoted(h5_file)).append(" > h5py.txt 2>&1");
-  const int status = std::system(command.c_str());
-  std::ifstream in(working_dir / "h5py.txt");
-  std::ostringstream text;
-  text << in.rdbuf();
-  EXPECT_EQ(status, 0) << text.str();
-  EXPECT_NE(text.str().find(expected), std::string::npos) << "expected '" << expected << "', h5py read: " << text.str();
-}
-
 // `rollsim ARGS...`, run in `working_dir`; the captured output goes through a file there.
 inline CliResult run_rollsim(const std::vector<std::string>& args, const std::filesystem::path& working_dir) {
   const std::filesystem::path log = working_dir / "rollsim_cli_output.txt";
@@ -84,6 +63,25 @@ inline std::string read_text(const std::filesystem::path& file) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+// Runs `script` (Python, the file as sys.argv[1]) on `h5_file` with h5py in `working_dir` and expects it to exit 0
+// with `expected` in its output; where no Python here has h5py, prints a note and checks nothing.
+inline void expect_h5py_prints(const std::filesystem::path& working_dir, const std::string& script,
+                               const std::string& h5_file, const std::string& expected) {
+  const std::string python = python_with_h5py();
+  if (python.empty()) {
+    std::printf("[ note ] no python3 with h5py (Debian: python3-h5py): the h5py read is not checked\n");
+    return;
+  }
+  write_text(working_dir / "read_h5py.py", script);
+  std::string command = "cd ";
+  command.append(shell_quoted(working_dir.string())).append(" && ").append(python).append(" read_h5py.py ");
+  command.append(shell_quoted(h5_file)).append(" > h5py.txt 2>&1");
+  const int status = std::system(command.c_str());
+  const std::string text = read_text(working_dir / "h5py.txt");
+  EXPECT_EQ(status, 0) << text;
+  EXPECT_NE(text.find(expected), std::string::npos) << "expected '" << expected << "', h5py read: " << text;
 }
 
 }  // namespace rollsim::test

@@ -15,6 +15,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 repeats=${1:-5}
+source tools/bench/common.sh
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 states=out/bench_states
@@ -46,9 +47,6 @@ rows=(
   "field_bed (the settled bed of bonded clods)|scenes/field_bed.yaml|$field_state|200|20"
 )
 
-read -r cpu_a cpu_b < <(python3 -c 'import os; c = sorted(os.sched_getaffinity(0)); print(c[0], c[1] if len(c) > 1 else c[0])')
-both=$cpu_a,$cpu_b
-rate() { awk '/^particle_steps_per_s:/ {print $2}'; }
 pinned() {  # CPUS THREADS ARGS...
   local cpus=$1 threads=$2
   shift 2
@@ -64,8 +62,6 @@ scene_rate() {  # CPUS THREADS ROW
   [[ -n $state ]] && from=(--from-state "$state")
   pinned "$1" "$2" scene "$scene" "${from[@]}" --steps "$steps" --warmup-steps "$warmup"
 }
-median() { printf '%s\n' "$@" | sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1])}'; }
-calc() { awk "BEGIN {print $1}"; }
 
 declare -A one two
 for ((k = 1; k <= repeats; ++k)); do
