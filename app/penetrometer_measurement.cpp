@@ -112,14 +112,15 @@ class PenetrometerMeasurement final : public Measurement {
           out.push_back({"lab.firmness_kPa_sd_at_depth_mm." + std::to_string(depth_mm), false});
       if (s.depth_m >= 0.05 - 1e-12) add_keys(out, "lab", {"firmness_50mm_kPa_sd", "firmness_50mm_kPa_points"}, false);
       add_keys(out, "lab.penetrometer", {"points", "points_failed", "particles", "steps", "wall_time_s", "bonds_at_push", "bonds_broken",
-                                         "bonds_broken_within_two_needle_radii", "bonds_broken_by_30mm"});
+                                         "bonds_broken_within_two_needle_radii", "bonds_broken_by_30mm",
+                                         "bonds_yielded_intact"});
       return out;
     }
     add_keys(out, "lab.penetrometer",
              {"x_m", "y_m", "surface_z_m", "contact_z_m", "start_z_m", "contact_below_surface_m", "particles",
               "fixed_particles", "steps",
               "wall_time_s", "bonds_at_push", "bonds_broken", "bonds_broken_within_two_needle_radii",
-              "bonds_broken_by_30mm", "bulk_speed_at_push_m_s", "max_speed_at_push_m_s"});
+              "bonds_broken_by_30mm", "bonds_yielded_intact", "bulk_speed_at_push_m_s", "max_speed_at_push_m_s"});
     return out;
   }
   void check(const dem::Model& model, const YamlSection& at) const override {
@@ -186,7 +187,7 @@ json PenetrometerMeasurement::run(const MeasureContext& context, LabOutput& out)
   result["firmness_kPa_sd_at_depth_mm"] = curve_sd;
   json total = {{"points", points_.size() - failed}, {"points_failed", failed}};
   for (const char* key : {"particles", "steps", "wall_time_s", "bonds_at_push", "bonds_broken",
-                          "bonds_broken_within_two_needle_radii", "bonds_broken_by_30mm"}) {
+                          "bonds_broken_within_two_needle_radii", "bonds_broken_by_30mm", "bonds_yielded_intact"}) {
     double sum = 0.0;
     for (const json& one : per_point)
       if (measured(one)) sum += one["penetrometer"][key].get<double>();
@@ -299,6 +300,7 @@ json PenetrometerMeasurement::run_one(const MeasureContext& context, const lab::
                          {"bonds_broken", r.broken_bonds.size()},
                          {"bonds_broken_within_two_needle_radii", near_axis},
                          {"bonds_broken_by_30mm", by_30mm},
+                         {"bonds_yielded_intact", r.bonds_yielded_intact},
                          {"bulk_speed_at_push_m_s", r.bulk_speed_at_push_m_s},
                          {"max_speed_at_push_m_s", r.max_speed_at_push_m_s}};
   return result;

@@ -252,7 +252,7 @@ std::vector<MaterialSpec> read_materials(const YamlSection& root) {
 // EDEM's "Hertz-Mindlin with Bonding" values of a material pair (dem/contact/bonds.h).
 dem::BondProperties read_bond(const YamlSection& bond, const Vec3& gravity) {
   expect_keys(bond, {"normal_stiffness_N_m3", "shear_stiffness_N_m3", "normal_strength_Pa", "shear_strength_Pa",
-                     "disc_radius_m", "rate", "confinement"});
+                     "disc_radius_m", "rate", "confinement", "yield"});
   dem::BondProperties b;
   b.normal_stiffness_N_m3 = bond.required<double>("normal_stiffness_N_m3", Range::positive());
   b.shear_stiffness_N_m3 = bond.required<double>("shear_stiffness_N_m3", Range::positive());
@@ -273,6 +273,12 @@ dem::BondProperties read_bond(const YamlSection& bond, const Vec3& gravity) {
     b.confinement_strength_ratio =
         confinement->required<double>("strength_per_overburden_stress", Range::non_negative());
     b.confinement_bulk_density_kg_m3 = confinement->required<double>("bulk_density_kg_m3", Range::positive());
+  }
+  // yield: a bond over its strength is held at it and breaks after this plastic displacement (dem/contact/bonds.h);
+  // without the section the bond is EDEM's brittle one
+  if (const auto yield = bond.optional_section("yield")) {
+    expect_keys(*yield, {"break_plastic_displacement_m"});
+    b.break_plastic_displacement_m = yield->required<double>("break_plastic_displacement_m", Range::positive());
   }
   return b;
 }

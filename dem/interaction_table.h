@@ -30,6 +30,11 @@ struct BondProperties {
   // overburden at the bond's depth below the bed's top when it formed. k_conf = 0: depth independent.
   double confinement_strength_ratio = 0.0;     // k_conf, strength gained per unit overburden stress
   double confinement_bulk_density_kg_m3 = 0.0; // rho_bulk, the bed's bulk density (solids and voids)
+  // Yield (dem/contact/bonds.h): > 0, a bond over its strength yields instead of breaking (its stresses held at the
+  // strengths, elastic-perfectly-plastic) and breaks once its accumulated plastic displacement exceeds this; 0: brittle,
+  // it breaks at the strength (EDEM's bond).
+  double break_plastic_displacement_m = 0.0;   // d_p, m: plastic stretch plus slip, rotations counted at the rim R_B
+  bool ductile() const { return break_plastic_displacement_m > 0.0; }
   bool enabled() const { return normal_stiffness_N_m3 > 0.0 && radius_m > 0.0; }
 };
 

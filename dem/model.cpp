@@ -38,6 +38,8 @@ void Model::check_effects(int a, int b) const {
     throw std::invalid_argument(pair + ": bond rate gain must be >= 0 and the reference strain rate > 0");
   if (!(bond.confinement_strength_ratio >= 0.0) || !(bond.confinement_bulk_density_kg_m3 >= 0.0))
     throw std::invalid_argument(pair + ": bond confinement ratio and bulk density must be >= 0");
+  if (!(bond.break_plastic_displacement_m >= 0.0))
+    throw std::invalid_argument(pair + ": a bond's plastic displacement at break must be >= 0");
 }
 
 void Model::finalize() {

@@ -92,6 +92,7 @@ State state_subset(const State& s, const std::vector<ParticleIndex>& keep) {
     nb.shear_force.back() = b.shear_force[k];
     nb.twist_moment.back() = b.twist_moment[k];
     nb.bending_moment.back() = b.bending_moment[k];
+    nb.plastic_displacement_m.back() = b.plastic_displacement_m[k];
   }
   nb.formed = b.formed;
   nb.broken_total = b.broken_total;

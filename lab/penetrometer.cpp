@@ -230,6 +230,7 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
       out.broken_bonds.push_back(b);
     }
   }
+  for (const double d : sim.state().bonds.plastic_displacement_m) out.bonds_yielded_intact += d > 0.0 ? 1 : 0;
   out.curve = firmness_curve(out.tip_z_m, out.force_N, s.needle_radius_m, kContactThreshold_N);
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return out;

@@ -68,6 +68,8 @@ struct PenetrometerResult {
   };
   std::size_t bonds_at_push = 0;
   std::vector<BrokenBond> broken_bonds;
+  // ductile bonds (dem/contact/bonds.h, yield) still whole at the end that yielded on the way: held at their strength
+  std::size_t bonds_yielded_intact = 0;
   // How still the column was when the push started: the speed of its centre of mass and the fastest sphere's.
   // The lab tests a sample at rest; a clod still hopping or rolling on its plate moves from under the needle.
   double bulk_speed_at_push_m_s = 0.0;

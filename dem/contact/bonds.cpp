@@ -21,6 +21,7 @@ void BondList::add(ParticleIndex a, ParticleIndex b, double overburden_stress) {
   shear_force.push_back(Vec3::Zero());
   twist_moment.push_back(0.0);
   bending_moment.push_back(Vec3::Zero());
+  plastic_displacement_m.push_back(0.0);
   overburden_stress_Pa.push_back(overburden_stress);
   force_on_i.push_back(Vec3::Zero());
   torque_on_i.push_back(Vec3::Zero());
@@ -230,11 +231,13 @@ inline Vec3 carry_into_plane(const Vec3& v, const Vec3& n, const Spin& spin) {
   return u;
 }
 
-// Whether a bond of these properties, formed under overburden_Pa, breaks at the stresses sigma and tau (Pa) and the
-// strain rates |v_n|/L and |v_t|/L (1/s): its strengths are the pair's (moisture applied), plus confinement, times
-// the rate factor; with neither effect exactly the pair's values.
-inline bool over_strength(const BondProperties& prop, double overburden_Pa, double sigma, double tau, double normal_rate,
-                          double shear_rate) {
+// The strengths (sigma_c, tau_c in Pa) of a bond of these properties formed under overburden_Pa at the strain rates
+// |v_n|/L and |v_t|/L (1/s): the pair's (moisture applied), plus confinement, times the rate factor; with neither
+// effect exactly the pair's values.
+struct Strengths {
+  double normal_Pa, shear_Pa;
+};
+inline Strengths bond_strengths(const BondProperties& prop, double overburden_Pa, double normal_rate, double shear_rate) {
   double sigma_c = prop.normal_strength_Pa, tau_c = prop.shear_strength_Pa;
   if (prop.confinement_strength_ratio > 0.0) {
     sigma_c += prop.confinement_strength_ratio * overburden_Pa;
@@ -245,7 +248,46 @@ inline bool over_strength(const BondProperties& prop, double overburden_Pa, doub
     sigma_c *= rate_strength_factor(C, normal_rate, ref);
     tau_c *= rate_strength_factor(C, shear_rate, ref);
   }
-  return sigma > sigma_c || tau > tau_c;
+  return {sigma_c, tau_c};
+}
+
+// Whether the stresses sigma and tau (Pa) exceed the bond's strengths at these strain rates.
+inline bool over_strength(const BondProperties& prop, double overburden_Pa, double sigma, double tau, double normal_rate,
+                          double shear_rate) {
+  const Strengths s = bond_strengths(prop, overburden_Pa, normal_rate, shear_rate);
+  return sigma > s.normal_Pa || tau > s.shear_Pa;
+}
+
+// A ductile bond's trial state brought back onto its strengths (bonds.h): the tensile and bending parts of sigma
+// scaled by one factor onto sigma_c, the shear and twisting parts of tau by one factor onto tau_c. Returns the
+// plastic displacement this takes off, m (a rotation counted at the rim: R_B times the plastic angle).
+inline double return_onto_strength(const BondProperties& prop, const Strengths& strength, double& fn, Vec3& ft,
+                                   double& mn, Vec3& mt) {
+  const double R = prop.radius_m;
+  const double A = std::numbers::pi * R * R, J = 0.5 * std::numbers::pi * R * R * R * R;
+  const double Sn = prop.normal_stiffness_N_m3, St = prop.shear_stiffness_N_m3;
+  double plastic = 0.0;
+  // sigma = tension - compression + bending (fn > 0 compressive); compression stays, the rest goes onto sigma_c
+  const double tension = std::max(-fn / A, 0.0), compression = std::max(fn / A, 0.0);
+  const double bending_moment = mt.norm(), bending = 2.0 * bending_moment * R / J;
+  if (tension - compression + bending > strength.normal_Pa) {
+    const double keep = (strength.normal_Pa + compression) / (tension + bending);  // in [0, 1)
+    if (fn < 0.0) {
+      plastic += (1.0 - keep) * -fn / (Sn * A);
+      fn *= keep;
+    }
+    plastic += (1.0 - keep) * bending_moment * R / (Sn * 0.5 * J);
+    mt *= keep;
+  }
+  const double shear_force = ft.norm(), twist = std::abs(mn);
+  const double tau = shear_force / A + twist * R / J;
+  if (tau > strength.shear_Pa && St > 0.0) {
+    const double keep = strength.shear_Pa / tau;
+    plastic += (1.0 - keep) * (shear_force / (St * A) + twist * R / (St * J));
+    ft *= keep;
+    mn *= keep;
+  }
+  return plastic;
 }
 
 // Bond b breaks: marked for removal, its forces zero.
@@ -258,7 +300,7 @@ inline void mark_broken(BondList& bl, size_t b) {
 
 }  // namespace
 
-bool evaluate_bond(const Model& model, const Particles& p, BondList& bl, size_t b, double dt) {
+bool evaluate_bond(const Model& model, const Particles& p, BondList& bl, size_t b, double dt, bool* yielded) {
   const size_t i = static_cast<size_t>(bl.i[b]), j = static_cast<size_t>(bl.j[b]);
   const BondProperties& prop = model.pair(p.material[i], p.material[j]).bond;
   const double R = prop.radius_m;
@@ -288,9 +330,19 @@ bool evaluate_bond(const Model& model, const Particles& p, BondList& bl, size_t 
     mt -= wt * (prop.normal_stiffness_N_m3 * 0.5 * J * dt);
     const double sigma = -fn / A + 2.0 * mt.norm() * R / J;
     const double tau = ft.norm() / A + std::abs(mn) * R / J;
-    if (over_strength(prop, bl.overburden_stress_Pa[b], sigma, tau, std::abs(vn) / dist, vt.norm() / dist)) {
-      mark_broken(bl, b);
-      return true;
+    const Strengths strength = bond_strengths(prop, bl.overburden_stress_Pa[b], std::abs(vn) / dist, vt.norm() / dist);
+    if (sigma > strength.normal_Pa || tau > strength.shear_Pa) {
+      if (!prop.ductile()) {  // brittle: broken at the strength
+        mark_broken(bl, b);
+        return true;
+      }
+      const double plastic = bl.plastic_displacement_m[b] + return_onto_strength(prop, strength, fn, ft, mn, mt);
+      if (plastic > prop.break_plastic_displacement_m) {  // ductile: broken once its plastic displacement is used up
+        mark_broken(bl, b);
+        return true;
+      }
+      bl.plastic_displacement_m[b] = plastic;
+      if (yielded) *yielded = true;
     }
     bl.normal_force[b] = fn;
     bl.shear_force[b] = ft;
@@ -307,8 +359,12 @@ bool evaluate_bond(const Model& model, const Particles& p, BondList& bl, size_t 
 
 namespace {
 
-// Bonds [first, last) through the batched law (dem/contact/bond_batch.h); returns how many broke.
-std::int64_t evaluate_bond_batch(const Model& model, const Particles& p, BondList& bl, size_t first, size_t last,
+struct BondCounts {
+  std::int64_t broken = 0, yielded = 0;
+};
+
+// Bonds [first, last) through the batched law (dem/contact/bond_batch.h); returns how many broke and yielded.
+BondCounts evaluate_bond_batch(const Model& model, const Particles& p, BondList& bl, size_t first, size_t last,
                                  double dt) {
   BondBatch batch;  // 25 kB on the thread's stack
   for (size_t b = first; b < last; ++b) {
@@ -338,19 +394,29 @@ std::int64_t evaluate_bond_batch(const Model& model, const Particles& p, BondLis
     evaluate_bond_lanes<true>(batch, dt);
   else
     evaluate_bond_lanes<false>(batch, dt);
-  std::int64_t broken = 0;
+  BondCounts counts;
+  // the scalar law for bond b, from its state before the step (not yet overwritten by the lanes')
+  auto scalar = [&](size_t b) {
+    bool yielded = false;
+    counts.broken += evaluate_bond(model, p, bl, b, dt, &yielded) ? 1 : 0;
+    counts.yielded += yielded ? 1 : 0;
+  };
   for (int l = 0; l < batch.size; ++l) {
     const size_t b = static_cast<size_t>(batch.bond[l]);
     if (advance) {
       if (batch.large_spin[l] != 0.0) {  // beyond the series' range: the scalar law, with the library's sine
-        broken += evaluate_bond(model, p, bl, b, dt) ? 1 : 0;
+        scalar(b);
         continue;
       }
       const BondProperties& prop = model.pair(p.material[static_cast<size_t>(bl.i[b])], p.material[static_cast<size_t>(bl.j[b])]).bond;
       if (over_strength(prop, bl.overburden_stress_Pa[b], batch.sigma[l], batch.tau[l], batch.normal_rate[l],
                         batch.shear_rate[l])) {
+        if (prop.ductile()) {  // yields: the return onto the strength is the scalar law's (a few bonds a step)
+          scalar(b);
+          continue;
+        }
         mark_broken(bl, b);
-        ++broken;
+        ++counts.broken;
         continue;
       }
       bl.normal_force[b] = batch.fn[l];
@@ -362,7 +428,7 @@ std::int64_t evaluate_bond_batch(const Model& model, const Particles& p, BondLis
     bl.torque_on_i[b] = Vec3(batch.tix[l], batch.tiy[l], batch.tiz[l]);
     bl.torque_on_j[b] = Vec3(batch.tjx[l], batch.tjy[l], batch.tjz[l]);
   }
-  return broken;
+  return counts;
 }
 
 }  // namespace
@@ -370,14 +436,16 @@ std::int64_t evaluate_bond_batch(const Model& model, const Particles& p, BondLis
 void add_bond_forces(const Model& model, Particles& p, BondList& bl, bool advance) {
   const std::int64_t nb = static_cast<std::int64_t>(bl.size());
   const double dt = advance ? model.time_step_s : 0.0;
-  std::int64_t broken = 0;
+  std::int64_t broken = 0, yielded = 0;
   // fixed chunks of the batch's width: a bond is always in the same chunk and lane, whatever the thread count
   constexpr std::int64_t kChunk = BondBatch::kLanes;
   const std::int64_t chunks = (nb + kChunk - 1) / kChunk;
-#pragma omp parallel for schedule(static) reduction(+ : broken) if (nb >= kParallelMinItems)
+#pragma omp parallel for schedule(static) reduction(+ : broken, yielded) if (nb >= kParallelMinItems)
   for (std::int64_t c = 0; c < chunks; ++c) {
     const size_t first = static_cast<size_t>(c * kChunk), last = static_cast<size_t>(std::min(nb, (c + 1) * kChunk));
-    broken += evaluate_bond_batch(model, p, bl, first, last, dt);
+    const BondCounts counts = evaluate_bond_batch(model, p, bl, first, last, dt);
+    broken += counts.broken;
+    yielded += counts.yielded;
   }
 
   // each particle sums its bonds in increasing bond order
@@ -402,6 +470,7 @@ void add_bond_forces(const Model& model, Particles& p, BondList& bl, bool advanc
     p.torque[i] += t;
   }
   if (advance) {
+    bl.yielded_last = yielded;
     bl.broken_last = broken;
     bl.broken_total += broken;
     if (broken > 0) bl.remove_broken(p.size());

@@ -9,6 +9,16 @@
 //   tau   = |F_t| / A + |M_n| R_B / J  > tau_c
 // The ordinary contact law acts as well wherever the two spheres overlap, bonded or not.
 //
+// A ductile bond (BondProperties::break_plastic_displacement_m = d_p > 0) yields instead: over its strength, its
+// stresses are brought back onto the strength (an elastic-perfectly-plastic spring, as Yade's cohesive-frictional
+// contact with fragile = false caps its tension and shear, and a cohesive zone's plateau) and it breaks, for good,
+// once the plastic displacement it has accumulated exceeds d_p. The tensile and bending parts of sigma are scaled
+// by one factor onto sigma_c (compression is never capped), the shear and twisting parts of tau onto tau_c; what is
+// taken off each is counted as the plastic displacement at the disc, |dF_n| / (S_n A) + R_B |dM_t| / (S_n J/2) +
+// |dF_t| / (S_t A) + R_B |dM_n| / (S_t J) (rotations at the disc's rim). Unloaded, it springs back elastically from
+// the capped state: the plastic stretch stays. Its plastic work until it breaks is about sigma_c A d_p in tension.
+// d_p = 0 is EDEM's brittle bond, unchanged.
+//
 // Bonds hold particle indices; Simulation remaps them after every neighbour rebuild (remap()). Each bond writes
 // its force into its own slot and each particle sums its bonds in a fixed order, so results do not depend on
 // the number of threads.
@@ -31,6 +41,8 @@ struct BondList : ArraySet<BondList> {
   std::vector<Vec3> shear_force;     // N, in the bond plane
   std::vector<double> twist_moment;  // N m, about the axis
   std::vector<Vec3> bending_moment;  // N m, in the bond plane
+  // the plastic displacement a ductile bond has accumulated (m; 0 for a brittle one), see above
+  std::vector<double> plastic_displacement_m;
   // fixed at formation: the overburden stress rho_bulk |g| depth at the bond's depth (confinement, dem/contact/bond_strength.h)
   std::vector<double> overburden_stress_Pa;
   // per-step results
@@ -47,6 +59,7 @@ struct BondList : ArraySet<BondList> {
   bool formed = false;             // bonds have been created (at the formation time, or read back)
   std::int64_t broken_last = 0;    // bonds broken in the last step
   std::int64_t broken_total = 0;   // since formation
+  std::int64_t yielded_last = 0;   // ductile bonds that yielded in the last step (held at their strength)
 
   size_t size() const { return i.size(); }
   bool empty() const { return i.empty(); }
@@ -70,7 +83,8 @@ struct BondList : ArraySet<BondList> {
   template <class Self, class F>
   static void each_array(Self& s, F& f) {
     f(s.i), f(s.j), f(s.normal_force), f(s.shear_force), f(s.twist_moment), f(s.bending_moment);
-    f(s.overburden_stress_Pa), f(s.force_on_i), f(s.torque_on_i), f(s.torque_on_j), f(s.broken_now);
+    f(s.plastic_displacement_m), f(s.overburden_stress_Pa), f(s.force_on_i), f(s.torque_on_i), f(s.torque_on_j);
+    f(s.broken_now);
   }
 };
 
@@ -88,10 +102,12 @@ std::int64_t form_bonds(const Model& model, const Particles& particles, BondList
 void add_bond_forces(const Model& model, Particles& particles, BondList& bonds, bool advance);
 
 // Bond b by the scalar law: its forces into force_on_i, torque_on_i and torque_on_j, and with dt > 0 one step of its
-// state; a bond over its strength is marked broken_now (forces zero) and true returned. add_bond_forces evaluates
+// state; a brittle bond over its strength, or a ductile one past its plastic displacement, is marked broken_now
+// (forces zero) and true returned; a ductile one over its strength is brought back onto it (`yielded` set). add_bond_forces evaluates
 // the bonds in SIMD batches (dem/contact/bond_batch.h) and takes this for a bond spinning faster than the batch's
 // series reaches; it is also the batch's reference in the tests. dt: s.
-bool evaluate_bond(const Model& model, const Particles& particles, BondList& bonds, size_t b, double dt);
+bool evaluate_bond(const Model& model, const Particles& particles, BondList& bonds, size_t b, double dt,
+                   bool* yielded = nullptr);
 
 // Stress measures of one bond, for tests and output: sigma = -F_n/A + 2|M_t|R_B/J, tau = |F_t|/A + |M_n|R_B/J.
 struct BondStress {

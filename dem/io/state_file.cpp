@@ -80,7 +80,7 @@ void write_state_file(const std::filesystem::path& file, const State& s, RunMeta
   auto id = [&](size_t i) { return static_cast<double>(p.id[i]); };
   SeriesOut bonds{w, kBonds, names({"id_i", "id_j", "normal_force_N", "shear_force_x_N", "shear_force_y_N",
                                     "shear_force_z_N", "twist_moment_Nm", "bending_moment_x_Nm", "bending_moment_y_Nm",
-                                    "bending_moment_z_Nm", "overburden_stress_Pa"})};
+                                    "bending_moment_z_Nm", "overburden_stress_Pa", "plastic_displacement_m"})};
   for (size_t b = 0; b < s.bonds.size(); ++b) {
     std::vector<double> row = {id(static_cast<size_t>(s.bonds.i[b])), id(static_cast<size_t>(s.bonds.j[b])),
                                s.bonds.normal_force[b]};
@@ -88,6 +88,7 @@ void write_state_file(const std::filesystem::path& file, const State& s, RunMeta
     row.push_back(s.bonds.twist_moment[b]);
     put(row, s.bonds.bending_moment[b]);
     row.push_back(s.bonds.overburden_stress_Pa[b]);
+    row.push_back(s.bonds.plastic_displacement_m[b]);
     bonds.row(row);
   }
 
@@ -218,6 +219,8 @@ State read_state_file(const std::filesystem::path& file) {
     s.bonds.shear_force.back() = vec_at(bonds, r, 3);
     s.bonds.twist_moment.back() = bonds.at(r, 6);
     s.bonds.bending_moment.back() = vec_at(bonds, r, 7);
+    // the plastic displacement came with the ductile bond: a file written before it has none (brittle bonds)
+    if (bonds.columns.size() > 11) s.bonds.plastic_displacement_m.back() = bonds.at(r, 11);
   }
   s.bonds.index(n);
 

@@ -10,7 +10,8 @@
 //                            inv_mass, inv_inertia, clump
 //   /series/state_bonds      id_i, id_j, normal_force_N, shear_force_{x,y,z}_N, twist_moment_Nm,
 //                            bending_moment_{x,y,z}_Nm, overburden_stress_Pa (fixed at formation; a file
-//                            without the column reads as 0: no confinement)
+//                            without the column reads as 0: no confinement), plastic_displacement_m (a ductile
+//                            bond's; a file without it reads as 0)
 //   /series/state_clumps     mass_kg, inertia_{1,2,3}_kg_m2, position_{x,y,z}_m, orientation_{w,x,y,z},
 //                            velocity_{x,y,z}_m_s, angular_momentum_{x,y,z}, force_{x,y,z}, torque_{x,y,z}, body,
 //                            first_member, member_count; members in /series/state_clump_members (id, offset_{x,y,z})

@@ -383,7 +383,8 @@ TEST_F(SceneCompiler, CandidateEffectKeysLandInTheModel) {
             "    bond: {normal_stiffness_N_m3: 1.0e9, shear_stiffness_N_m3: 1.0e9, normal_strength_Pa: 2.0e5,\n"
             "           shear_strength_Pa: 3.0e5, disc_radius_m: 0.004,\n"
             "           rate: {gain_per_decade: 0.1, reference_strain_rate_1_s: 0.5},\n"
-            "           confinement: {strength_per_overburden_stress: 0.22, bulk_density_kg_m3: 1400}}\n"
+            "           confinement: {strength_per_overburden_stress: 0.22, bulk_density_kg_m3: 1400},\n"
+            "           yield: {break_plastic_displacement_m: 0.002}}\n"
             "    moisture: {water_content: 0.30, reference_water_content: 0.256, bond_strength_slope_per_pct: -0.05,\n"
             "               bond_strength_curvature_per_pct2: -0.002}"}});
   const CompiledScene c = compile(read(scene));
@@ -400,6 +401,8 @@ TEST_F(SceneCompiler, CandidateEffectKeysLandInTheModel) {
   EXPECT_EQ(p.bond.reference_strain_rate_1_s, 0.5);
   EXPECT_EQ(p.bond.confinement_strength_ratio, 0.22);
   EXPECT_EQ(p.bond.confinement_bulk_density_kg_m3, 1400.0);
+  EXPECT_EQ(p.bond.break_plastic_displacement_m, 0.002);
+  EXPECT_EQ(c.model.pair(0, 1).bond.break_plastic_displacement_m, 0.0);  // brittle where the pair does not say
   // dw = 4.4 percentage points: 1 - 0.05 * 4.4 - 0.002 * 4.4^2 = 0.74128
   EXPECT_NEAR(p.bond.normal_strength_Pa / 2.0e5, 0.74128, 1e-12);
   EXPECT_NEAR(p.bond.shear_strength_Pa / 3.0e5, 0.74128, 1e-12);

@@ -1,7 +1,8 @@
 // The batched parallel-bond law (dem/contact/bond_batch.h, through add_bond_forces) against the scalar law
 // (evaluate_bond) on random bonds in every regime: loaded and unstressed, slow and fast spins (beyond the series'
 // range the batch hands the bond to the scalar law), bonds that break in tension or in shear, with the confinement
-// and rate effects on; and the forces of the current state without a step.
+// and rate effects on, ductile bonds that yield or break at their plastic displacement; and the forces of the
+// current state without a step.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -18,8 +19,11 @@ namespace {
 
 constexpr double kBondRadius = 0.0035;  // m
 
-BondProperties random_bond_properties(bool effects) {
+constexpr double kBreakPlastic = 1e-3;  // m, of the ductile bonds (the third beyond their strength overshoots by up to 0.6 mm)
+
+BondProperties random_bond_properties(bool effects, bool ductile) {
   BondProperties b = fixtures::bond(1.65e8, 1.2e8, 6.0e4, 8.0e4, kBondRadius);
+  if (ductile) b.break_plastic_displacement_m = kBreakPlastic;
   if (effects) {
     b.confinement_strength_ratio = 0.3;
     b.confinement_bulk_density_kg_m3 = 1300.0;
@@ -36,9 +40,9 @@ struct Bed {
 
 // 300 spheres in bonded pairs (one bond each, so every bond's ends are its own), at random poses, velocities and
 // spins, each bond with a random carried state: a third unstressed, a third well inside its strength, a third near
-// or beyond it.
-Bed random_bonds(unsigned seed, bool effects) {
-  PairProperties props{0.5, 0.5, 0.0, 0.0, random_bond_properties(effects)};
+// or beyond it (ductile ones with a plastic displacement up to 1.2 times the break's).
+Bed random_bonds(unsigned seed, bool effects, bool ductile) {
+  PairProperties props{0.5, 0.5, 0.0, 0.0, random_bond_properties(effects, ductile)};
   ContactLaw law = fixtures::law(DampingPart::HertzRestitution, TangentialPart::MindlinNoSlip, RollingPart::None);
   law.bond = BondPart::ParallelBond;
   Bed bed{fixtures::two_material_model(props, law), State{}};
@@ -73,6 +77,7 @@ Bed random_bonds(unsigned seed, bool effects) {
     bl.shear_force[b] = vec(level * 8.0e4 * A * 0.5);
     bl.twist_moment[b] = level * 1e-4 * u(rng);
     bl.bending_moment[b] = vec(level * 2e-4);
+    if (ductile && level > 1.0) bl.plastic_displacement_m[b] = 1.2 * kBreakPlastic * pos(rng);
   }
   bed.state.bonds.formed = true;
   bed.state.bonds.index(p.size());
@@ -84,13 +89,17 @@ void expect_close(const Vec3& a, const Vec3& b, const char* what, size_t bond) {
   for (int e = 0; e < 3; ++e) EXPECT_NEAR(a[e], b[e], 1e-12 * scale) << what << " component " << e << " bond " << bond;
 }
 
-void check(unsigned seed, bool effects, bool advance) {
-  Bed batched = random_bonds(seed, effects);
-  Bed reference = random_bonds(seed, effects);
+void check(unsigned seed, bool effects, bool advance, bool ductile = false) {
+  Bed batched = random_bonds(seed, effects, ductile);
+  Bed reference = random_bonds(seed, effects, ductile);
   const double dt = advance ? batched.model.time_step_s : 0.0;
   // the reference first, bond by bond (it marks the broken ones without removing them)
-  int broke = 0, fast = 0;
-  for (size_t b = 0; b < reference.state.bonds.size(); ++b) broke += evaluate_bond(reference.model, reference.state.particles, reference.state.bonds, b, dt);
+  int broke = 0, fast = 0, yielded = 0;
+  for (size_t b = 0; b < reference.state.bonds.size(); ++b) {
+    bool y = false;
+    broke += evaluate_bond(reference.model, reference.state.particles, reference.state.bonds, b, dt, &y);
+    yielded += y;
+  }
   for (size_t q = 0; q < batched.state.particles.size(); q += 2) {  // the pair's spin about its axis over the step
     const Particles& p = batched.state.particles;
     const Vec3 n = (p.position[q] - p.position[q + 1]).normalized();
@@ -105,6 +114,7 @@ void check(unsigned seed, bool effects, bool advance) {
   const BondList& got = batched.state.bonds;
   const BondList& want = reference.state.bonds;
   EXPECT_EQ(got.broken_last, advance ? broke : 0);
+  EXPECT_EQ(got.yielded_last, advance ? yielded : 0);
   size_t g = 0;
   for (size_t b = 0; b < want.size(); ++b) {
     if (want.broken_now[b]) continue;
@@ -117,13 +127,20 @@ void check(unsigned seed, bool effects, bool advance) {
     expect_close(got.bending_moment[g], want.bending_moment[b], "bending moment", b);
     EXPECT_NEAR(got.normal_force[g], want.normal_force[b], 1e-12 * (std::abs(want.normal_force[b]) + 1e-30)) << b;
     EXPECT_NEAR(got.twist_moment[g], want.twist_moment[b], 1e-12 * (std::abs(want.twist_moment[b]) + 1e-30)) << b;
+    EXPECT_EQ(got.plastic_displacement_m[g], want.plastic_displacement_m[b]) << b;  // the scalar law's, both
     ++g;
   }
   EXPECT_EQ(g, got.size());
-  std::printf("%d of %zu bonds broke, %d spin past the series range about their axis\n", broke, want.size(), fast);
+  std::printf("%d of %zu bonds broke, %d yielded, %d spin past the series range about their axis\n", broke, want.size(),
+              yielded, fast);
   if (advance) {
-    EXPECT_GT(broke, 10) << "bonds that break";
+    EXPECT_GT(broke, ductile ? 3 : 10) << "bonds that break";
     EXPECT_LT(broke, 100);
+    if (ductile) {
+      EXPECT_GT(yielded, 10) << "bonds that yield and hold";
+    } else {
+      EXPECT_EQ(yielded, 0);
+    }
     EXPECT_GT(fast, 10) << "bonds spinning beyond the series' range (the scalar law's)";
   }
 }
@@ -133,5 +150,7 @@ TEST(BondBatch, MatchesTheScalarLawOverAStep) { check(31, false, true); }
 TEST(BondBatch, MatchesTheScalarLawWithConfinementAndRateEffects) { check(32, true, true); }
 
 TEST(BondBatch, MatchesTheScalarLawWithoutAStep) { check(33, false, false); }
+
+TEST(BondBatch, MatchesTheScalarLawWithDuctileBondsThatYieldOrBreak) { check(34, true, true, /*ductile=*/true); }
 
 }  // namespace

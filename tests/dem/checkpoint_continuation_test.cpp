@@ -44,6 +44,7 @@ void expect_same_state(const State& a, const State& b) {
     EXPECT_EQ(a.pairs.history.get(k).normal_state, b.pairs.history.get(k).normal_state) << k;  // EEPA plastic overlap
   }
   EXPECT_EQ(a.bonds.overburden_stress_Pa, b.bonds.overburden_stress_Pa);
+  EXPECT_EQ(a.bonds.plastic_displacement_m, b.bonds.plastic_displacement_m);
   EXPECT_EQ(a.wall_contacts.touching, b.wall_contacts.touching);
   ASSERT_EQ(a.wall_contacts.history.size(), b.wall_contacts.history.size());
   for (std::size_t k = 0; k < a.wall_contacts.history.size(); ++k)
@@ -51,7 +52,10 @@ void expect_same_state(const State& a, const State& b) {
 }
 
 // The candidate effects with history of their own: EEPA's plastic overlap in the contact records (pairs and walls)
-// and confinement's overburden stress in each bond (rate and moisture keep none).
+// and confinement's overburden stress in each bond (rate and moisture keep none), and the plastic displacement of
+// ductile bonds weak enough to yield as the bed lands.
+constexpr double kYieldingStrength_Pa = 1.0;  // with the paper's S_n 2.1e6 N/m^3: yields at 0.5 um of stretch
+
 void switch_effects_on(Model& m) {
   m.law.normal = NormalPart::Eepa;
   m.law.cohesion = CohesionPart::None;  // EEPA carries its own adhesion
@@ -64,6 +68,8 @@ void switch_effects_on(Model& m) {
       p.bond.confinement_strength_ratio = 0.22;
       p.bond.confinement_bulk_density_kg_m3 = 1500.0;
       p.bond.rate_strength_gain_per_decade = 0.1;
+      p.bond.normal_strength_Pa = p.bond.shear_strength_Pa = kYieldingStrength_Pa;
+      p.bond.break_plastic_displacement_m = 1.0;  // yields, never breaks
       m.interactions.set(a, b, p);
     }
   m.finalize();
@@ -71,7 +77,7 @@ void switch_effects_on(Model& m) {
 
 struct Variant {
   ClodKind kind;
-  bool effects;  // EEPA normal law, bond confinement and rate switched on
+  bool effects;  // EEPA normal law, bond confinement, rate and yield switched on
 };
 
 class CheckpointContinuation : public ::testing::TestWithParam<Variant> {};
@@ -105,6 +111,13 @@ TEST_P(CheckpointContinuation, SavedStateGoesOnBitForBit) {
     EXPECT_TRUE(std::any_of(h.begin(), h.end(), [](const ContactHistory& c) { return c.normal_state > 0.0; }));
     const auto& o = live.state().bonds.overburden_stress_Pa;
     EXPECT_TRUE(std::any_of(o.begin(), o.end(), [](double s) { return s > 0.0; }));
+    // and bonds that yielded (a falling clod carries no load: on until it has landed hard enough)
+    const auto yielded = [&] {
+      const auto& d = live.state().bonds.plastic_displacement_m;
+      return std::any_of(d.begin(), d.end(), [](double s) { return s > 0.0; });
+    };
+    while (!yielded() && live.state().step < 20000) live.advance(50);
+    EXPECT_TRUE(yielded()) << "no bond yielded";
   }
 
   rollsim::test::ScratchDir dir;
