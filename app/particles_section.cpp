@@ -112,13 +112,16 @@ dem::ClodShape read_clod_shape(const YamlSection& clod) {
 SoilBedSourceSpec read_soil_bed(const YamlSection& bed, std::uint64_t default_seed) {
   expect_keys(bed, {"size_table", "classes", "bin_m", "material", "seed", "bed_solid_fraction",
                     "loose_solid_fraction", "clod_kind", "templates_per_class", "sphere_diameter_m", "template_seed",
-                    "template_cache_dir", "one_clod"});
+                    "template_cache_dir", "one_clod", "one_clod_face"});
   SoilBedSourceSpec spec;
   dem::SoilBedRequest& q = spec.request;
   spec.size_table = bed.required_file("size_table");
   spec.table_at = SceneKey(bed, "size_table");
   q.packing.sphere_radius_m = 0.5 * bed.optional<double>("sphere_diameter_m", 0.010, Range::positive());
   q.one_clod = bed.optional<bool>("one_clod", false);
+  if (bed.has("one_clod_face") && !q.one_clod) bed.fail("one_clod_face", "only with one_clod: true");
+  q.one_clod_on_flattest_face =
+      bed.optional_enum("one_clod_face", false, {{"random", false}, {"flattest", true}});
   const auto classes = bed.section_list("classes");
   if (q.one_clod) {
     // the bin follows the clod (one key, the clod's size, selects the test): its largest diameter plus 50 mm

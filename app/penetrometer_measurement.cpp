@@ -120,7 +120,8 @@ class PenetrometerMeasurement final : public Measurement {
              {"x_m", "y_m", "surface_z_m", "contact_z_m", "start_z_m", "contact_below_surface_m", "particles",
               "fixed_particles", "steps",
               "wall_time_s", "bonds_at_push", "bonds_broken", "bonds_broken_within_two_needle_radii",
-              "bonds_broken_by_30mm", "bonds_yielded_intact", "bulk_speed_at_push_m_s", "max_speed_at_push_m_s"});
+              "bonds_broken_by_30mm", "bonds_yielded_intact", "bulk_speed_at_push_m_s", "max_speed_at_push_m_s",
+              "max_sample_shift_m"});
     return out;
   }
   void check(const dem::Model& model, const YamlSection& at) const override {
@@ -302,7 +303,8 @@ json PenetrometerMeasurement::run_one(const MeasureContext& context, const lab::
                          {"bonds_broken_by_30mm", by_30mm},
                          {"bonds_yielded_intact", r.bonds_yielded_intact},
                          {"bulk_speed_at_push_m_s", r.bulk_speed_at_push_m_s},
-                         {"max_speed_at_push_m_s", r.max_speed_at_push_m_s}};
+                         {"max_speed_at_push_m_s", r.max_speed_at_push_m_s},
+                         {"max_sample_shift_m", r.max_sample_shift_m}};
   return result;
 }
 

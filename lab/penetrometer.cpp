@@ -194,6 +194,20 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
     }
     out.bulk_speed_at_push_m_s = mass > 0 ? momentum.norm() / mass : 0.0;
   }
+  // the column's centre of mass across (x, y), of the spheres free to move
+  const auto centre_across = [&] {
+    const dem::Particles& q = sim.state().particles;
+    double mass = 0.0;
+    Vec3 moment = Vec3::Zero();
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      if (q.inv_mass[i] == 0.0) continue;
+      mass += q.mass[i];
+      moment += q.mass[i] * q.position[i];
+    }
+    const Vec3 c = mass > 0 ? Vec3(moment / mass) : Vec3::Zero();
+    return Vec3(c.x(), c.y(), 0.0);
+  };
+  const Vec3 centre_at_push = centre_across();
   std::optional<double> contact_z;
   // the bonds still whole when the tip passes 30 mm below first contact: the break map at the calibration's depth
   std::optional<std::set<std::pair<dem::ParticleId, dem::ParticleId>>> bonds_at_30mm;
@@ -205,6 +219,7 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
     if (contact_z && !bonds_at_30mm && tip <= *contact_z - 0.030) bonds_at_30mm = bond_ids();
     out.tip_z_m.push_back(tip);
     out.force_N.push_back(force);
+    out.max_sample_shift_m = std::max(out.max_sample_shift_m, (centre_across() - centre_at_push).norm());
     if (progress) progress(std::min(1.0, static_cast<double>(k + steps_per_sample) / static_cast<double>(push_steps)));
     if (contact_z && tip <= *contact_z - s.depth_m) break;
   }

@@ -74,6 +74,9 @@ struct PenetrometerResult {
   // The lab tests a sample at rest; a clod still hopping or rolling on its plate moves from under the needle.
   double bulk_speed_at_push_m_s = 0.0;
   double max_speed_at_push_m_s = 0.0;
+  // How far the column's centre of mass moved across (in x-y) during the push, at most: a lone clod that rolls or
+  // slides out from under the needle shows it here (tens of millimetres), one the needle goes into stays put.
+  double max_sample_shift_m = 0.0;
 };
 
 // progress(fraction in [0, 1]) every sample. Throws std::invalid_argument for a material that is not in the

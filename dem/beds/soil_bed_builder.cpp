@@ -43,6 +43,28 @@ Quat random_rotation(std::mt19937_64& rng) {
   return Quat(a * std::sin(u2), a * std::cos(u2), b * std::sin(u3), b * std::cos(u3)).normalized();
 }
 
+// Of `candidates` rotations drawn from rng, the one that brings the template's centre of mass (its spheres' volumes
+// as weights) lowest over its lowest sphere bottom: the face a clod set down by hand comes to rest on.
+Quat flattest_face_rotation(const ClodTemplate& t, int candidates, std::mt19937_64& rng) {
+  Vec3 com = Vec3::Zero();
+  double volume = 0.0;
+  for (size_t k = 0; k < t.size(); ++k) {
+    const double v = sphere_volume(t.radii[k]);
+    com += v * t.centres[k];
+    volume += v;
+  }
+  com /= volume;
+  Quat best = random_rotation(rng);
+  double best_height = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < candidates; ++c) {
+    const Quat q = c == 0 ? best : random_rotation(rng);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < t.size(); ++k) lowest = std::min(lowest, (q * (t.centres[k] - com)).z() - t.radii[k]);
+    if (-lowest < best_height) best_height = -lowest, best = q;
+  }
+  return best;
+}
+
 std::vector<const ClodTemplate*> templates_of(const SoilBedRequest& q, const ClodSizeClass& c, ClodTemplateCache& cache) {
   std::vector<const ClodTemplate*> out;
   for (int k = 0; k < std::max(1, q.templates_per_class); ++k) {
@@ -307,7 +329,10 @@ State place_soil_bed(const SoilBedRequest& q, const SoilBedPlan& plan, ClodTempl
         continue;
       }
       const ClodTemplate& t = *p.templates[static_cast<size_t>(used[k]++) % p.templates.size()];
-      add_clod(state, t, centre, random_rotation(rng), q.material, q.density_kg_m3, body++, id, q.clod_kind);
+      const Quat turn = q.one_clod && q.one_clod_on_flattest_face
+                            ? flattest_face_rotation(t, SoilBedRequest::kFlattestFaceCandidates, rng)
+                            : random_rotation(rng);
+      add_clod(state, t, centre, turn, q.material, q.density_kg_m3, body++, id, q.clod_kind);
       id += static_cast<ParticleId>(t.size());
     }
     if (q.one_clod && state.particles.size() > 0) {

@@ -58,6 +58,12 @@ struct SoilBedRequest {
   // A "bed" of exactly one clod (the penetrometer's and the compression test's sample): the table's only class
   // gets one clod whatever bin_m and bed_solid_fraction say, so that one key (the clod's size) selects the test.
   bool one_clod = false;
+  // How the one clod is set down: turned at random (the seed's rotation), or on its flattest face, as the lab's
+  // clods were "placed horizontally" (the paper's section 2.2.4): of kFlattestFaceCandidates rotations drawn from
+  // the seed, the one that brings the clod's centre of mass lowest over its lowest sphere. A round clod of spheres
+  // turned at random may rest on one sphere and roll out from under the needle.
+  bool one_clod_on_flattest_face = false;
+  static constexpr int kFlattestFaceCandidates = 64;
 };
 
 struct SoilBedClass {

@@ -77,6 +77,18 @@ TEST_F(BedSceneErrors, MissingBondRadius) {
   expect_refused({{22, ""}}, 18, "interactions[0].bond.disc_radius_m", "required key missing");
 }
 
+TEST_F(BedSceneErrors, BondYieldWithoutItsPlasticDisplacementOrWithANegativeOne) {
+  expect_refused({{22, "      disc_radius_m: 0.012\n      yield: {}"}}, 23, "interactions[0].bond.yield.break_plastic_displacement_m",
+                 "required key missing");
+  expect_refused({{22, "      disc_radius_m: 0.012\n      yield: {break_plastic_displacement_m: -0.001}"}}, 23,
+                 "interactions[0].bond.yield.break_plastic_displacement_m", "> 0");
+}
+
+TEST_F(BedSceneErrors, OneClodFaceWithoutOneClod) {
+  expect_refused({{39, "      templates_per_class: 1\n      one_clod_face: flattest"}}, 40,
+                 "particles[0].soil_bed.one_clod_face", "only with one_clod: true");
+}
+
 TEST_F(BedSceneErrors, BondWithoutTheBondPart) {
   expect_refused({{6, "  bond: none"}, {7, ""}}, 17, "interactions[0].bond",
                  "has no effect without contact_law.bond 'parallel_bond'");

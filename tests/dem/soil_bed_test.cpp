@@ -112,6 +112,35 @@ TEST(SoilBed, OneClodIsOneClodSetDownOnTheFloor) {
   EXPECT_THROW(plan_soil_bed(q, cache), std::invalid_argument);  // one clod means a table of one clod class
 }
 
+// Set down on its flattest face (soil_bed.one_clod_face: flattest, "placed horizontally"), the clod's centre of
+// mass is lower over the floor than turned at random, seed for seed: of 64 rotations the seed draws, the lowest.
+TEST(SoilBed, OneClodOnItsFlattestFaceHasItsCentreOfMassLowest) {
+  SoilBedRequest q;
+  q.bin_m = Vec3(0.10, 0.10, 0.05);
+  q.classes = {{"clod", 1.0, 0.05}};
+  q.templates_per_class = 1;
+  q.one_clod = true;
+  ClodTemplateCache cache;
+  const SoilBedPlan plan = plan_soil_bed(q, cache);
+  auto centre_height = [&](bool flattest, std::uint64_t seed) {
+    q.seed = seed;
+    q.one_clod_on_flattest_face = flattest;
+    const State s = place_soil_bed(q, plan, cache);
+    double z = 0.0, mass = 0.0;
+    for (std::size_t i = 0; i < s.particles.size(); ++i) z += s.particles.mass[i] * s.particles.position[i].z(), mass += s.particles.mass[i];
+    return z / mass;  // over the floor: the lowest sphere touches z = 0
+  };
+  double random_sum = 0.0, flattest_sum = 0.0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const double r = centre_height(false, seed), f = centre_height(true, seed);
+    EXPECT_LE(f, r) << seed;
+    random_sum += r, flattest_sum += f;
+    std::printf("seed %llu: centre of mass %.2f mm over the floor turned at random, %.2f mm on its flattest face\n",
+                static_cast<unsigned long long>(seed), 1e3 * r, 1e3 * f);
+  }
+  EXPECT_LT(flattest_sum / 4, random_sum / 4 - 1.5e-3);  // 2.8 mm lower on average for the 50 mm clod
+}
+
 TEST(SoilBed, SmallBedSettlesWithARoughTopIsSavedAndGoesOnAtRestWhenReadBack) {
   // a 12 x 12 cm bin, 5 cm deep: 30 and 50 mm bonded clods and fines, the paper's soil
   SoilBedRequest q;
