@@ -275,10 +275,10 @@ dem::BondProperties read_bond(const YamlSection& bond, const Vec3& gravity) {
     b.confinement_bulk_density_kg_m3 = confinement->required<double>("bulk_density_kg_m3", Range::positive());
   }
   // yield: a bond over its strength is held at it and breaks after this plastic displacement (dem/contact/bonds.h);
-  // without the section the bond is EDEM's brittle one
+  // 0, or without the section, the bond is EDEM's brittle one (a file may write the 0, so that a calibration can vary it)
   if (const auto yield = bond.optional_section("yield")) {
     expect_keys(*yield, {"break_plastic_displacement_m"});
-    b.break_plastic_displacement_m = yield->required<double>("break_plastic_displacement_m", Range::positive());
+    b.break_plastic_displacement_m = yield->required<double>("break_plastic_displacement_m", Range::non_negative());
   }
   return b;
 }

@@ -47,6 +47,7 @@ particles:
   - soil_bed:
       size_table: one_clod.csv
       one_clod: true                  # the bed is one clod; its bin (diameter + 50 mm across) follows from its size
+      one_clod_face: random           # turned by the seed; flattest: set down on its flattest face (docs/scene-format.md)
       classes:
         - {size_class: clod, clod: {shape: sphere, diameter_m: 0.09}}   # the one key of the clod's size
       loose_solid_fraction: 0.2

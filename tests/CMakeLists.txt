@@ -32,6 +32,7 @@ set(ROLLSIM_SLOW_TESTS
   RollerOnBed.SinkageConvergesWithTheCouplingInterval
   SceneCompiler.OneKeySelectsThePenetrometersClod
   ShippedCalFiles.TheFirmnessCalibrationRunsEndToEnd
+  ShippedCalFiles.TheDuctileFirmnessCalibrationRunsEndToEnd
   ShippedCalFiles.TheStackingCalibrationRunsEndToEnd
   SlurmSweep.SubmitsTheUnfinishedRowsAsAJobArrayAndGathersThemThroughTheResumeLogic
   SoilBed.OneClodIsOneClodSetDownOnTheFloor

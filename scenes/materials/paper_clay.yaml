@@ -27,5 +27,6 @@ interactions:   # [soil, soil] first and [soil, steel] second: the calibration f
     friction_rolling: 0.10
     surface_energy_J_m2: 5.5
     bond: {normal_stiffness_N_m3: 2.1e6, shear_stiffness_N_m3: 2.2e6, normal_strength_Pa: 0.55e6,
-           shear_strength_Pa: 0.55e6, disc_radius_m: 0.012}
+           shear_strength_Pa: 0.55e6, disc_radius_m: 0.012,
+           yield: {break_plastic_displacement_m: 0}}   # 0: brittle, EDEM's bond (a ductile one: > 0, docs/contact-models.md)
   - {pair: [soil, steel], restitution: 0.40, friction_static: 0.51, friction_rolling: 0.15}

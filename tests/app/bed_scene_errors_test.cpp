@@ -81,7 +81,7 @@ TEST_F(BedSceneErrors, BondYieldWithoutItsPlasticDisplacementOrWithANegativeOne)
   expect_refused({{22, "      disc_radius_m: 0.012\n      yield: {}"}}, 23, "interactions[0].bond.yield.break_plastic_displacement_m",
                  "required key missing");
   expect_refused({{22, "      disc_radius_m: 0.012\n      yield: {break_plastic_displacement_m: -0.001}"}}, 23,
-                 "interactions[0].bond.yield.break_plastic_displacement_m", "> 0");
+                 "interactions[0].bond.yield.break_plastic_displacement_m", ">= 0");
 }
 
 TEST_F(BedSceneErrors, OneClodFaceWithoutOneClod) {

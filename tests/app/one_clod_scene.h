@@ -15,6 +15,7 @@ struct OneClodScene {
   double bond_stiffness_N_m3 = 2.2e6;  // S_n = S_t
   double bond_strength_Pa = 0.55e6;    // sigma_c = tau_c (the paper's)
   double bond_disc_radius_m = 0.012;   // R_B (the paper's)
+  double bond_break_plastic_displacement_m = 0.0;  // d_p: 0 brittle (the paper's, EDEM's)
   int template_seed = 1;               // the clod's packing
   std::string time = "{step_s: auto, safety_fraction: 0.1, duration_s: 0.15}";
   double needle_speed_m_s = 0.05, needle_depth_m = 0.02;
@@ -24,7 +25,8 @@ struct OneClodScene {
   // one clod's volume
   bool one_clod = false;
   std::string text() const {
-    const std::string bin = one_clod ? "one_clod: true" : "bin_m: [0.08, 0.08, 0.03]\n      bed_solid_fraction: 0.1";
+    const std::string bin = one_clod ? "one_clod: true\n      one_clod_face: random"
+                                     : "bin_m: [0.08, 0.08, 0.03]\n      bed_solid_fraction: 0.1";
     return fmt::format(R"(name: penetration_reduced
 time: {0}
 domain: {{lo: [-0.2, -0.2, -0.02], hi: [0.3, 0.3, 0.3], outside: remove}}
@@ -40,7 +42,7 @@ interactions:
     friction_rolling: 0.10
     surface_energy_J_m2: 5.5
     bond: {{normal_stiffness_N_m3: {1}, shear_stiffness_N_m3: {1}, normal_strength_Pa: {6}, shear_strength_Pa: {6},
-           disc_radius_m: {7}}}
+           disc_radius_m: {7}, yield: {{break_plastic_displacement_m: {10}}}}}
   - {{pair: [soil, steel], restitution: 0.40, friction_static: 0.51, friction_rolling: 0.15}}
 walls:
   - {{name: plate, material: steel, shape: {{type: plane, normal: [0, 0, 1]}}}}
@@ -57,7 +59,8 @@ measure:
 {9})",
                        time, bond_stiffness_N_m3, template_seed, needle_speed_m_s, needle_depth_m,
                        template_cache_dir.empty() ? std::string() : "\n      template_cache_dir: " + template_cache_dir,
-                       bond_strength_Pa, bond_disc_radius_m, bin, one_clod ? "" : "  block_diameter_mm: 50\n");
+                       bond_strength_Pa, bond_disc_radius_m, bin, one_clod ? "" : "  block_diameter_mm: 50\n",
+                       bond_break_plastic_displacement_m);
   }
 };
 

@@ -65,7 +65,8 @@ measure:
 output: {series_interval_s: 0.05}
 )";
 
-// firmness_bonded.cal.yaml's keys: interactions.0 = [soil, soil] with a bond; writes lab.firmness_kPa_at_depth_mm.30.
+// firmness_bonded.cal.yaml's and firmness_ductile.cal.yaml's keys: interactions.0 = [soil, soil] with a bond (and its
+// yield), the clod's face; writes lab.firmness_kPa_at_depth_mm.30.
 // One bonded 50 mm clod of 10 mm spheres (tests/app/one_clod_scene.h), the needle 52 mm into it at 0.1 m/s.
 std::string firmness_scene() {
   OneClodScene scene;
@@ -103,12 +104,14 @@ TEST(ShippedCalFiles, TheStackingCalibrationRunsEndToEnd) {
   EXPECT_NE(design.find(",centre,4,"), std::string::npos);
 }
 
-TEST(ShippedCalFiles, TheFirmnessCalibrationRunsEndToEnd) {
+// A firmness CAL file's chain on the reduced clod: screening, steepest ascent, Box-Behnken, the verification on three
+// clods and the whole-curve fit with its own verification.
+void expect_firmness_chain_runs(const std::string& cal_name) {
   ScratchDir dir;
   write_text(dir / "one_clod.csv", "size_class_mm,volume_fraction_pct\n50,100\n");
   // The verification's three clod sizes by the CAL file's own key, smaller (40, 50 and 60 mm for 50, 90 and 130
   // mm) so that the suite stays short.
-  std::string cal = with_scene("firmness_bonded.cal.yaml", "firmness_chain.yaml");
+  std::string cal = with_scene(cal_name, "firmness_chain.yaml");
   for (const auto& [from, to] : {std::pair{"diameter_m\": 0.05}", "diameter_m\": 0.04}"},
                                  std::pair{"diameter_m\": 0.09}", "diameter_m\": 0.05}"},
                                  std::pair{"diameter_m\": 0.13}", "diameter_m\": 0.06}"}}) {
@@ -117,8 +120,8 @@ TEST(ShippedCalFiles, TheFirmnessCalibrationRunsEndToEnd) {
     cal.replace(at, std::string(from).size(), to);
   }
   write_text(dir / "firmness_chain.yaml", firmness_scene());
-  write_text(dir / "firmness_bonded.cal.yaml", cal);
-  const CliResult r = run_rollsim({"calibrate", "firmness_bonded.cal.yaml", "-o", "out", "--jobs", "2"}, dir.path());
+  write_text(dir / cal_name, cal);
+  const CliResult r = run_rollsim({"calibrate", cal_name, "-o", "out", "--jobs", "2"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* stage : {"1-screening", "2-steepest-ascent", "3-response-surface"})
     EXPECT_TRUE(fs::exists(dir / "out" / stage / "sweep" / "results.csv")) << stage;
@@ -138,6 +141,10 @@ TEST(ShippedCalFiles, TheFirmnessCalibrationRunsEndToEnd) {
   EXPECT_TRUE(fs::exists(dir / "out" / "6-curve-fit-verification" / "clod_90mm" / "sweep" / "results.csv")) << r.output;
   EXPECT_NE(report.find("Result of the whole-curve fit"), std::string::npos);
 }
+
+TEST(ShippedCalFiles, TheFirmnessCalibrationRunsEndToEnd) { expect_firmness_chain_runs("firmness_bonded.cal.yaml"); }
+
+TEST(ShippedCalFiles, TheDuctileFirmnessCalibrationRunsEndToEnd) { expect_firmness_chain_runs("firmness_ductile.cal.yaml"); }
 
 }  // namespace
 }  // namespace rollsim::test
