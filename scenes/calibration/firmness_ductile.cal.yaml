@@ -5,7 +5,10 @@
 # the paper's: Plackett-Burman screening (12 runs), steepest ascent from the low levels, Box-Behnken on the
 # significant factors, optimisation to 201.6 kPa at 30 mm, verification on the 50, 90 and 130 mm clods with four
 # repeats each, then the whole measured curve.
-#   rollsim calibrate scenes/calibration/firmness_ductile.cal.yaml -o data/runs/firmness_ductile_cal --jobs 2
+#   rollsim calibrate scenes/calibration/firmness_ductile.cal.yaml -o data/runs/firmness_ductile_cal_x4 --jobs 2
+# The Box-Behnken design is replicated: each of its 17 runs at 4 packing seeds (68 runs), because one setting's
+# five centre runs read 21 to 360 kPa when each point ran once (its run with `replicates: 1` is
+# data/runs/firmness_ductile_cal/; docs/calibration-results.md), more than the factors move it.
 # tests/app/shipped_cal_files_test.cpp runs this file end to end on a reduced clod.
 name: clod firmness (Hertz-Mindlin with yielding bonds), paper section 3.4
 description: >
@@ -30,7 +33,7 @@ factors:   # levels -1 and +1, in SI units
   - {name: bond_plastic_m, key: interactions.0.bond.yield.break_plastic_displacement_m, low: 0.0002, high: 0.002}
 screening: {design: plackett_burman, runs: 12, significance: 0.05}
 steepest_ascent: {points: 5, step: 0.5, origin: low}
-response_surface: {design: box_behnken, centre_points: 5, model: quadratic}
+response_surface: {design: box_behnken, centre_points: 5, model: quadratic, replicates: 4}
 optimize: {region: cube, alternatives: 5}
 verify:
   replicates: 4
