@@ -228,9 +228,11 @@ json PenetrometerMeasurement::run_one(const MeasureContext& context, const lab::
     rows.push_back(number_cells({r.tip_z_m[k], r.force_N[k], depth, r.surface_z_m - r.tip_z_m[k],
                                  r.start_z_m - r.tip_z_m[k], r.force_N[k] / area / 1e3, wetted}));
     rows.back().push_back(wetted > 0 ? format_number(r.force_N[k] / wetted / 1e3) : std::string());
+    rows.back().push_back(format_number(r.sample_shift_m[k]));
   }
   const std::string csv = support::csv_text({"tip_z_m", "force_N", "depth_m", "depth_below_surface_m", "travel_m",
-                                             "firmness_kPa", "wetted_section_m2", "firmness_wetted_kPa"},
+                                             "firmness_kPa", "wetted_section_m2", "firmness_wetted_kPa",
+                                             "sample_shift_m"},
                                             rows);
   out.write(prefix + "penetration.csv", csv);
   std::vector<std::pair<double, double>> measured;

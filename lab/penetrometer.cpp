@@ -219,7 +219,8 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
     if (contact_z && !bonds_at_30mm && tip <= *contact_z - 0.030) bonds_at_30mm = bond_ids();
     out.tip_z_m.push_back(tip);
     out.force_N.push_back(force);
-    out.max_sample_shift_m = std::max(out.max_sample_shift_m, (centre_across() - centre_at_push).norm());
+    out.sample_shift_m.push_back((centre_across() - centre_at_push).norm());
+    out.max_sample_shift_m = std::max(out.max_sample_shift_m, out.sample_shift_m.back());
     if (progress) progress(std::min(1.0, static_cast<double>(k + steps_per_sample) / static_cast<double>(push_steps)));
     if (contact_z && tip <= *contact_z - s.depth_m) break;
   }

@@ -77,6 +77,7 @@ struct PenetrometerResult {
   // How far the column's centre of mass moved across (in x-y) during the push, at most: a lone clod that rolls or
   // slides out from under the needle shows it here (tens of millimetres), one the needle goes into stays put.
   double max_sample_shift_m = 0.0;
+  std::vector<double> sample_shift_m;    // that shift at each sample (beside tip_z_m and force_N)
 };
 
 // progress(fraction in [0, 1]) every sample. Throws std::invalid_argument for a material that is not in the

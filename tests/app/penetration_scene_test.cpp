@@ -47,11 +47,15 @@ Curve run_clod(const ScratchDir& dir, const std::string& name, double stiffness,
   EXPECT_EQ(summary.at("lab").at("block_diameter_mm").get<double>(), 50.0);
   const auto t = support::read_csv(dir / name / "lab" / "penetration.csv");
   Curve c;
-  for (std::size_t row = 0; row < t.row_count(); ++row)
+  double shift = 0.0;  // the sample's centre of mass across, its largest in the record and in the summary
+  for (std::size_t row = 0; row < t.row_count(); ++row) {
+    shift = std::max(shift, t.number(row, t.column("sample_shift_m")));
     if (t.number(row, t.column("depth_m")) >= 0) {
       c.depth_m.push_back(t.number(row, t.column("depth_m")));
       c.firmness_kPa.push_back(t.number(row, t.column("firmness_kPa")));
     }
+  }
+  EXPECT_NEAR(shift, summary.at("lab").at("penetrometer").at("max_sample_shift_m").get<double>(), 1e-12);
   std::printf("S_n = S_t = %.2g N/m^3, packing %d: mean firmness 0-10 mm %.1f kPa, 10-20 mm %.1f kPa\n", stiffness,
               template_seed, c.mean_between(0, 0.01), c.mean_between(0.01, 0.02));
   return c;
