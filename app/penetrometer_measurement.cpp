@@ -306,7 +306,7 @@ json PenetrometerMeasurement::run_one(const MeasureContext& context, const lab::
                          {"bonds_yielded_intact", r.bonds_yielded_intact},
                          {"bulk_speed_at_push_m_s", r.bulk_speed_at_push_m_s},
                          {"max_speed_at_push_m_s", r.max_speed_at_push_m_s},
-                         {"max_sample_shift_m", r.max_sample_shift_m}};
+                         {"max_sample_shift_m", r.max_sample_shift_m()}};
   return result;
 }
 

@@ -182,29 +182,26 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
   std::map<dem::ParticleId, Vec3> start_position;
   for (std::size_t i = 0; i < sim.state().particles.size(); ++i)
     start_position[sim.state().particles.id[i]] = sim.state().particles.position[i];
-  {
+  // the mass-weighted mean of a per-sphere vector over the spheres free to move (not a frozen shell's): the column's
+  // centre of mass of the positions, its bulk velocity of the velocities
+  const auto free_mean = [&](const std::vector<Vec3>& field) {
     const dem::Particles& q = sim.state().particles;
     double mass = 0.0;
-    Vec3 momentum = Vec3::Zero();
-    for (std::size_t i = 0; i < q.size(); ++i) {
-      if (q.inv_mass[i] == 0.0) continue;  // a frozen shell's sphere
-      mass += q.mass[i];
-      momentum += q.mass[i] * q.velocity[i];
-      out.max_speed_at_push_m_s = std::max(out.max_speed_at_push_m_s, q.velocity[i].norm());
-    }
-    out.bulk_speed_at_push_m_s = mass > 0 ? momentum.norm() / mass : 0.0;
-  }
-  // the column's centre of mass across (x, y), of the spheres free to move
-  const auto centre_across = [&] {
-    const dem::Particles& q = sim.state().particles;
-    double mass = 0.0;
-    Vec3 moment = Vec3::Zero();
+    Vec3 sum = Vec3::Zero();
     for (std::size_t i = 0; i < q.size(); ++i) {
       if (q.inv_mass[i] == 0.0) continue;
       mass += q.mass[i];
-      moment += q.mass[i] * q.position[i];
+      sum += q.mass[i] * field[i];
     }
-    const Vec3 c = mass > 0 ? Vec3(moment / mass) : Vec3::Zero();
+    return mass > 0 ? Vec3(sum / mass) : Vec3(Vec3::Zero());
+  };
+  out.bulk_speed_at_push_m_s = free_mean(sim.state().particles.velocity).norm();
+  for (std::size_t i = 0; i < sim.state().particles.size(); ++i)
+    if (sim.state().particles.inv_mass[i] != 0.0)
+      out.max_speed_at_push_m_s = std::max(out.max_speed_at_push_m_s, sim.state().particles.velocity[i].norm());
+  // the column's centre of mass across (x, y)
+  const auto centre_across = [&] {
+    const Vec3 c = free_mean(sim.state().particles.position);
     return Vec3(c.x(), c.y(), 0.0);
   };
   const Vec3 centre_at_push = centre_across();
@@ -220,7 +217,6 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
     out.tip_z_m.push_back(tip);
     out.force_N.push_back(force);
     out.sample_shift_m.push_back((centre_across() - centre_at_push).norm());
-    out.max_sample_shift_m = std::max(out.max_sample_shift_m, out.sample_shift_m.back());
     if (progress) progress(std::min(1.0, static_cast<double>(k + steps_per_sample) / static_cast<double>(push_steps)));
     if (contact_z && tip <= *contact_z - s.depth_m) break;
   }

@@ -9,6 +9,7 @@
 // the needle's 6 mm disturbs a few radii around it, and a column of 3000 spheres runs a 60 mm push in
 // seconds where the whole bed would take minutes. Contact histories are not carried into the column; it
 // rests for rest_s before the needle arrives.
+#include <algorithm>
 #include <functional>
 #include <optional>
 
@@ -74,10 +75,13 @@ struct PenetrometerResult {
   // The lab tests a sample at rest; a clod still hopping or rolling on its plate moves from under the needle.
   double bulk_speed_at_push_m_s = 0.0;
   double max_speed_at_push_m_s = 0.0;
-  // How far the column's centre of mass moved across (in x-y) during the push, at most: a lone clod that rolls or
-  // slides out from under the needle shows it here (tens of millimetres), one the needle goes into stays put.
-  double max_sample_shift_m = 0.0;
-  std::vector<double> sample_shift_m;    // that shift at each sample (beside tip_z_m and force_N)
+  // How far the column's centre of mass has moved across (in x-y) since the push started, at each sample (beside
+  // tip_z_m and force_N): a lone clod that rolls or slides out from under the needle shows it here (tens of
+  // millimetres), one the needle goes into stays put.
+  std::vector<double> sample_shift_m;
+  double max_sample_shift_m() const {
+    return sample_shift_m.empty() ? 0.0 : *std::max_element(sample_shift_m.begin(), sample_shift_m.end());
+  }
 };
 
 // progress(fraction in [0, 1]) every sample. Throws std::invalid_argument for a material that is not in the

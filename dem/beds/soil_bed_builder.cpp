@@ -54,10 +54,10 @@ Quat flattest_face_rotation(const ClodTemplate& t, int candidates, std::mt19937_
     volume += v;
   }
   com /= volume;
-  Quat best = random_rotation(rng);
+  Quat best = Quat::Identity();
   double best_height = std::numeric_limits<double>::infinity();
   for (int c = 0; c < candidates; ++c) {
-    const Quat q = c == 0 ? best : random_rotation(rng);
+    const Quat q = random_rotation(rng);
     double lowest = std::numeric_limits<double>::infinity();
     for (size_t k = 0; k < t.size(); ++k) lowest = std::min(lowest, (q * (t.centres[k] - com)).z() - t.radii[k]);
     if (-lowest < best_height) best_height = -lowest, best = q;

@@ -300,7 +300,7 @@ inline void mark_broken(BondList& bl, size_t b) {
 
 }  // namespace
 
-bool evaluate_bond(const Model& model, const Particles& p, BondList& bl, size_t b, double dt, bool* yielded) {
+bool evaluate_bond(const Model& model, const Particles& p, BondList& bl, size_t b, double dt) {
   const size_t i = static_cast<size_t>(bl.i[b]), j = static_cast<size_t>(bl.j[b]);
   const BondProperties& prop = model.pair(p.material[i], p.material[j]).bond;
   const double R = prop.radius_m;
@@ -342,7 +342,6 @@ bool evaluate_bond(const Model& model, const Particles& p, BondList& bl, size_t 
         return true;
       }
       bl.plastic_displacement_m[b] = plastic;
-      if (yielded) *yielded = true;
     }
     bl.normal_force[b] = fn;
     bl.shear_force[b] = ft;
@@ -359,12 +358,8 @@ bool evaluate_bond(const Model& model, const Particles& p, BondList& bl, size_t 
 
 namespace {
 
-struct BondCounts {
-  std::int64_t broken = 0, yielded = 0;
-};
-
-// Bonds [first, last) through the batched law (dem/contact/bond_batch.h); returns how many broke and yielded.
-BondCounts evaluate_bond_batch(const Model& model, const Particles& p, BondList& bl, size_t first, size_t last,
+// Bonds [first, last) through the batched law (dem/contact/bond_batch.h); returns how many broke.
+std::int64_t evaluate_bond_batch(const Model& model, const Particles& p, BondList& bl, size_t first, size_t last,
                                  double dt) {
   BondBatch batch;  // 25 kB on the thread's stack
   for (size_t b = first; b < last; ++b) {
@@ -394,13 +389,9 @@ BondCounts evaluate_bond_batch(const Model& model, const Particles& p, BondList&
     evaluate_bond_lanes<true>(batch, dt);
   else
     evaluate_bond_lanes<false>(batch, dt);
-  BondCounts counts;
+  std::int64_t broken = 0;
   // the scalar law for bond b, from its state before the step (not yet overwritten by the lanes')
-  auto scalar = [&](size_t b) {
-    bool yielded = false;
-    counts.broken += evaluate_bond(model, p, bl, b, dt, &yielded) ? 1 : 0;
-    counts.yielded += yielded ? 1 : 0;
-  };
+  auto scalar = [&](size_t b) { broken += evaluate_bond(model, p, bl, b, dt) ? 1 : 0; };
   for (int l = 0; l < batch.size; ++l) {
     const size_t b = static_cast<size_t>(batch.bond[l]);
     if (advance) {
@@ -416,7 +407,7 @@ BondCounts evaluate_bond_batch(const Model& model, const Particles& p, BondList&
           continue;
         }
         mark_broken(bl, b);
-        ++counts.broken;
+        ++broken;
         continue;
       }
       bl.normal_force[b] = batch.fn[l];
@@ -428,7 +419,7 @@ BondCounts evaluate_bond_batch(const Model& model, const Particles& p, BondList&
     bl.torque_on_i[b] = Vec3(batch.tix[l], batch.tiy[l], batch.tiz[l]);
     bl.torque_on_j[b] = Vec3(batch.tjx[l], batch.tjy[l], batch.tjz[l]);
   }
-  return counts;
+  return broken;
 }
 
 }  // namespace
@@ -436,16 +427,14 @@ BondCounts evaluate_bond_batch(const Model& model, const Particles& p, BondList&
 void add_bond_forces(const Model& model, Particles& p, BondList& bl, bool advance) {
   const std::int64_t nb = static_cast<std::int64_t>(bl.size());
   const double dt = advance ? model.time_step_s : 0.0;
-  std::int64_t broken = 0, yielded = 0;
+  std::int64_t broken = 0;
   // fixed chunks of the batch's width: a bond is always in the same chunk and lane, whatever the thread count
   constexpr std::int64_t kChunk = BondBatch::kLanes;
   const std::int64_t chunks = (nb + kChunk - 1) / kChunk;
-#pragma omp parallel for schedule(static) reduction(+ : broken, yielded) if (nb >= kParallelMinItems)
+#pragma omp parallel for schedule(static) reduction(+ : broken) if (nb >= kParallelMinItems)
   for (std::int64_t c = 0; c < chunks; ++c) {
     const size_t first = static_cast<size_t>(c * kChunk), last = static_cast<size_t>(std::min(nb, (c + 1) * kChunk));
-    const BondCounts counts = evaluate_bond_batch(model, p, bl, first, last, dt);
-    broken += counts.broken;
-    yielded += counts.yielded;
+    broken += evaluate_bond_batch(model, p, bl, first, last, dt);
   }
 
   // each particle sums its bonds in increasing bond order
@@ -470,7 +459,6 @@ void add_bond_forces(const Model& model, Particles& p, BondList& bl, bool advanc
     p.torque[i] += t;
   }
   if (advance) {
-    bl.yielded_last = yielded;
     bl.broken_last = broken;
     bl.broken_total += broken;
     if (broken > 0) bl.remove_broken(p.size());

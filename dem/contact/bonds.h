@@ -59,7 +59,6 @@ struct BondList : ArraySet<BondList> {
   bool formed = false;             // bonds have been created (at the formation time, or read back)
   std::int64_t broken_last = 0;    // bonds broken in the last step
   std::int64_t broken_total = 0;   // since formation
-  std::int64_t yielded_last = 0;   // ductile bonds that yielded in the last step (held at their strength)
 
   size_t size() const { return i.size(); }
   bool empty() const { return i.empty(); }
@@ -103,11 +102,11 @@ void add_bond_forces(const Model& model, Particles& particles, BondList& bonds, 
 
 // Bond b by the scalar law: its forces into force_on_i, torque_on_i and torque_on_j, and with dt > 0 one step of its
 // state; a brittle bond over its strength, or a ductile one past its plastic displacement, is marked broken_now
-// (forces zero) and true returned; a ductile one over its strength is brought back onto it (`yielded` set). add_bond_forces evaluates
-// the bonds in SIMD batches (dem/contact/bond_batch.h) and takes this for a bond spinning faster than the batch's
-// series reaches; it is also the batch's reference in the tests. dt: s.
-bool evaluate_bond(const Model& model, const Particles& particles, BondList& bonds, size_t b, double dt,
-                   bool* yielded = nullptr);
+// (forces zero) and true returned; a ductile one over its strength is brought back onto it (its plastic
+// displacement grows). add_bond_forces evaluates the bonds in SIMD batches (dem/contact/bond_batch.h) and takes
+// this for a bond spinning faster than the batch's series reaches and for a ductile bond over its strength; it is
+// also the batch's reference in the tests. dt: s.
+bool evaluate_bond(const Model& model, const Particles& particles, BondList& bonds, size_t b, double dt);
 
 // Stress measures of one bond, for tests and output: sigma = -F_n/A + 2|M_t|R_B/J, tau = |F_t|/A + |M_n|R_B/J.
 struct BondStress {

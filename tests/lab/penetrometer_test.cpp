@@ -90,8 +90,8 @@ TEST(Penetrometer, FirmnessGrowsWithDepthInASettledBed) {
   EXPECT_GT(mean_between(0.0, 0.01), 0.0);
   // a bed in its bin stays where it is while the needle goes in: its centre of mass moves a fraction of a millimetre
   // across (a lone clod that rolls out from under the needle moves tens of millimetres)
-  std::printf("the bed's centre of mass moved %.3g mm across during the push\n", 1e3 * r.max_sample_shift_m);
-  EXPECT_LT(r.max_sample_shift_m, 5e-4);
+  std::printf("the bed's centre of mass moved %.3g mm across during the push\n", 1e3 * r.max_sample_shift_m());
+  EXPECT_LT(r.max_sample_shift_m(), 5e-4);
 }
 
 TEST(Penetrometer, AStifferSoilIsFirmer) {
