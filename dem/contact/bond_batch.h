@@ -4,10 +4,11 @@
 // It is the same law, formula for formula, as the scalar evaluation in dem/contact/bonds.cpp, which stays the
 // reference; tests/dem/bond_batch_test.cpp holds the two together to round-off.
 //
-// What the lanes leave to the caller: the break test (the strengths carry the confinement and the rate factor, a
-// log10 per bond where the rate effect is on), done per bond in bond order on the lanes' stresses and strain rates;
-// and a bond whose spin over the step exceeds 0.01 rad, which the lanes turn by the Taylor series only valid below
-// it (they flag it in large_spin, and the caller evaluates that bond with the scalar law instead).
+// The break test is split: the lanes compare the stresses with the strengths the caller gathered without the rate
+// factor (the pair's, plus confinement) and flag a bond over them in `over`; only a flagged bond can be over its
+// strength with the rate factor too (the factor is >= 1), so the caller takes that factor (a log10 per bond) for the
+// flagged bonds alone, in bond order. A bond whose spin over the step exceeds 0.01 rad, which the lanes turn by the
+// Taylor series only valid below it, is flagged in large_spin, and the caller evaluates it with the scalar law instead.
 //
 // A bond's result does not depend on its lane or on the batch (the batch is padded to whole vectors with copies of
 // lane 0), so it does not depend on how the bonds are split over threads.
@@ -27,6 +28,8 @@ struct BondBatch {
   alignas(64) double wix[kLanes], wiy[kLanes], wiz[kLanes], wjx[kLanes], wjy[kLanes], wjz[kLanes];  // rad/s
   alignas(64) double bond_radius[kLanes];                                                         // R_B, m
   alignas(64) double normal_stiffness[kLanes], shear_stiffness[kLanes];                           // S_n, S_t, N/m^3
+  // sigma_c and tau_c without the rate factor (the pair's plus confinement), Pa
+  alignas(64) double normal_strength[kLanes], shear_strength[kLanes];
   // the bond's state on i: read, then overwritten with the advanced one (N, N m)
   alignas(64) double fn[kLanes], ftx[kLanes], fty[kLanes], ftz[kLanes];
   alignas(64) double mn[kLanes], mtx[kLanes], mty[kLanes], mtz[kLanes];
@@ -37,6 +40,7 @@ struct BondBatch {
   // |v_t|/L (1/s); 1 where the spin exceeded the series' range (the lane's results are not to be used)
   alignas(64) double sigma[kLanes], tau[kLanes], normal_rate[kLanes], shear_rate[kLanes];
   alignas(64) double large_spin[kLanes];
+  alignas(64) double over[kLanes];  // 1 where sigma > normal_strength or tau > shear_strength (after an advance)
   // bookkeeping of the caller: which bond each lane is
   std::int32_t bond[kLanes];
 
@@ -74,6 +78,7 @@ template <bool kAdvance>
     b.wjx[l] = b.wjx[0], b.wjy[l] = b.wjy[0], b.wjz[l] = b.wjz[0];
     b.bond_radius[l] = b.bond_radius[0];
     b.normal_stiffness[l] = b.normal_stiffness[0], b.shear_stiffness[l] = b.shear_stiffness[0];
+    b.normal_strength[l] = b.normal_strength[0], b.shear_strength[l] = b.shear_strength[0];
     b.fn[l] = b.fn[0], b.ftx[l] = b.ftx[0], b.fty[l] = b.fty[0], b.ftz[l] = b.ftz[0];
     b.mn[l] = b.mn[0], b.mtx[l] = b.mtx[0], b.mty[l] = b.mty[0], b.mtz[l] = b.mtz[0];
   }
@@ -131,8 +136,10 @@ template <bool kAdvance>
       mn -= wn * St * J * dt;
       const double kb = Sn * 0.5 * J * dt;
       mtx -= wtx * kb, mty -= wty * kb, mtz -= wtz * kb;
-      b.sigma[l] = -fn / A + 2.0 * std::sqrt(mtx * mtx + mty * mty + mtz * mtz) * R / J;
-      b.tau[l] = std::sqrt(ftx * ftx + fty * fty + ftz * ftz) / A + std::abs(mn) * R / J;
+      const double sigma = -fn / A + 2.0 * std::sqrt(mtx * mtx + mty * mty + mtz * mtz) * R / J;
+      const double tau = std::sqrt(ftx * ftx + fty * fty + ftz * ftz) / A + std::abs(mn) * R / J;
+      b.sigma[l] = sigma, b.tau[l] = tau;
+      b.over[l] = sigma > b.normal_strength[l] || tau > b.shear_strength[l] ? 1.0 : 0.0;
       b.normal_rate[l] = std::abs(vn) / dist;
       b.shear_rate[l] = std::sqrt(vtx * vtx + vty * vty + vtz * vtz) / dist;
       b.fn[l] = fn, b.mn[l] = mn;

@@ -237,18 +237,23 @@ inline Vec3 carry_into_plane(const Vec3& v, const Vec3& n, const Spin& spin) {
 struct Strengths {
   double normal_Pa, shear_Pa;
 };
-inline Strengths bond_strengths(const BondProperties& prop, double overburden_Pa, double normal_rate, double shear_rate) {
+// The strengths without the rate factor: the pair's (moisture applied) plus confinement.
+inline Strengths base_strengths(const BondProperties& prop, double overburden_Pa) {
   double sigma_c = prop.normal_strength_Pa, tau_c = prop.shear_strength_Pa;
   if (prop.confinement_strength_ratio > 0.0) {
     sigma_c += prop.confinement_strength_ratio * overburden_Pa;
     tau_c += prop.confinement_strength_ratio * overburden_Pa;
   }
+  return {sigma_c, tau_c};
+}
+inline Strengths bond_strengths(const BondProperties& prop, double overburden_Pa, double normal_rate, double shear_rate) {
+  Strengths s = base_strengths(prop, overburden_Pa);
   if (prop.rate_strength_gain_per_decade > 0.0) {
     const double C = prop.rate_strength_gain_per_decade, ref = prop.reference_strain_rate_1_s;
-    sigma_c *= rate_strength_factor(C, normal_rate, ref);
-    tau_c *= rate_strength_factor(C, shear_rate, ref);
+    s.normal_Pa *= rate_strength_factor(C, normal_rate, ref);
+    s.shear_Pa *= rate_strength_factor(C, shear_rate, ref);
   }
-  return {sigma_c, tau_c};
+  return s;
 }
 
 // Whether the stresses sigma and tau (Pa) exceed the bond's strengths at these strain rates.
@@ -361,7 +366,11 @@ namespace {
 // Bonds [first, last) through the batched law (dem/contact/bond_batch.h); returns how many broke.
 std::int64_t evaluate_bond_batch(const Model& model, const Particles& p, BondList& bl, size_t first, size_t last,
                                  double dt) {
-  BondBatch batch;  // 25 kB on the thread's stack
+  BondBatch batch;  // 26 kB on the thread's stack
+  const BondProperties* prop_of[BondBatch::kLanes];  // each lane's pair properties
+  // the bonds of a clod are of one material pair: its properties are looked up once per run of equal pairs
+  int last_a = -1, last_b = -1;
+  const BondProperties* prop = nullptr;
   for (size_t b = first; b < last; ++b) {
     const size_t i = static_cast<size_t>(bl.i[b]), j = static_cast<size_t>(bl.j[b]);
     const int l = batch.size++;
@@ -374,9 +383,13 @@ std::int64_t evaluate_bond_batch(const Model& model, const Particles& p, BondLis
     const Vec3& wj = p.angular_velocity[j];
     batch.wix[l] = wi.x(), batch.wiy[l] = wi.y(), batch.wiz[l] = wi.z();
     batch.wjx[l] = wj.x(), batch.wjy[l] = wj.y(), batch.wjz[l] = wj.z();
-    const BondProperties& prop = model.pair(p.material[i], p.material[j]).bond;
-    batch.bond_radius[l] = prop.radius_m;
-    batch.normal_stiffness[l] = prop.normal_stiffness_N_m3, batch.shear_stiffness[l] = prop.shear_stiffness_N_m3;
+    const int ma = p.material[i], mb = p.material[j];
+    if (ma != last_a || mb != last_b) prop = &model.pair(ma, mb).bond, last_a = ma, last_b = mb;
+    prop_of[l] = prop;
+    batch.bond_radius[l] = prop->radius_m;
+    batch.normal_stiffness[l] = prop->normal_stiffness_N_m3, batch.shear_stiffness[l] = prop->shear_stiffness_N_m3;
+    const Strengths strength = base_strengths(*prop, bl.overburden_stress_Pa[b]);
+    batch.normal_strength[l] = strength.normal_Pa, batch.shear_strength[l] = strength.shear_Pa;
     batch.fn[l] = bl.normal_force[b], batch.mn[l] = bl.twist_moment[b];
     const Vec3& ft = bl.shear_force[b];
     const Vec3& mt = bl.bending_moment[b];
@@ -399,10 +412,13 @@ std::int64_t evaluate_bond_batch(const Model& model, const Particles& p, BondLis
         scalar(b);
         continue;
       }
-      const BondProperties& prop = model.pair(p.material[static_cast<size_t>(bl.i[b])], p.material[static_cast<size_t>(bl.j[b])]).bond;
-      if (over_strength(prop, bl.overburden_stress_Pa[b], batch.sigma[l], batch.tau[l], batch.normal_rate[l],
-                        batch.shear_rate[l])) {
-        if (prop.ductile()) {  // yields: the return onto the strength is the scalar law's (a few bonds a step)
+      // over the strengths without the rate factor, and (the factor being >= 1) then also over those with it?
+      const BondProperties& lane_prop = *prop_of[l];
+      if (batch.over[l] != 0.0 &&
+          (lane_prop.rate_strength_gain_per_decade <= 0.0 ||
+           over_strength(lane_prop, bl.overburden_stress_Pa[b], batch.sigma[l], batch.tau[l], batch.normal_rate[l],
+                         batch.shear_rate[l]))) {
+        if (lane_prop.ductile()) {  // yields: the return onto the strength is the scalar law's (a few bonds a step)
           scalar(b);
           continue;
         }
