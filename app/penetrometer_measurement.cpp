@@ -35,14 +35,20 @@ lab::PenetrometerSettings read_settings(const YamlSection& probe) {
   expect_keys(probe, {"at_m", "points_m", "material", "needle_radius_m", "cone_half_angle_deg", "speed_m_s", "depth_m",
                       "start_above_m", "crop_half_width_m", "side_walls", "frozen_shell_m", "rest_s", "sample_interval_s"});
   lab::PenetrometerSettings p;
-  // [x, y], or "highest": under the bed's highest sphere (a single clod that may have rolled on its plate)
+  // [x, y]; "highest": under the bed's highest sphere (a single clod that may have rolled on its plate);
+  // "centre_of_mass": on the vertical through the bed's centre of mass (a single clod pushed at its middle)
   if (probe.has("points_m")) {  // several probe points: read by read_points, the first one here
     if (probe.has("at_m")) probe.fail("points_m", "give either at_m (one point) or points_m (several), not both");
   } else if (probe.has("at_m") && probe.value_text("at_m") == "highest") {
-    p.at_highest_point = true;
+    p.placement = lab::PenetrometerSettings::Placement::highest_sphere;
+  } else if (probe.has("at_m") && probe.value_text("at_m") == "centre_of_mass") {
+    p.placement = lab::PenetrometerSettings::Placement::centre_of_mass;
   } else {
+    if (probe.has("at_m") && !probe.value_text("at_m").starts_with("["))
+      probe.fail("at_m", "must be [x, y], highest or centre_of_mass, got '" + probe.value_text("at_m") + "'");
     const auto at = probe.required<std::vector<double>>("at_m");
-    if (at.size() != 2) probe.fail("at_m", "must be [x, y] or highest, got " + std::to_string(at.size()) + " numbers");
+    if (at.size() != 2)
+      probe.fail("at_m", "must be [x, y], highest or centre_of_mass, got " + std::to_string(at.size()) + " numbers");
     p.x_m = at[0];
     p.y_m = at[1];
   }
@@ -121,7 +127,7 @@ class PenetrometerMeasurement final : public Measurement {
               "fixed_particles", "steps",
               "wall_time_s", "bonds_at_push", "bonds_broken", "bonds_broken_within_two_needle_radii",
               "bonds_broken_by_30mm", "bonds_yielded_intact", "bulk_speed_at_push_m_s", "max_speed_at_push_m_s",
-              "max_sample_shift_m"});
+              "max_sample_shift_m", "axis_offset_from_centre_of_mass_m"});
     return out;
   }
   void check(const dem::Model& model, const YamlSection& at) const override {
@@ -204,8 +210,11 @@ json PenetrometerMeasurement::run_one(const MeasureContext& context, const lab::
   const MeasureSectionSpec& m = context.section;
   const dem::Model& model = context.model;
   const dem::State& bed = context.bed;
-  if (s.at_highest_point)
+  if (s.placement == lab::PenetrometerSettings::Placement::highest_sphere)
     spdlog::info("penetrometer under the highest sphere: {} mm below first contact at {} m/s", s.depth_m * 1e3, s.speed_m_s);
+  else if (s.placement == lab::PenetrometerSettings::Placement::centre_of_mass)
+    spdlog::info("penetrometer over the bed's centre of mass: {} mm below first contact at {} m/s", s.depth_m * 1e3,
+                 s.speed_m_s);
   else
     spdlog::info("penetrometer at ({:.3f}, {:.3f}) m: {} mm below first contact at {} m/s", s.x_m, s.y_m, s.depth_m * 1e3,
                  s.speed_m_s);
@@ -306,7 +315,8 @@ json PenetrometerMeasurement::run_one(const MeasureContext& context, const lab::
                          {"bonds_yielded_intact", r.bonds_yielded_intact},
                          {"bulk_speed_at_push_m_s", r.bulk_speed_at_push_m_s},
                          {"max_speed_at_push_m_s", r.max_speed_at_push_m_s},
-                         {"max_sample_shift_m", r.max_sample_shift_m()}};
+                         {"max_sample_shift_m", r.max_sample_shift_m()},
+                         {"axis_offset_from_centre_of_mass_m", r.axis_offset_from_centre_of_mass_m}};
   return result;
 }
 

@@ -37,7 +37,7 @@ dem::Wall plane_wall(const std::string& name, std::int32_t material, const Vec3&
 PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::State& bed, const PenetrometerSettings& asked,
                                     const std::function<void(double)>& progress) {
   PenetrometerSettings s = asked;
-  if (s.at_highest_point) {
+  if (s.placement == PenetrometerSettings::Placement::highest_sphere) {
     const dem::Particles& p = bed.particles;
     double top = -INFINITY;
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -46,6 +46,18 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
         s.x_m = p.position[i].x();
         s.y_m = p.position[i].y();
       }
+  } else if (s.placement == PenetrometerSettings::Placement::centre_of_mass) {
+    const dem::Particles& p = bed.particles;
+    double mass = 0.0, x = 0.0, y = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.inv_mass[i] == 0.0) continue;  // a held sphere is not part of the sample
+      mass += p.mass[i];
+      x += p.mass[i] * p.position[i].x();
+      y += p.mass[i] * p.position[i].y();
+    }
+    if (!(mass > 0.0)) throw std::invalid_argument("penetrometer: at_m centre_of_mass, but the bed has no free sphere");
+    s.x_m = x / mass;
+    s.y_m = y / mass;
   }
   const auto wall0 = std::chrono::steady_clock::now();
   if (!(s.needle_radius_m > 0 && s.speed_m_s > 0 && s.depth_m > 0 && s.sample_interval_s > 0 &&
@@ -205,6 +217,7 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
     return Vec3(c.x(), c.y(), 0.0);
   };
   const Vec3 centre_at_push = centre_across();
+  out.axis_offset_from_centre_of_mass_m = std::hypot(centre_at_push.x() - s.x_m, centre_at_push.y() - s.y_m);
   std::optional<double> contact_z;
   // the bonds still whole when the tip passes 30 mm below first contact: the break map at the calibration's depth
   std::optional<std::set<std::pair<dem::ParticleId, dem::ParticleId>>> bonds_at_30mm;

@@ -21,7 +21,11 @@ namespace rollsim::lab {
 
 struct PenetrometerSettings {
   double x_m = 0.0, y_m = 0.0;        // the probe point
-  bool at_highest_point = false;      // instead: under the highest sphere of the bed (a single clod's top)
+  // Where the needle goes in: at (x_m, y_m); under the highest sphere of the bed (a single clod's top); or on the
+  // vertical through the bed's centre of mass (a single clod pushed as a hand tester pushes it, at its middle, so
+  // that the needle's load has no lever arm about the clod's support)
+  enum class Placement { point, highest_sphere, centre_of_mass };
+  Placement placement = Placement::point;
   double needle_radius_m = 0.006;
   double cone_half_angle_deg = 15.0;  // a 30 degree cone
   double speed_m_s = 0.01;            // the paper's
@@ -79,6 +83,9 @@ struct PenetrometerResult {
   // tip_z_m and force_N): a lone clod that rolls or slides out from under the needle shows it here (tens of
   // millimetres), one the needle goes into stays put.
   std::vector<double> sample_shift_m;
+  // How far across (in x-y) the needle's axis was from the column's centre of mass when the push started, m: the
+  // lever arm of the needle's load about a lone clod's middle
+  double axis_offset_from_centre_of_mass_m = 0.0;
   double max_sample_shift_m() const {
     return sample_shift_m.empty() ? 0.0 : *std::max_element(sample_shift_m.begin(), sample_shift_m.end());
   }

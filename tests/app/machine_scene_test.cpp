@@ -122,6 +122,11 @@ TEST_F(MachineSceneErrors, APenetrometerPointIsXAndY) {
                  "measure.penetrometer.at_m", "must be [x, y]");
 }
 
+TEST_F(MachineSceneErrors, APenetrometerPlacementIsAPointOrANamedOne) {
+  expect_refused({{36, "measure: {penetrometer: {at_m: middle, material: steel}}"}}, "scene.yaml:36:",
+                 "measure.penetrometer.at_m", "must be [x, y], highest or centre_of_mass, got 'middle'");
+}
+
 TEST_F(MachineSceneErrors, EveryPenetrometerPointIsXAndY) {
   expect_refused({{36, "measure: {penetrometer: {points_m: [[0.1, 0.06], [0.2, 0.06, 0.0]], material: steel}}"}},
                  "scene.yaml:36:", "measure.penetrometer.points_m", "each point must be [x, y]");

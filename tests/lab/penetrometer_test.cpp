@@ -182,7 +182,7 @@ TEST(Penetrometer, ANeedleThatMeetsNoSoilIsAnError) {
   one.particles.add(0, Vec3(0.06, 0.06, 0.005), 0.005, 2680.0, 0, -1);
   one.particles.velocity[0] = Vec3(2.0, 0.0, 0.0);
   PenetrometerSettings s = needle_at_centre();
-  s.at_highest_point = true;
+  s.placement = PenetrometerSettings::Placement::highest_sphere;
   try {
     run_penetrometer(bed.model, one, s);
     ADD_FAILURE() << "no error";
@@ -190,6 +190,38 @@ TEST(Penetrometer, ANeedleThatMeetsNoSoilIsAnError) {
     EXPECT_NE(std::string(e.what()).find("met no soil"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("moved at 1.95 m/s"), std::string::npos) << e.what();  // friction on the floor
   }
+}
+
+// Where the needle goes into a lone sample: under its highest sphere, or over its centre of mass (a hand tester
+// pushes a clod at its middle, so the load has no lever arm about the clod's support). Two spheres apart on the
+// floor, 5 and 8 mm in radius, centres at x = 45 and 63 mm: the bigger one is the highest, 3.53 mm from the centre of
+// mass at x = (125 * 45 + 512 * 63) / 637 = 59.47 mm; axis_offset_from_centre_of_mass_m says so, and the needle
+// placed at the centre of mass has none.
+TEST(Penetrometer, TheNeedleOverTheCentreOfMassHasNoLeverArm) {
+  omp_set_num_threads(1);
+  Bed bed = settled_bed(1.2e6);
+  bed.model.walls.resize(1);  // the floor only
+  bed.model.domain_lo = Vec3(-1, -1, -0.01);
+  bed.model.domain_hi = Vec3(2, 2, 0.5);
+  bed.model.finalize();
+  State two;
+  two.particles.add(0, Vec3(0.045, 0.06, 0.005), 0.005, 2680.0, 0, -1);
+  two.particles.add(1, Vec3(0.063, 0.06, 0.008), 0.008, 2680.0, 0, -1);
+  const double centre_x = (125.0 * 0.045 + 512.0 * 0.063) / 637.0;
+  PenetrometerSettings s = needle_at_centre();
+  s.depth_m = 0.003;
+  s.crop_half_width_m = std::nullopt;
+  s.placement = PenetrometerSettings::Placement::highest_sphere;
+  const PenetrometerResult top = run_penetrometer(bed.model, two, s);
+  EXPECT_NEAR(top.x_m, 0.063, 1e-12);
+  EXPECT_NEAR(top.axis_offset_from_centre_of_mass_m, 0.063 - centre_x, 2e-5);  // 3.53 mm; the rest settles them 1 um
+  s.placement = PenetrometerSettings::Placement::centre_of_mass;
+  const PenetrometerResult middle = run_penetrometer(bed.model, two, s);
+  EXPECT_NEAR(middle.x_m, centre_x, 1e-12);
+  EXPECT_NEAR(middle.y_m, 0.06, 1e-12);
+  EXPECT_LT(middle.axis_offset_from_centre_of_mass_m, 2e-5);
+  std::printf("needle under the highest sphere: %.3f mm from the centre of mass; over it: %.4f mm\n",
+              1e3 * top.axis_offset_from_centre_of_mass_m, 1e3 * middle.axis_offset_from_centre_of_mass_m);
 }
 
 }  // namespace
