@@ -10,7 +10,10 @@
 #     --set 'particles[0].soil_bed.classes[0].clod.diameter_m=0.05'
 # The seed turns the clod (its orientation on the plate), so repeats at seeds 2024, 2025, ... put the needle into
 # different parts of its packing, as the lab's four penetrations of four clods. The clod settles on the plate for
-# 0.3 s; the needle goes in at its top (at_m: highest: a round clod may roll a little on the plate).
+# 0.3 s; the needle goes in at its top (at_m: highest: a round clod may roll a little on the plate). at_m:
+# centre_of_mass pushes it at its middle instead, as a hand tester does: on 10 mm spheres the highest sphere is 6 to
+# 12 mm off the 90 mm clod's centre, and the readings move by more than the calibration's target with it
+# (docs/calibration-results.md, "Where the needle goes in"); every committed chain ran with highest.
 name: penetration
 description: cone penetrometer (6 mm, 0.01 m/s) into one bonded 90 mm clod on a steel plate
 seed: 2024
