@@ -39,13 +39,15 @@ lab::PenetrometerSettings read_settings(const YamlSection& probe) {
   // "centre_of_mass": on the vertical through the bed's centre of mass (a single clod pushed at its middle)
   if (probe.has("points_m")) {  // several probe points: read by read_points, the first one here
     if (probe.has("at_m")) probe.fail("points_m", "give either at_m (one point) or points_m (several), not both");
-  } else if (probe.has("at_m") && probe.value_text("at_m") == "highest") {
-    p.placement = lab::PenetrometerSettings::Placement::highest_sphere;
-  } else if (probe.has("at_m") && probe.value_text("at_m") == "centre_of_mass") {
-    p.placement = lab::PenetrometerSettings::Placement::centre_of_mass;
+  } else if (const std::string named = probe.has("at_m") ? probe.value_text("at_m") : "[";
+             !named.starts_with("[")) {  // a named placement, not a point
+    if (named == "highest")
+      p.placement = lab::PenetrometerSettings::Placement::highest_sphere;
+    else if (named == "centre_of_mass")
+      p.placement = lab::PenetrometerSettings::Placement::centre_of_mass;
+    else
+      probe.fail("at_m", "must be [x, y], highest or centre_of_mass, got '" + named + "'");
   } else {
-    if (probe.has("at_m") && !probe.value_text("at_m").starts_with("["))
-      probe.fail("at_m", "must be [x, y], highest or centre_of_mass, got '" + probe.value_text("at_m") + "'");
     const auto at = probe.required<std::vector<double>>("at_m");
     if (at.size() != 2)
       probe.fail("at_m", "must be [x, y], highest or centre_of_mass, got " + std::to_string(at.size()) + " numbers");

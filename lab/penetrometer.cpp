@@ -8,6 +8,7 @@
 #include <set>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "dem/simulation.h"
@@ -32,6 +33,20 @@ dem::Wall plane_wall(const std::string& name, std::int32_t material, const Vec3&
   return w;
 }
 
+// The mass-weighted mean of a per-sphere vector over the spheres free to move (a held sphere, inv_mass 0, is not
+// part of the sample): the centre of mass of the positions, the bulk velocity of the velocities. nullopt: none free.
+std::optional<Vec3> free_mass_mean(const dem::Particles& p, const std::vector<Vec3>& field) {
+  double mass = 0.0;
+  Vec3 sum = Vec3::Zero();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.inv_mass[i] == 0.0) continue;
+    mass += p.mass[i];
+    sum += p.mass[i] * field[i];
+  }
+  if (!(mass > 0.0)) return std::nullopt;
+  return Vec3(sum / mass);
+}
+
 }  // namespace
 
 PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::State& bed, const PenetrometerSettings& asked,
@@ -47,17 +62,10 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
         s.y_m = p.position[i].y();
       }
   } else if (s.placement == PenetrometerSettings::Placement::centre_of_mass) {
-    const dem::Particles& p = bed.particles;
-    double mass = 0.0, x = 0.0, y = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.inv_mass[i] == 0.0) continue;  // a held sphere is not part of the sample
-      mass += p.mass[i];
-      x += p.mass[i] * p.position[i].x();
-      y += p.mass[i] * p.position[i].y();
-    }
-    if (!(mass > 0.0)) throw std::invalid_argument("penetrometer: at_m centre_of_mass, but the bed has no free sphere");
-    s.x_m = x / mass;
-    s.y_m = y / mass;
+    const auto centre = free_mass_mean(bed.particles, bed.particles.position);
+    if (!centre) throw std::invalid_argument("penetrometer: at_m centre_of_mass, but the bed has no free sphere");
+    s.x_m = centre->x();
+    s.y_m = centre->y();
   }
   const auto wall0 = std::chrono::steady_clock::now();
   if (!(s.needle_radius_m > 0 && s.speed_m_s > 0 && s.depth_m > 0 && s.sample_interval_s > 0 &&
@@ -194,18 +202,9 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
   std::map<dem::ParticleId, Vec3> start_position;
   for (std::size_t i = 0; i < sim.state().particles.size(); ++i)
     start_position[sim.state().particles.id[i]] = sim.state().particles.position[i];
-  // the mass-weighted mean of a per-sphere vector over the spheres free to move (not a frozen shell's): the column's
-  // centre of mass of the positions, its bulk velocity of the velocities
+  // over the column's spheres free to move (not a frozen shell's); zero where none is
   const auto free_mean = [&](const std::vector<Vec3>& field) {
-    const dem::Particles& q = sim.state().particles;
-    double mass = 0.0;
-    Vec3 sum = Vec3::Zero();
-    for (std::size_t i = 0; i < q.size(); ++i) {
-      if (q.inv_mass[i] == 0.0) continue;
-      mass += q.mass[i];
-      sum += q.mass[i] * field[i];
-    }
-    return mass > 0 ? Vec3(sum / mass) : Vec3(Vec3::Zero());
+    return free_mass_mean(sim.state().particles, field).value_or(Vec3::Zero());
   };
   out.bulk_speed_at_push_m_s = free_mean(sim.state().particles.velocity).norm();
   for (std::size_t i = 0; i < sim.state().particles.size(); ++i)
