@@ -112,7 +112,7 @@ dem::ClodShape read_clod_shape(const YamlSection& clod) {
 SoilBedSourceSpec read_soil_bed(const YamlSection& bed, std::uint64_t default_seed) {
   expect_keys(bed, {"size_table", "classes", "bin_m", "material", "seed", "bed_solid_fraction",
                     "loose_solid_fraction", "clod_kind", "templates_per_class", "sphere_diameter_m", "template_seed",
-                    "template_cache_dir", "one_clod", "one_clod_face"});
+                    "template_cache_dir", "template_library_dir", "one_clod", "one_clod_face"});
   SoilBedSourceSpec spec;
   dem::SoilBedRequest& q = spec.request;
   spec.size_table = bed.required_file("size_table");
@@ -181,6 +181,10 @@ SoilBedSourceSpec read_soil_bed(const YamlSection& bed, std::uint64_t default_se
   spec.material = bed.required<std::string>("material");
   spec.material_at = SceneKey(bed, "material");
   spec.template_cache_dir = bed.optional_folder("template_cache_dir");
+  // a library is read, never made: one that is not there is a misspelt path, not an empty library
+  spec.template_library_dir = bed.optional_folder("template_library_dir");
+  if (!spec.template_library_dir.empty() && !std::filesystem::is_directory(spec.template_library_dir))
+    bed.fail("template_library_dir", "folder not found: " + spec.template_library_dir.string());
   return spec;
 }
 

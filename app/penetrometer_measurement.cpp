@@ -109,15 +109,19 @@ class PenetrometerMeasurement final : public Measurement {
         {"lab.firmness_kPa_at_depth_mm", s.depth_m},
         {"lab.firmness_wetted_section_kPa_at_depth_mm", s.depth_m},
         {"lab.firmness_kPa_at_depth_below_surface_mm", s.depth_m + s.max_extra_travel_m},
+        {"lab.firmness_kPa_at_cone_base_depth_mm", s.depth_m + s.max_extra_travel_m - s.cone_length_m()},
         {"lab.firmness_kPa_at_travel_mm", s.start_above_m + s.depth_m + s.max_extra_travel_m}};
     for (const auto& [curve, reach_m] : curves)
       for (int depth_mm : kFirmnessDepthsMm)
         if (depth_mm <= 1e3 * reach_m + 1e-9) out.push_back({std::string(curve) + "." + std::to_string(depth_mm), false});
     if (s.depth_m >= 0.05 - 1e-12) add_keys(out, "lab", {"firmness_50mm_kPa"}, false);
     if (!points_.empty()) {  // several points: the curves above are their means, with these beside them
-      for (int depth_mm : kFirmnessDepthsMm)
+      for (int depth_mm : kFirmnessDepthsMm) {
         if (depth_mm <= 1e3 * s.depth_m + 1e-9)
           out.push_back({"lab.firmness_kPa_sd_at_depth_mm." + std::to_string(depth_mm), false});
+        if (depth_mm <= 1e3 * (s.depth_m + s.max_extra_travel_m - s.cone_length_m()) + 1e-9)
+          out.push_back({"lab.firmness_kPa_sd_at_cone_base_depth_mm." + std::to_string(depth_mm), false});
+      }
       if (s.depth_m >= 0.05 - 1e-12) add_keys(out, "lab", {"firmness_50mm_kPa_sd", "firmness_50mm_kPa_points"}, false);
       add_keys(out, "lab.penetrometer", {"points", "points_failed", "particles", "steps", "wall_time_s", "bonds_at_push", "bonds_broken",
                                          "bonds_broken_within_two_needle_radii", "bonds_broken_by_30mm",
@@ -176,24 +180,30 @@ json PenetrometerMeasurement::run(const MeasureContext& context, LabOutput& out)
     return std::pair<double, double>{m, v.size() > 1 ? std::sqrt(stats::sample_variance(v)) : 0.0};
   };
   json result;
-  json curve = json::object(), curve_sd = json::object();
-  for (int depth_mm : kFirmnessDepthsMm) {
-    std::vector<double> at;
-    for (const json& one : per_point)
-      if (measured(one) && one["firmness_kPa_at_depth_mm"].contains(std::to_string(depth_mm)))
-        at.push_back(one["firmness_kPa_at_depth_mm"][std::to_string(depth_mm)].get<double>());
-    if (at.empty()) continue;
-    const auto [m, sd] = mean_sd(at);
-    curve[std::to_string(depth_mm)] = m;
-    curve_sd[std::to_string(depth_mm)] = sd;
-    if (depth_mm == 50) {
-      result["firmness_50mm_kPa"] = m;
-      result["firmness_50mm_kPa_sd"] = sd;
-      result["firmness_50mm_kPa_points"] = at.size();
+  // the calibration's reading (from first contact) and the hand instrument's (the cone base's depth): each the mean
+  // over the points that reached a depth, with its sample SD
+  for (const auto& [key, sd_key] : {std::pair{"firmness_kPa_at_depth_mm", "firmness_kPa_sd_at_depth_mm"},
+                                    std::pair{"firmness_kPa_at_cone_base_depth_mm",
+                                              "firmness_kPa_sd_at_cone_base_depth_mm"}}) {
+    json curve = json::object(), curve_sd = json::object();
+    for (int depth_mm : kFirmnessDepthsMm) {
+      std::vector<double> at;
+      for (const json& one : per_point)
+        if (measured(one) && one[key].contains(std::to_string(depth_mm)))
+          at.push_back(one[key][std::to_string(depth_mm)].get<double>());
+      if (at.empty()) continue;
+      const auto [m, sd] = mean_sd(at);
+      curve[std::to_string(depth_mm)] = m;
+      curve_sd[std::to_string(depth_mm)] = sd;
+      if (depth_mm == 50 && std::string_view(key) == "firmness_kPa_at_depth_mm") {
+        result["firmness_50mm_kPa"] = m;
+        result["firmness_50mm_kPa_sd"] = sd;
+        result["firmness_50mm_kPa_points"] = at.size();
+      }
     }
+    result[key] = curve;
+    result[sd_key] = curve_sd;
   }
-  result["firmness_kPa_at_depth_mm"] = curve;
-  result["firmness_kPa_sd_at_depth_mm"] = curve_sd;
   json total = {{"points", points_.size() - failed}, {"points_failed", failed}};
   for (const char* key : {"particles", "steps", "wall_time_s", "bonds_at_push", "bonds_broken",
                           "bonds_broken_within_two_needle_radii", "bonds_broken_by_30mm", "bonds_yielded_intact"}) {
@@ -227,21 +237,25 @@ json PenetrometerMeasurement::run_one(const MeasureContext& context, const lab::
     bar.update(static_cast<std::int64_t>(f * static_cast<double>(samples)), f * most_s);
   });
   bar.finish(static_cast<std::int64_t>(r.tip_z_m.size()), static_cast<double>(r.tip_z_m.size()) * s.sample_interval_s);
-  // One record, three datums and two sections (docs/lab.md, "Which depth, which S"): depth below first contact
-  // with S = pi r^2 (the figures the calibration reads), below the soil's surface under the needle (the hand
-  // instrument's), and the needle's travel from its start; and S the cone's wetted section.
+  // One record, four datums and two sections (docs/lab.md, "Which depth, which S"): depth below first contact
+  // with S = pi r^2 (the figures the shipped calibrations read), the tip's below the soil's surface under the
+  // needle, the cone base's below that surface (the hand instrument's depth: 0 when the base is flush with the
+  // surface), and the needle's travel from its start; and S the cone's wetted section.
   const double area = std::numbers::pi * s.needle_radius_m * s.needle_radius_m;
+  const double cone_length_m = s.cone_length_m();
   std::vector<std::vector<std::string>> rows;
   rows.reserve(r.tip_z_m.size());
   for (std::size_t k = 0; k < r.tip_z_m.size(); ++k) {
     const double depth = r.curve.contact_z_m - r.tip_z_m[k];
     const double wetted = lab::wetted_section_m2(depth, s.needle_radius_m, s.cone_half_angle_deg);
     rows.push_back(number_cells({r.tip_z_m[k], r.force_N[k], depth, r.surface_z_m - r.tip_z_m[k],
-                                 r.start_z_m - r.tip_z_m[k], r.force_N[k] / area / 1e3, wetted}));
+                                 r.surface_z_m - r.tip_z_m[k] - cone_length_m, r.start_z_m - r.tip_z_m[k],
+                                 r.force_N[k] / area / 1e3, wetted}));
     rows.back().push_back(wetted > 0 ? format_number(r.force_N[k] / wetted / 1e3) : std::string());
     rows.back().push_back(format_number(r.sample_shift_m[k]));
   }
-  const std::string csv = support::csv_text({"tip_z_m", "force_N", "depth_m", "depth_below_surface_m", "travel_m",
+  const std::string csv = support::csv_text({"tip_z_m", "force_N", "depth_m", "depth_below_surface_m",
+                                             "cone_base_depth_m", "travel_m",
                                              "firmness_kPa", "wetted_section_m2", "firmness_wetted_kPa",
                                              "sample_shift_m"},
                                             rows);
@@ -295,6 +309,8 @@ json PenetrometerMeasurement::run_one(const MeasureContext& context, const lab::
   result["firmness_kPa_at_depth_mm"] = at_depth;
   result["firmness_kPa_at_depth_below_surface_mm"] =
       at_depths(lab::firmness_curve_from_datum(r.tip_z_m, r.force_N, r.surface_z_m, s.needle_radius_m));
+  result["firmness_kPa_at_cone_base_depth_mm"] = at_depths(
+      lab::firmness_curve_from_datum(r.tip_z_m, r.force_N, r.surface_z_m - cone_length_m, s.needle_radius_m));
   result["firmness_kPa_at_travel_mm"] = at_depths(lab::firmness_curve_from_datum(r.tip_z_m, r.force_N, r.start_z_m, s.needle_radius_m));
   result["firmness_wetted_section_kPa_at_depth_mm"] =
       at_depths(lab::wetted_section_curve(r.curve, s.needle_radius_m, s.cone_half_angle_deg));

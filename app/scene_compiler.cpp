@@ -145,7 +145,8 @@ class ParticleBuilder {
       row->clod_shape = c.clod;
     }
     // one bed per scene (the first source), so its cache folder is the scene's
-    if (!bed.template_cache_dir.empty()) templates_ = dem::ClodTemplateCache(bed.template_cache_dir);
+    if (!bed.template_cache_dir.empty() || !bed.template_library_dir.empty())
+      templates_ = dem::ClodTemplateCache(bed.template_cache_dir, bed.template_library_dir);
     dem::SoilBedPlan plan;
     dem::State loose;
     double height_m = 0.0;
@@ -168,6 +169,9 @@ class ParticleBuilder {
     }
     spdlog::info("soil bed: {} spheres, {} clods, loose {:.3f} m tall; {}", loose.particles.size(), clods, height_m,
                  classes);
+    if (!bed.template_library_dir.empty())
+      spdlog::info("clod templates: {} from the library {}", templates_.from_library(),
+                   bed.template_library_dir.string());
     if (!bed.template_cache_dir.empty())
       spdlog::info("clod templates: {} packed, {} read from {}", templates_.packed(), templates_.loaded(),
                    bed.template_cache_dir.string());

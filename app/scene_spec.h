@@ -114,6 +114,9 @@ struct SoilBedSourceSpec {
   // template_cache_dir: packed clod templates are kept here (dem::ClodTemplateCache) and read back bit for
   // bit by later runs, so a sweep of many runs packs each clod once; empty: packed in memory every run.
   std::filesystem::path template_cache_dir;
+  // template_library_dir: a folder of templates shipped with the project (data/clod_templates/), read first
+  // and never written; empty: none.
+  std::filesystem::path template_library_dir;
   SceneKey table_at, classes_at, bin_at, kind_at, loose_at, material_at;
 };
 

@@ -16,6 +16,10 @@
 
 namespace rollsim::lab {
 
+double PenetrometerSettings::cone_length_m() const {
+  return needle_radius_m / std::tan(cone_half_angle_deg * std::numbers::pi / 180.0);
+}
+
 namespace {
 
 using dem::Vec3;

@@ -28,6 +28,10 @@ struct PenetrometerSettings {
   Placement placement = Placement::point;
   double needle_radius_m = 0.006;
   double cone_half_angle_deg = 15.0;  // a 30 degree cone
+  // The cone's length from tip to base, r / tan(half angle): 22.4 mm for the paper's 6 mm, 30 degree cone. A hand
+  // penetrometer's depth is the cone base's below the surface (read at 0 when the base is flush with the ground),
+  // so its reading at depth d is the tip's at d + cone_length_m() (docs/lab.md, "Which depth, which S").
+  double cone_length_m() const;
   double speed_m_s = 0.01;            // the paper's
   double depth_m = 0.06;              // the push stops this far below where the tip first met soil
   double max_extra_travel_m = 0.05;   // how much further than start_above_m + depth_m the tip may go to find it

@@ -64,6 +64,7 @@ particles:
       clod_kind: bonded
       templates_per_class: 2
       template_cache_dir: ../out/clod_templates
+      template_library_dir: ../data/clod_templates   # the shipped templates (data/clod_templates/README.md), read first
       material: soil
 
 machine:

@@ -58,6 +58,7 @@ particles:
       clod_kind: bonded
       templates_per_class: 1
       template_cache_dir: ../out/clod_templates   # packed once per clod size, read back by later runs
+      template_library_dir: ../data/clod_templates   # the shipped templates (data/clod_templates/README.md), read first
       material: soil
 
 measure:

@@ -84,6 +84,7 @@ particles:
       clod_kind: rigid          # the paper's stacking test: rigid multi-sphere clods
       templates_per_class: 2
       template_cache_dir: ../out/clod_templates   # packed once (70 to 90 s on one core), read back by later runs
+      template_library_dir: ../data/clod_templates   # the shipped templates (data/clod_templates/README.md), read first
       material: soil
 
 # The angle as the paper takes it from its photograph: a line through points along the pile's outer contour

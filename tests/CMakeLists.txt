@@ -33,6 +33,7 @@ set(ROLLSIM_SLOW_TESTS
   SceneCompiler.OneKeySelectsThePenetrometersClod
   ShippedCalFiles.TheFirmnessCalibrationRunsEndToEnd
   ShippedCalFiles.TheDuctileFirmnessCalibrationRunsEndToEnd
+  ShippedCalFiles.TheFineFirmnessCalibrationRunsEndToEnd
   ShippedCalFiles.TheStackingCalibrationRunsEndToEnd
   SlurmSweep.SubmitsTheUnfinishedRowsAsAJobArrayAndGathersThemThroughTheResumeLogic
   SoilBed.OneClodIsOneClodSetDownOnTheFloor

@@ -10,6 +10,7 @@
 #include <iterator>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -348,31 +349,48 @@ ClodTemplate pack_clod_template(const ClodShape& shape, const ClodPackingOptions
   return out;
 }
 
+namespace {
+
+std::string template_file_name(const std::string& key) { return fmt::format("clod_{:016x}.h5", fnv1a(key)); }
+
+// The template kept as `file` if it is there, reads and holds `key`; else nothing. A file that does not read
+// (another program's, a disk that filled) or holds another key is passed over with a warning.
+std::optional<ClodTemplate> read_if_there(const std::filesystem::path& file, const std::string& key,
+                                          const ClodShape& shape) {
+  if (!std::filesystem::exists(file)) return std::nullopt;
+  try {
+    ClodTemplate t = read_clod_template(file);
+    t.shape = shape;
+    if (t.key == key) return t;
+    spdlog::warn("clod template {} holds another template (key '{}'); passed over", file.string(), t.key);
+  } catch (const std::exception& e) {
+    spdlog::warn("clod template {} does not read ({}); passed over", file.string(), e.what());
+  } catch (...) {  // the HDF5 C++ API's exceptions are not std::exception
+    spdlog::warn("clod template {} does not read (HDF5 error); passed over", file.string());
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::filesystem::path ClodTemplateCache::file_for(const std::string& key) const {
-  return directory_ / fmt::format("clod_{:016x}.h5", fnv1a(key));
+  return directory_ / template_file_name(key);
 }
 
 const ClodTemplate& ClodTemplateCache::get(const ClodShape& shape, const ClodPackingOptions& options) {
   const std::string key = clod_template_key(shape, options);
   if (auto it = templates_.find(key); it != templates_.end()) return it->second;
-  if (!directory_.empty()) {
-    const auto file = file_for(key);
-    if (std::filesystem::exists(file)) {
-      // A file that does not read (another program's, a disk that filled) is packed again and replaced.
-      try {
-        ClodTemplate t = read_clod_template(file);
-        t.shape = shape;
-        if (t.key == key) {
-          ++loaded_;
-          return templates_.emplace(key, std::move(t)).first->second;
-        }
-      } catch (const std::exception& e) {
-        spdlog::warn("clod template {} does not read ({}); packing it again", file.string(), e.what());
-      } catch (...) {  // the HDF5 C++ API's exceptions are not std::exception
-        spdlog::warn("clod template {} does not read (HDF5 error); packing it again", file.string());
-      }
+  if (!library_.empty())
+    if (auto t = read_if_there(library_ / template_file_name(key), key, shape)) {
+      ++from_library_;
+      return templates_.emplace(key, std::move(*t)).first->second;
     }
-  }
+  // a file of the directory that does not read is packed again and replaced
+  if (!directory_.empty())
+    if (auto t = read_if_there(file_for(key), key, shape)) {
+      ++loaded_;
+      return templates_.emplace(key, std::move(*t)).first->second;
+    }
   ClodTemplate t = pack_clod_template(shape, options);
   ++packed_;
   if (!directory_.empty()) {

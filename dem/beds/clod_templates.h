@@ -74,18 +74,24 @@ ClodTemplate pack_clod_template(const ClodShape& shape, const ClodPackingOptions
 class ClodTemplateCache {
  public:
   // directory: where templates are kept between runs (created if missing); empty: in memory only.
-  explicit ClodTemplateCache(std::filesystem::path directory = {}) : directory_(std::move(directory)) {}
-  // The template for shape and options: from memory, else from the directory, else packed (and stored).
+  // library: a folder of templates made once and shipped (data/clod_templates/), read and never written; a
+  // template found there is used before the directory's, so every build and machine places the same spheres
+  // (a packing's bits depend on the build's floating-point options) and none packs what the library holds.
+  explicit ClodTemplateCache(std::filesystem::path directory = {}, std::filesystem::path library = {})
+      : directory_(std::move(directory)), library_(std::move(library)) {}
+  // The template for shape and options: from memory, else from the library, else from the directory, else
+  // packed (and stored in the directory).
   const ClodTemplate& get(const ClodShape& shape, const ClodPackingOptions& options);
-  int packed() const { return packed_; }      // templates packed by this cache
-  int loaded() const { return loaded_; }      // templates read from the directory
-  // The file a template is kept in (directory / "clod_<hash>.h5").
+  int packed() const { return packed_; }                  // templates packed by this cache
+  int loaded() const { return loaded_; }                  // templates read from the directory
+  int from_library() const { return from_library_; }      // templates read from the library
+  // The file a template is kept in (directory / "clod_<hash>.h5"); the library names its files the same way.
   std::filesystem::path file_for(const std::string& key) const;
 
  private:
-  std::filesystem::path directory_;
+  std::filesystem::path directory_, library_;
   std::map<std::string, ClodTemplate> templates_;
-  int packed_ = 0, loaded_ = 0;
+  int packed_ = 0, loaded_ = 0, from_library_ = 0;
 };
 
 std::string clod_template_key(const ClodShape& shape, const ClodPackingOptions& options);

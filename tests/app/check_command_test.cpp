@@ -131,12 +131,13 @@ TEST(CheckCommand, SweepRefusesAResponseNoRunWritesBeforeAnyRun) {
   EXPECT_FALSE(fs::exists(dir / "out" / "runs")) << bad.output;
 }
 
-// Every shipped scene and CAL file reads and compiles (a copy of scenes/ with the machine files and the paper's
-// data it reads, so the clod templates are packed into the copy's own cache, not the source tree's).
+// Every shipped scene and CAL file reads and compiles (a copy of scenes/ with the machine files, the paper's data and
+// the clod template library it reads, so a template not in the library would be packed into the copy's own cache,
+// not the source tree's).
 TEST(CheckCommand, EveryShippedSceneAndCalFileCompiles) {
   ScratchDir dir;
   const fs::path source(ROLLSIM_SOURCE_DIR);
-  for (const char* folder : {"scenes", "machines", "data/paper"}) {
+  for (const char* folder : {"scenes", "machines", "data/paper", "data/clod_templates"}) {
     fs::create_directories(dir / folder);
     fs::copy(source / folder, dir / folder, fs::copy_options::recursive);
   }
@@ -145,6 +146,16 @@ TEST(CheckCommand, EveryShippedSceneAndCalFileCompiles) {
   EXPECT_NE(r.output.find("ok   scenes/stacking_box.yaml"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("ok   scenes/calibration/firmness_bonded.cal.yaml (CAL file)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(" 0 failed"), std::string::npos) << r.output;
+  // every clod the shipped scenes and CAL files place is in the shipped library (data/clod_templates/README.md):
+  // none is packed, so the check takes seconds on a fresh machine and every machine places the same spheres
+  EXPECT_NE(r.output.find("from the library"), std::string::npos) << r.output;
+  const auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = r.output.find(what); at != std::string::npos; at = r.output.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_GT(count(" packed, "), 0u) << r.output;
+  EXPECT_EQ(count("clod templates: 0 packed, "), count(" packed, ")) << r.output;
 }
 
 }  // namespace

@@ -51,6 +51,7 @@ particles:
       size_table: one_clod.csv
       classes: [{{size_class: "50", clod: {{shape: sphere, diameter_m: 0.05}}}}]
       {8}
+      sphere_diameter_m: 0.010
       templates_per_class: 1
       template_seed: {2}{5}
       material: soil

@@ -67,12 +67,13 @@ output: {series_interval_s: 0.05}
 
 // firmness_bonded.cal.yaml's and firmness_ductile.cal.yaml's keys: interactions.0 = [soil, soil] with a bond (and its
 // yield), the clod's face; writes lab.firmness_kPa_at_depth_mm.30.
-// One bonded 50 mm clod of 10 mm spheres (tests/app/one_clod_scene.h), the needle 52 mm into it at 0.1 m/s.
-std::string firmness_scene() {
+// One bonded 50 mm clod of 10 mm spheres (tests/app/one_clod_scene.h), the needle 52 mm into it at 0.1 m/s (the
+// curve's deepest point is 50 mm below first contact), or as deep as a reading at the cone base's depth needs.
+std::string firmness_scene(double needle_depth_m) {
   OneClodScene scene;
   scene.time = "{step_s: auto, duration_s: 0.05}";
   scene.needle_speed_m_s = 0.1;
-  scene.needle_depth_m = 0.052;  // the curve's deepest point is 50 mm
+  scene.needle_depth_m = needle_depth_m;
   scene.template_cache_dir = "templates";
   scene.one_clod = true;  // the CAL file's verification conditions select the clod by its diameter
   return scene.text();
@@ -106,12 +107,15 @@ TEST(ShippedCalFiles, TheStackingCalibrationRunsEndToEnd) {
 
 // A firmness CAL file's chain on the reduced clod: screening, steepest ascent, Box-Behnken, the verification on three
 // clods and the whole-curve fit with its own verification.
-void expect_firmness_chain_runs(const std::string& cal_name) {
+void expect_firmness_chain_runs(const std::string& cal_name, double needle_depth_m = 0.052) {
   ScratchDir dir;
   write_text(dir / "one_clod.csv", "size_class_mm,volume_fraction_pct\n50,100\n");
   // The verification's three clod sizes by the CAL file's own key, smaller (40, 50 and 60 mm for 50, 90 and 130
   // mm) so that the suite stays short.
   std::string cal = with_scene(cal_name, "firmness_chain.yaml");
+  // a CAL file on 5 mm spheres runs here on 10 mm ones, through its own key, so that the suite stays short
+  if (const auto at = cal.find("sphere_diameter_m\": 0.005"); at != std::string::npos)
+    cal.replace(at, std::string("sphere_diameter_m\": 0.005").size(), "sphere_diameter_m\": 0.010");
   for (const auto& [from, to] : {std::pair{"diameter_m\": 0.05}", "diameter_m\": 0.04}"},
                                  std::pair{"diameter_m\": 0.09}", "diameter_m\": 0.05}"},
                                  std::pair{"diameter_m\": 0.13}", "diameter_m\": 0.06}"}}) {
@@ -119,7 +123,7 @@ void expect_firmness_chain_runs(const std::string& cal_name) {
     ASSERT_NE(at, std::string::npos) << from;
     cal.replace(at, std::string(from).size(), to);
   }
-  write_text(dir / "firmness_chain.yaml", firmness_scene());
+  write_text(dir / "firmness_chain.yaml", firmness_scene(needle_depth_m));
   write_text(dir / cal_name, cal);
   const CliResult r = run_rollsim({"calibrate", cal_name, "-o", "out", "--jobs", "2"}, dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -145,6 +149,12 @@ void expect_firmness_chain_runs(const std::string& cal_name) {
 TEST(ShippedCalFiles, TheFirmnessCalibrationRunsEndToEnd) { expect_firmness_chain_runs("firmness_bonded.cal.yaml"); }
 
 TEST(ShippedCalFiles, TheDuctileFirmnessCalibrationRunsEndToEnd) { expect_firmness_chain_runs("firmness_ductile.cal.yaml"); }
+
+// Its readings are at the cone base's depth, 22.4 mm above the tip: a 30 mm reading needs the tip 52.4 mm below the
+// surface, so this needle goes 56 mm below first contact (which lies at or below the surface).
+TEST(ShippedCalFiles, TheFineFirmnessCalibrationRunsEndToEnd) {
+  expect_firmness_chain_runs("firmness_fine.cal.yaml", 0.056);
+}
 
 }  // namespace
 }  // namespace rollsim::test

@@ -76,5 +76,20 @@ TEST_F(TemplateCacheScene, ACacheFolderThatIsAFileIsRefused) {
   EXPECT_FALSE(fs::exists(dir_ / "a" / "summary.json"));
 }
 
+// A library folder is read, never made: one that is not there is refused naming the key, before anything is written.
+TEST_F(TemplateCacheScene, ALibraryFolderThatIsNotThereIsRefused) {
+  std::string scene = read_text(dir_ / "clod_settle.yaml");
+  const std::string cache_line = "      template_cache_dir: templates\n";
+  const auto at = scene.find(cache_line);
+  ASSERT_NE(at, std::string::npos);
+  scene.insert(at + cache_line.size(), "      template_library_dir: no_such_library\n");
+  write_text(dir_ / "clod_settle.yaml", scene);
+  const CliResult r = run("a");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("template_library_dir"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("folder not found"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "a" / "summary.json"));
+}
+
 }  // namespace
 }  // namespace rollsim::test

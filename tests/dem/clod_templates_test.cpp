@@ -133,6 +133,53 @@ TEST(ClodTemplates, CacheReusesTemplatesInMemoryAndOnDisk) {
   std::filesystem::remove_all(dir);
 }
 
+// A library (data/clod_templates/) is read before the cache's own folder and never written: a template it holds is
+// not packed, not copied into the cache, and wins over the cache's file of the same key; one it lacks is packed
+// into the cache as without a library; a library file that holds another template is passed over.
+TEST(ClodTemplates, ALibraryIsReadFirstAndNeverWritten) {
+  const auto root = std::filesystem::temp_directory_path() / "rollsim_clod_library_test";
+  std::filesystem::remove_all(root);
+  const auto library = root / "library", cache_dir = root / "cache";
+  ClodPackingOptions o;
+  const ClodShape shape = ClodShape::sphere(0.05);
+  std::vector<Vec3> shipped;
+  {
+    ClodTemplateCache maker(library);  // the library is made as a cache is filled
+    shipped = maker.get(shape, o).centres;
+  }
+  ClodTemplateCache cache(cache_dir, library);
+  const ClodTemplate& t = cache.get(shape, o);
+  EXPECT_EQ(cache.from_library(), 1);
+  EXPECT_EQ(cache.packed(), 0);
+  EXPECT_EQ(cache.loaded(), 0);
+  EXPECT_EQ(t.centres, shipped);
+  EXPECT_FALSE(std::filesystem::exists(cache_dir));  // nothing written where nothing was packed
+  // a template the library lacks is packed into the cache, not the library
+  ClodPackingOptions other = o;
+  other.seed = 2;
+  const ClodTemplate& u = cache.get(shape, other);
+  EXPECT_EQ(cache.packed(), 1);
+  EXPECT_TRUE(std::filesystem::exists(cache.file_for(u.key)));
+  std::size_t library_files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(library)) library_files += e.path().extension() == ".h5";
+  EXPECT_EQ(library_files, 1u);
+  // the library's file wins over the cache's file of the same key: here the cache's holds the seed-2 spheres
+  std::filesystem::copy_file(cache.file_for(u.key), cache.file_for(t.key));
+  ClodTemplateCache both(cache_dir, library);
+  EXPECT_EQ(both.get(shape, o).centres, shipped);
+  EXPECT_EQ(both.from_library(), 1);
+  // a library file under the name of another key (stale, or renamed by hand) is passed over: the cache's file is
+  // read instead, and it too holds the wrong key, so the template is packed again
+  std::filesystem::copy_file(cache.file_for(u.key), library / cache.file_for(t.key).filename(),
+                             std::filesystem::copy_options::overwrite_existing);
+  ClodTemplateCache stale(cache_dir, library);
+  EXPECT_EQ(stale.get(shape, o).centres, shipped);  // packing is deterministic for a seed on one build
+  EXPECT_EQ(stale.from_library(), 0);
+  EXPECT_EQ(stale.loaded(), 0);
+  EXPECT_EQ(stale.packed(), 1);
+  std::filesystem::remove_all(root);
+}
+
 TEST(ClodTemplates, PlacedClodsAreBondedOrRigid) {
   ClodPackingOptions o;
   ClodTemplateCache cache;
