@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cerrno>
@@ -29,7 +30,23 @@ std::vector<char*> c_argv(const std::vector<std::string>& argv) {
   return out;
 }
 
-pid_t spawn_with_output(const std::vector<std::string>& argv, const std::string& output_path, int open_flags) {
+// This process's environment with `overrides` ("NAME=value") replacing or adding their names' entries.
+std::vector<std::string> environment_with(const std::vector<std::string>& overrides) {
+  std::vector<std::string> out;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string entry(*e);
+    const auto name = entry.substr(0, entry.find('='));
+    const bool replaced = std::any_of(overrides.begin(), overrides.end(), [&](const std::string& o) {
+      return o.compare(0, name.size() + 1, name + "=") == 0;
+    });
+    if (!replaced) out.push_back(entry);
+  }
+  out.insert(out.end(), overrides.begin(), overrides.end());
+  return out;
+}
+
+pid_t spawn_with_output(const std::vector<std::string>& argv, const std::string& output_path, int open_flags,
+                        const std::vector<std::string>& environment = {}) {
   if (argv.empty()) throw support::InputError("spawn: empty command");
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -37,8 +54,10 @@ pid_t spawn_with_output(const std::vector<std::string>& argv, const std::string&
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, output_path.c_str(), open_flags, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   auto args = c_argv(argv);
+  const std::vector<std::string> env_entries = environment_with(environment);
+  auto env = c_argv(env_entries);
   pid_t pid = 0;
-  const int error = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  const int error = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environment.empty() ? environ : env.data());
   posix_spawn_file_actions_destroy(&actions);
   if (error != 0) throw support::InputError(fmt::format("cannot start '{}': {}", argv[0], std::strerror(error)));
   return pid;
@@ -65,8 +84,9 @@ extern "C" void forward_signal(int signal) {
 
 }  // namespace
 
-pid_t spawn_logged(const std::vector<std::string>& argv, const std::filesystem::path& log_path) {
-  return spawn_with_output(argv, log_path.string(), O_WRONLY | O_CREAT | O_APPEND);
+pid_t spawn_logged(const std::vector<std::string>& argv, const std::filesystem::path& log_path,
+                   const std::vector<std::string>& environment) {
+  return spawn_with_output(argv, log_path.string(), O_WRONLY | O_CREAT | O_APPEND, environment);
 }
 
 std::optional<int> poll_exit(pid_t pid) {

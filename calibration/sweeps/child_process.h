@@ -12,8 +12,10 @@
 namespace rollsim::calibration {
 
 // Starts argv[0] (looked up on PATH when it has no '/') with stdin from /dev/null and stdout and stderr
-// appended to log_path. Throws support::InputError when it cannot be started.
-pid_t spawn_logged(const std::vector<std::string>& argv, const std::filesystem::path& log_path);
+// appended to log_path, in this process's environment with the `environment` entries ("NAME=value") set over it.
+// Throws support::InputError when it cannot be started.
+pid_t spawn_logged(const std::vector<std::string>& argv, const std::filesystem::path& log_path,
+                   const std::vector<std::string>& environment = {});
 
 // The exit status if the child has ended (then it is reaped), nothing while it runs. A child killed by a
 // signal reports 128 + signal, as a shell does.

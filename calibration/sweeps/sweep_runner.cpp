@@ -8,6 +8,7 @@
 
 #include "calibration/sweeps/child_process.h"
 #include "calibration/sweeps/summary_lookup.h"
+#include "calibration/sweeps/threads_per_run.h"
 
 namespace rollsim::calibration {
 
@@ -41,6 +42,13 @@ SweepSummary run_sweep_local(const SweepPlan& plan) {
   }
   spdlog::info("sweep: {} rows, {} already finished, {} to run, {} at a time", plan.rows.size(), summary.finished_before,
                pending.size(), plan.spec.jobs);
+  // each run's share of the cores, unless the user gave the runs a thread count (calibration/sweeps/threads_per_run.h)
+  std::vector<std::string> run_environment;
+  if (const auto threads = omp_threads_for_runs(plan.spec.jobs)) {
+    run_environment.push_back("OMP_NUM_THREADS=" + *threads);
+    spdlog::info("sweep: each run with {} OpenMP thread(s), {} core(s) for {} at a time (OMP_NUM_THREADS overrides)",
+                 *threads, available_cores(), plan.spec.jobs);
+  }
   // A response key the runs cannot produce is refused at once, not after the whole batch: from a finished row's
   // summary when there is one, else from the first row, run alone before the others start.
   bool responses_checked = plan.spec.responses_checked;
@@ -66,7 +74,7 @@ SweepSummary run_sweep_local(const SweepPlan& plan) {
       const SweepRow& row = plan.rows[pending.front()];
       pending.pop_front();
       prepare_row(row);
-      const pid_t pid = spawn_logged(row.argv, row.dir / row_log_name());
+      const pid_t pid = spawn_logged(row.argv, row.dir / row_log_name(), run_environment);
       ChildGuard::add(pid);
       running.push_back({pid, static_cast<std::size_t>(row.number - 1), clock::now()});
       ++summary.ran;

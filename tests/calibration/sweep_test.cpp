@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <fstream>
 #include <set>
@@ -17,6 +18,7 @@
 #include "support/csv_table.h"
 #include "support/input_error.h"
 #include "calibration/sweeps/sweep_runner.h"
+#include "calibration/sweeps/threads_per_run.h"
 #include "sweep_fixture.h"
 
 namespace rollsim::calibration {
@@ -80,6 +82,35 @@ TEST_F(Sweep, RunsJobsRowsAtOnce) {
   for (const auto& [event, row] : events()) most = std::max(most, alive += event == "start" ? 1 : -1);
   EXPECT_EQ(most, 3);
   EXPECT_EQ(events().size(), 12u);
+}
+
+// Each run of `--jobs N` gets its share of the cores as OMP_NUM_THREADS (cores / N, at least 1), so that N runs'
+// OpenMP threads do not outnumber the cores; a thread count the user set is what every run gets.
+TEST(ThreadsPerRun, EachRunGetsItsShareOfTheCoresAndAtLeastOne) {
+  EXPECT_EQ(threads_per_run(2, 2), 1);
+  EXPECT_EQ(threads_per_run(16, 3), 5);
+  EXPECT_EQ(threads_per_run(2, 4), 1);
+  EXPECT_EQ(threads_per_run(8, 1), 8);
+  EXPECT_EQ(threads_per_run(8, 0), 8);
+  EXPECT_GE(available_cores(), 1);
+}
+
+TEST_F(Sweep, EachRunGetsItsShareOfTheCoresUnlessTheUserSetIt) {
+  const char* before = std::getenv("OMP_NUM_THREADS");
+  const std::string kept = before ? before : "";
+  ::unsetenv("OMP_NUM_THREADS");
+  const auto threads_of_runs = [&](const std::string& out) {
+    SweepSpec s = spec(scene({{"pile.angle_deg", "ENVIRON[\"OMP_NUM_THREADS\"] + 0"}}), design_rows(2), 2);
+    s.out_dir = path(out);
+    const support::CsvTable results = support::read_csv(run_sweep_local(plan_sweep(s)).results);
+    std::set<double> seen;
+    for (std::size_t r = 0; r < results.row_count(); ++r) seen.insert(results.number(r, results.column("angle_deg")));
+    return seen;
+  };
+  EXPECT_EQ(threads_of_runs("shared"), (std::set<double>{static_cast<double>(threads_per_run(available_cores(), 2))}));
+  ::setenv("OMP_NUM_THREADS", "3", 1);
+  EXPECT_EQ(threads_of_runs("own"), (std::set<double>{3.0}));
+  if (before) ::setenv("OMP_NUM_THREADS", kept.c_str(), 1); else ::unsetenv("OMP_NUM_THREADS");
 }
 
 TEST_F(Sweep, KilledSweepResumesWithoutRerunningFinishedRows) {
