@@ -3,7 +3,8 @@
 // stacking angle (lab/paper_comparison.h), with this tool's values read from the runs' summary.json:
 //   stacking run     lab.stacking_angle_deg (several runs: their mean, with the spread in the condition)
 //   penetration run  lab.block_diameter_mm and lab.firmness_kPa_at_depth_mm.{5,10,20,30,50} (runs of one size:
-//                    their mean and SD, and the curve's RMSE, f(30)/f(10) and f(50) per size)
+//                    their mean and SD, and the curve's RMSE, f(30)/f(10) and f(50) per size); with --depth cone_base
+//                    lab.firmness_kPa_at_cone_base_depth_mm instead
 //   seedbed run      machine.profiles.<LINE>.flatness_before_m / flatness_after_m (the mean over the run's lines, or
 //                    over the --profile lines), lab.firmness_50mm_kPa (the mean over its penetrometer points); several
 //                    runs (bed seeds) are repeats, with mean and SD
@@ -32,6 +33,9 @@ struct CompareOptions {
   std::vector<std::string> seedbed;
   std::vector<std::string> profile;
   std::string csv;
+  // which of the penetrometer's readings the penetration runs are compared by (docs/lab.md, "Which depth, which S"):
+  // the tip's depth below first contact, or the cone base's below the surface (the hand instrument's)
+  std::string depth = "first_contact";
 };
 
 json read_summary(const std::string& run_dir) {
@@ -66,6 +70,11 @@ void add_compare_command(CLI::App& root) {
   cmd->add_option("--profile", o->profile,
                   "Pin-board line of the seedbed runs for flatness (repeatable; default: every line of the run, their mean)");
   cmd->add_option("--csv", o->csv, "Also write the rows as CSV");
+  cmd->add_option("--depth", o->depth,
+                  "Penetration runs' reading: first_contact (the tip's depth below where it met soil) or cone_base "
+                  "(the cone base's depth below the surface, as a hand penetrometer is read)")
+      ->check(CLI::IsMember({"first_contact", "cone_base"}))
+      ->capture_default_str();
   cmd->callback([o] {
     std::vector<rollsim::lab::ComparisonRow> rows;
     try {
@@ -81,7 +90,9 @@ void add_compare_command(CLI::App& root) {
       const int block = static_cast<int>(std::lround(number_at(s, run, "/lab/block_diameter_mm")));
       std::vector<std::pair<int, double>> by_depth;
       for (int depth : {5, 10, 20, 30, 50}) {
-        const std::string key = fmt::format("/lab/firmness_kPa_at_depth_mm/{}", depth);
+        const std::string key = fmt::format(
+            "/lab/{}/{}", o->depth == "cone_base" ? "firmness_kPa_at_cone_base_depth_mm" : "firmness_kPa_at_depth_mm",
+            depth);
         if (s.contains(json::json_pointer(key)) && s.at(json::json_pointer(key)).is_number())
           by_depth.emplace_back(depth, s.at(json::json_pointer(key)).get<double>());
       }

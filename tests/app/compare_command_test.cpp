@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "support/csv_table.h"
 #include "tests/app/rollsim_cli.h"
@@ -39,6 +41,33 @@ TEST(CompareCommand, RunValuesLandInThePapersRows) {
   }
   EXPECT_EQ(filled, 7);  // stacking, 2 of Table 2, 1 of Table 12, all 3 of Table 13
   EXPECT_NE(r.output.find("flatness_after_finishing_mm"), std::string::npos);
+}
+
+// --depth cone_base compares the penetration runs by the hand instrument's reading (the cone base's depth below the
+// surface) instead of the tip's below first contact; another name is refused.
+TEST(CompareCommand, TheConeBaseReadingIsComparedWhenAskedFor) {
+  ScratchDir dir;
+  std::filesystem::create_directories(dir / "pen90");
+  write_text(dir / "pen90" / "summary.json",
+             R"({"lab": {"block_diameter_mm": 90, "firmness_kPa_at_depth_mm": {"30": 300.0},
+                         "firmness_kPa_at_cone_base_depth_mm": {"30": 190.0}}})");
+  const std::string paper = std::string(ROLLSIM_SOURCE_DIR) + "/data/paper";
+  const auto simulated_at_30 = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> args{"compare", "--paper-data", paper, "--penetration", "pen90", "--csv", "compare.csv"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliResult r = run_rollsim(args, dir.path());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const auto t = support::read_csv(dir / "compare.csv");
+    for (std::size_t row = 0; row < t.row_count(); ++row)
+      if (!t.rows[row][t.column("simulated")].text.empty() && t.number(row, t.column("measured")) == 195.4)
+        return t.number(row, t.column("simulated"));
+    return -1.0;
+  };
+  EXPECT_EQ(simulated_at_30({}), 300.0);
+  EXPECT_EQ(simulated_at_30({"--depth", "cone_base"}), 190.0);
+  const CliResult bad = run_rollsim({"compare", "--paper-data", paper, "--penetration", "pen90", "--depth", "tip"}, dir.path());
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("--depth"), std::string::npos) << bad.output;
 }
 
 TEST(CompareCommand, AMissingKeyNamesTheFileAndTheKey) {
