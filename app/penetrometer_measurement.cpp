@@ -33,7 +33,8 @@ constexpr int kFirmnessDepthsMm[] = {5, 10, 20, 30, 50};
 // measure.penetrometer: where and how the needle goes into the bed (lab/penetrometer.h).
 lab::PenetrometerSettings read_settings(const YamlSection& probe) {
   expect_keys(probe, {"at_m", "points_m", "material", "needle_radius_m", "cone_half_angle_deg", "speed_m_s", "depth_m",
-                      "start_above_m", "crop_half_width_m", "side_walls", "frozen_shell_m", "rest_s", "sample_interval_s"});
+                      "depth_from", "start_above_m", "crop_half_width_m", "side_walls", "frozen_shell_m", "rest_s",
+                      "sample_interval_s"});
   lab::PenetrometerSettings p;
   // [x, y]; "highest": under the bed's highest sphere (a single clod that may have rolled on its plate);
   // "centre_of_mass": on the vertical through the bed's centre of mass (a single clod pushed at its middle)
@@ -59,6 +60,8 @@ lab::PenetrometerSettings read_settings(const YamlSection& probe) {
   p.cone_half_angle_deg = probe.optional<double>("cone_half_angle_deg", p.cone_half_angle_deg, Range::open(0, 90));
   p.speed_m_s = probe.optional<double>("speed_m_s", p.speed_m_s, Range::positive());
   p.depth_m = probe.optional<double>("depth_m", p.depth_m, Range::positive());
+  static constexpr std::string_view kDepthFrom[] = {"first_contact", "surface"};  // DepthFrom's order
+  p.depth_from = static_cast<lab::PenetrometerSettings::DepthFrom>(probe.optional_choice("depth_from", kDepthFrom, 0));
   p.start_above_m = probe.optional<double>("start_above_m", p.start_above_m, Range::non_negative());
   p.crop_half_width_m = probe.optional<double>("crop_half_width_m", *p.crop_half_width_m, Range::positive());
   static constexpr std::string_view kSideWalls[] = {"auto", "on", "off"};  // SideWalls' order
@@ -222,13 +225,14 @@ json PenetrometerMeasurement::run_one(const MeasureContext& context, const lab::
   const MeasureSectionSpec& m = context.section;
   const dem::Model& model = context.model;
   const dem::State& bed = context.bed;
+  const char* datum = s.depth_from == lab::PenetrometerSettings::DepthFrom::surface ? "the surface" : "first contact";
   if (s.placement == lab::PenetrometerSettings::Placement::highest_sphere)
-    spdlog::info("penetrometer under the highest sphere: {} mm below first contact at {} m/s", s.depth_m * 1e3, s.speed_m_s);
+    spdlog::info("penetrometer under the highest sphere: {} mm below {} at {} m/s", s.depth_m * 1e3, datum, s.speed_m_s);
   else if (s.placement == lab::PenetrometerSettings::Placement::centre_of_mass)
-    spdlog::info("penetrometer over the bed's centre of mass: {} mm below first contact at {} m/s", s.depth_m * 1e3,
+    spdlog::info("penetrometer over the bed's centre of mass: {} mm below {} at {} m/s", s.depth_m * 1e3, datum,
                  s.speed_m_s);
   else
-    spdlog::info("penetrometer at ({:.3f}, {:.3f}) m: {} mm below first contact at {} m/s", s.x_m, s.y_m, s.depth_m * 1e3,
+    spdlog::info("penetrometer at ({:.3f}, {:.3f}) m: {} mm below {} at {} m/s", s.x_m, s.y_m, s.depth_m * 1e3, datum,
                  s.speed_m_s);
   const double most_s = (s.start_above_m + s.depth_m + s.max_extra_travel_m) / s.speed_m_s;
   const auto samples = static_cast<std::int64_t>(std::ceil(most_s / s.sample_interval_s));

@@ -154,8 +154,9 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
   const double cone_height = s.needle_radius_m / std::tan(s.cone_half_angle_deg * std::numbers::pi / 180.0);
   const double start_z = out.surface_z_m + s.start_above_m;
   out.start_z_m = start_z;
-  // the push ends depth_m below where the tip first met soil, which may be below the highest sphere
-  // (the tip slips past it); the needle's path is bounded by start_above_m + depth_m + max_extra_travel_m
+  // the push ends depth_m below where the tip first met soil, which may be below the highest sphere (the tip
+  // slips past it), or depth_m below that surface; the needle's path is bounded by start_above_m + depth_m +
+  // max_extra_travel_m
   const double travel = s.start_above_m + s.depth_m + s.max_extra_travel_m;
   const double push_s = travel / s.speed_m_s;
   dem::WallMotion down;
@@ -234,7 +235,9 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
     out.force_N.push_back(force);
     out.sample_shift_m.push_back((centre_across() - centre_at_push).norm());
     if (progress) progress(std::min(1.0, static_cast<double>(k + steps_per_sample) / static_cast<double>(push_steps)));
-    if (contact_z && tip <= *contact_z - s.depth_m) break;
+    if (contact_z && tip <= (s.depth_from == PenetrometerSettings::DepthFrom::surface ? out.surface_z_m : *contact_z) -
+                                 s.depth_m)
+      break;
   }
   out.steps = sim.state().step;
   if (!contact_z)

@@ -33,7 +33,13 @@ struct PenetrometerSettings {
   // so its reading at depth d is the tip's at d + cone_length_m() (docs/lab.md, "Which depth, which S").
   double cone_length_m() const;
   double speed_m_s = 0.01;            // the paper's
-  double depth_m = 0.06;              // the push stops this far below where the tip first met soil
+  double depth_m = 0.06;              // the push stops this far below where the tip first met soil, or below the surface
+  // Where depth_m counts from: first contact (the tip may slip into a gap first, so the push then goes deeper in a
+  // rough bed), or the soil's surface under the needle, so that the tip ends at a known height: a reading at the
+  // cone base's depth d needs the tip d + cone_length_m() below the surface, and no deeper where a floor or plate
+  // lies below.
+  enum class DepthFrom { first_contact, surface };
+  DepthFrom depth_from = DepthFrom::first_contact;
   double max_extra_travel_m = 0.05;   // how much further than start_above_m + depth_m the tip may go to find it
   double start_above_m = 0.005;       // the tip starts this far above the highest sphere under it
   std::optional<double> crop_half_width_m = 0.05;  // nullopt: the whole bed

@@ -224,5 +224,37 @@ TEST(Penetrometer, TheNeedleOverTheCentreOfMassHasNoLeverArm) {
               1e3 * top.axis_offset_from_centre_of_mass_m, 1e3 * middle.axis_offset_from_centre_of_mass_m);
 }
 
+// depth_from: where the push's depth_m counts from. From first contact the tip ends depth_m below where it met soil;
+// from the surface it ends depth_m below the highest sphere top under the needle, whatever gap it slipped into first.
+// The needle here goes in between two spheres of 15 mm radius on the floor, 3 mm apart (narrower than the 12 mm
+// needle), so it meets them below their tops; depth_m is more than that gap, so the push goes on past first contact
+// either way.
+TEST(Penetrometer, ThePushEndsBelowFirstContactOrBelowTheSurface) {
+  omp_set_num_threads(1);
+  Bed bed = settled_bed(1.2e6);
+  bed.model.walls.resize(1);  // the floor only
+  bed.model.domain_lo = Vec3(-1, -1, -0.01);
+  bed.model.domain_hi = Vec3(2, 2, 0.5);
+  bed.model.finalize();
+  State two;
+  two.particles.add(0, Vec3(0.0435, 0.06, 0.015), 0.015, 2680.0, 0, -1);
+  two.particles.add(1, Vec3(0.0765, 0.06, 0.015), 0.015, 2680.0, 0, -1);
+  PenetrometerSettings s = needle_at_centre();
+  s.depth_m = 0.02;
+  s.crop_half_width_m = std::nullopt;
+  const double sample_m = s.speed_m_s * s.sample_interval_s;  // the tip's travel between samples
+  const PenetrometerResult from_contact = run_penetrometer(bed.model, two, s);
+  s.depth_from = PenetrometerSettings::DepthFrom::surface;
+  const PenetrometerResult from_surface = run_penetrometer(bed.model, two, s);
+  const double gap_m = from_contact.surface_z_m - from_contact.curve.contact_z_m;  // how far it slipped in first
+  EXPECT_GT(gap_m, 5 * sample_m);
+  EXPECT_NEAR(from_contact.tip_z_m.back(), from_contact.curve.contact_z_m - 0.02, 1.01 * sample_m);
+  EXPECT_NEAR(from_surface.tip_z_m.back(), from_surface.surface_z_m - 0.02, 1.01 * sample_m);
+  std::printf("the tip met soil %.2f mm below the surface; the push ended %.2f mm (from first contact) and %.2f mm "
+              "(from the surface) below it\n",
+              1e3 * gap_m, 1e3 * (from_contact.surface_z_m - from_contact.tip_z_m.back()),
+              1e3 * (from_surface.surface_z_m - from_surface.tip_z_m.back()));
+}
+
 }  // namespace
 }  // namespace rollsim::lab
