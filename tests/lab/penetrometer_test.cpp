@@ -167,24 +167,30 @@ TEST(Penetrometer, AFrozenShellHoldsTheColumnWhereTheBedHadIt) {
   EXPECT_GT(r.curve.firmness_at_Pa(0.01), 0.0);
 }
 
+// The settled bed's model with its floor only and a wide domain: for lone samples placed on the floor by hand.
+Model floor_only_model() {
+  Model m = settled_bed(1.2e6).model;
+  m.walls.resize(1);  // the floor only
+  m.domain_lo = Vec3(-1, -1, -0.01);
+  m.domain_hi = Vec3(2, 2, 0.5);
+  m.finalize();
+  return m;
+}
+
 // A sample that moves from under the needle is not measured: one sphere on a floor without side walls, sliding at
 // 2 m/s when the test starts, is 20 mm away after the rest; the needle goes its whole travel through air and the
 // test says so,
 // with the sample's speed, rather than returning an empty curve.
 TEST(Penetrometer, ANeedleThatMeetsNoSoilIsAnError) {
   omp_set_num_threads(1);
-  Bed bed = settled_bed(1.2e6);
-  bed.model.walls.resize(1);  // the floor only: nothing sends the sphere back under the needle
-  bed.model.domain_lo = Vec3(-1, -1, -0.01);
-  bed.model.domain_hi = Vec3(2, 2, 0.5);
-  bed.model.finalize();
+  const Model floor = floor_only_model();  // nothing sends the sphere back under the needle
   State one;
   one.particles.add(0, Vec3(0.06, 0.06, 0.005), 0.005, 2680.0, 0, -1);
   one.particles.velocity[0] = Vec3(2.0, 0.0, 0.0);
   PenetrometerSettings s = needle_at_centre();
   s.placement = PenetrometerSettings::Placement::highest_sphere;
   try {
-    run_penetrometer(bed.model, one, s);
+    run_penetrometer(floor, one, s);
     ADD_FAILURE() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("met no soil"), std::string::npos) << e.what();
@@ -199,11 +205,7 @@ TEST(Penetrometer, ANeedleThatMeetsNoSoilIsAnError) {
 // placed at the centre of mass has none.
 TEST(Penetrometer, TheNeedleOverTheCentreOfMassHasNoLeverArm) {
   omp_set_num_threads(1);
-  Bed bed = settled_bed(1.2e6);
-  bed.model.walls.resize(1);  // the floor only
-  bed.model.domain_lo = Vec3(-1, -1, -0.01);
-  bed.model.domain_hi = Vec3(2, 2, 0.5);
-  bed.model.finalize();
+  const Model floor = floor_only_model();
   State two;
   two.particles.add(0, Vec3(0.045, 0.06, 0.005), 0.005, 2680.0, 0, -1);
   two.particles.add(1, Vec3(0.063, 0.06, 0.008), 0.008, 2680.0, 0, -1);
@@ -212,11 +214,11 @@ TEST(Penetrometer, TheNeedleOverTheCentreOfMassHasNoLeverArm) {
   s.depth_m = 0.003;
   s.crop_half_width_m = std::nullopt;
   s.placement = PenetrometerSettings::Placement::highest_sphere;
-  const PenetrometerResult top = run_penetrometer(bed.model, two, s);
+  const PenetrometerResult top = run_penetrometer(floor, two, s);
   EXPECT_NEAR(top.x_m, 0.063, 1e-12);
   EXPECT_NEAR(top.axis_offset_from_centre_of_mass_m, 0.063 - centre_x, 2e-5);  // 3.53 mm; the rest settles them 1 um
   s.placement = PenetrometerSettings::Placement::centre_of_mass;
-  const PenetrometerResult middle = run_penetrometer(bed.model, two, s);
+  const PenetrometerResult middle = run_penetrometer(floor, two, s);
   EXPECT_NEAR(middle.x_m, centre_x, 1e-12);
   EXPECT_NEAR(middle.y_m, 0.06, 1e-12);
   EXPECT_LT(middle.axis_offset_from_centre_of_mass_m, 2e-5);
@@ -231,11 +233,7 @@ TEST(Penetrometer, TheNeedleOverTheCentreOfMassHasNoLeverArm) {
 // either way.
 TEST(Penetrometer, ThePushEndsBelowFirstContactOrBelowTheSurface) {
   omp_set_num_threads(1);
-  Bed bed = settled_bed(1.2e6);
-  bed.model.walls.resize(1);  // the floor only
-  bed.model.domain_lo = Vec3(-1, -1, -0.01);
-  bed.model.domain_hi = Vec3(2, 2, 0.5);
-  bed.model.finalize();
+  const Model floor = floor_only_model();
   State two;
   two.particles.add(0, Vec3(0.0435, 0.06, 0.015), 0.015, 2680.0, 0, -1);
   two.particles.add(1, Vec3(0.0765, 0.06, 0.015), 0.015, 2680.0, 0, -1);
@@ -243,9 +241,9 @@ TEST(Penetrometer, ThePushEndsBelowFirstContactOrBelowTheSurface) {
   s.depth_m = 0.02;
   s.crop_half_width_m = std::nullopt;
   const double sample_m = s.speed_m_s * s.sample_interval_s;  // the tip's travel between samples
-  const PenetrometerResult from_contact = run_penetrometer(bed.model, two, s);
+  const PenetrometerResult from_contact = run_penetrometer(floor, two, s);
   s.depth_from = PenetrometerSettings::DepthFrom::surface;
-  const PenetrometerResult from_surface = run_penetrometer(bed.model, two, s);
+  const PenetrometerResult from_surface = run_penetrometer(floor, two, s);
   const double gap_m = from_contact.surface_z_m - from_contact.curve.contact_z_m;  // how far it slipped in first
   EXPECT_GT(gap_m, 5 * sample_m);
   EXPECT_NEAR(from_contact.tip_z_m.back(), from_contact.curve.contact_z_m - 0.02, 1.01 * sample_m);
