@@ -81,7 +81,12 @@ measure:
     points_m: [[0.40, 0.12], [0.40, 0.24], [0.46, 0.12], [0.46, 0.24]]
     material: steel
     speed_m_s: 0.01
-    depth_m: 0.055
+    # Table 13's firmness at 50 mm as the hand instrument reads it, at the cone base's depth
+    # (lab.firmness_kPa_at_cone_base_depth_mm.50, `rollsim compare --seedbed RUN --depth cone_base`): the tip
+    # 72.4 mm below the surface, so the push goes 75 mm below it; the tip's reading 50 mm below first contact
+    # (lab.firmness_50mm_kPa) is on the way, the same samples as before
+    depth_m: 0.075
+    depth_from: surface
     crop_half_width_m: 0.05
     frozen_shell_m: 0.02
     rest_s: 0.05

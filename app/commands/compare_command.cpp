@@ -6,7 +6,8 @@
 //                    their mean and SD, and the curve's RMSE, f(30)/f(10) and f(50) per size); with --depth cone_base
 //                    lab.firmness_kPa_at_cone_base_depth_mm instead
 //   seedbed run      machine.profiles.<LINE>.flatness_before_m / flatness_after_m (the mean over the run's lines, or
-//                    over the --profile lines), lab.firmness_50mm_kPa (the mean over its penetrometer points); several
+//                    over the --profile lines), lab.firmness_50mm_kPa (the mean over its penetrometer points; with
+//                    --depth cone_base lab.firmness_kPa_at_cone_base_depth_mm.50); several
 //                    runs (bed seeds) are repeats, with mean and SD
 // Rows without a run print "-". Keys and the error definition: docs/lab.md.
 #include <CLI/CLI.hpp>
@@ -71,8 +72,8 @@ void add_compare_command(CLI::App& root) {
                   "Pin-board line of the seedbed runs for flatness (repeatable; default: every line of the run, their mean)");
   cmd->add_option("--csv", o->csv, "Also write the rows as CSV");
   cmd->add_option("--depth", o->depth,
-                  "Penetration runs' reading: first_contact (the tip's depth below where it met soil) or cone_base "
-                  "(the cone base's depth below the surface, as a hand penetrometer is read)")
+                  "Penetrometer reading of penetration and seedbed runs: first_contact (the tip's depth below where it "
+                  "met soil) or cone_base (the cone base's depth below the surface, as a hand penetrometer is read)")
       ->check(CLI::IsMember({"first_contact", "cone_base"}))
       ->capture_default_str();
   cmd->callback([o] {
@@ -114,8 +115,10 @@ void add_compare_command(CLI::App& root) {
       }
       v.flatness_before_mm.push_back(before / static_cast<double>(lines.size()));
       v.flatness_after_mm.push_back(after / static_cast<double>(lines.size()));
-      if (s.contains(json::json_pointer("/lab/firmness_50mm_kPa")))
-        v.firmness_50mm_kPa.push_back(number_at(s, run, "/lab/firmness_50mm_kPa"));
+      const std::string firmness_key =
+          o->depth == "cone_base" ? "/lab/firmness_kPa_at_cone_base_depth_mm/50" : "/lab/firmness_50mm_kPa";
+      if (s.contains(json::json_pointer(firmness_key)))
+        v.firmness_50mm_kPa.push_back(number_at(s, run, firmness_key));
     }
     rollsim::lab::fill_simulated(rows, v);
     std::cout << rollsim::lab::comparison_table(rows);

@@ -43,8 +43,8 @@ TEST(CompareCommand, RunValuesLandInThePapersRows) {
   EXPECT_NE(r.output.find("flatness_after_finishing_mm"), std::string::npos);
 }
 
-// --depth cone_base compares the penetration runs by the hand instrument's reading (the cone base's depth below the
-// surface) instead of the tip's below first contact; another name is refused.
+// --depth cone_base compares the penetration and seedbed runs by the hand instrument's reading (the cone base's depth
+// below the surface) instead of the tip's below first contact; another name is refused.
 TEST(CompareCommand, TheConeBaseReadingIsComparedWhenAskedFor) {
   ScratchDir dir;
   std::filesystem::create_directories(dir / "pen90");
@@ -65,6 +65,23 @@ TEST(CompareCommand, TheConeBaseReadingIsComparedWhenAskedFor) {
   };
   EXPECT_EQ(simulated_at_30({}), 300.0);
   EXPECT_EQ(simulated_at_30({"--depth", "cone_base"}), 190.0);
+  // and a seedbed run's firmness at 50 mm (Table 13's 190.1)
+  std::filesystem::create_directories(dir / "bed");
+  write_text(dir / "bed" / "summary.json",
+             R"({"machine": {"profiles": {"centre": {"flatness_before_m": 0.25, "flatness_after_m": 0.016}}},
+                 "lab": {"firmness_50mm_kPa": 700.0, "firmness_kPa_at_cone_base_depth_mm": {"50": 900.0}}})");
+  const auto firmness_50 = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> args{"compare", "--paper-data", paper, "--seedbed", "bed", "--csv", "bed.csv"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    EXPECT_EQ(run_rollsim(args, dir.path()).exit_code, 0);
+    const auto t = support::read_csv(dir / "bed.csv");
+    for (std::size_t row = 0; row < t.row_count(); ++row)
+      if (!t.rows[row][t.column("simulated")].text.empty() && t.number(row, t.column("measured")) == 190.1)
+        return t.number(row, t.column("simulated"));
+    return -1.0;
+  };
+  EXPECT_EQ(firmness_50({}), 700.0);
+  EXPECT_EQ(firmness_50({"--depth", "cone_base"}), 900.0);
   const CliResult bad = run_rollsim({"compare", "--paper-data", paper, "--penetration", "pen90", "--depth", "tip"}, dir.path());
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.output.find("--depth"), std::string::npos) << bad.output;

@@ -67,7 +67,7 @@ TEST(FieldRunScene, AReducedBedPassedAndReadAtTwoPointsKeepsWhatThePassBroke) {
        "--set", "machine.profiles=[{name: across, start_m: [0.12, 0.01, 0], end_m: [0.12, 0.11, 0]}]",
        "--set", "measure.penetrometer.points_m=[[0.1, 0.04], [0.1, 0.08]]",
        "--set", "measure.penetrometer.speed_m_s=0.05",
-       "--set", "measure.penetrometer.depth_m=0.02",
+       "--set", "measure.penetrometer.depth_m=0.02", "--set", "measure.penetrometer.depth_from=first_contact",
        "--set", "output.snapshot_interval_s=1.0",
        "--set", "output.state_file=finished.h5"},
       dir.path());
