@@ -52,36 +52,28 @@ TEST(CompareCommand, TheConeBaseReadingIsComparedWhenAskedFor) {
              R"({"lab": {"block_diameter_mm": 90, "firmness_kPa_at_depth_mm": {"30": 300.0},
                          "firmness_kPa_at_cone_base_depth_mm": {"30": 190.0}}})");
   const std::string paper = std::string(ROLLSIM_SOURCE_DIR) + "/data/paper";
-  const auto simulated_at_30 = [&](const std::vector<std::string>& extra) {
-    std::vector<std::string> args{"compare", "--paper-data", paper, "--penetration", "pen90", "--csv", "compare.csv"};
+  // the simulated value of the row measured at `measured` when the runs `runs` ("--penetration", "pen90", ...) are
+  // compared with the options `extra`
+  const auto simulated_for = [&](double measured, std::vector<std::string> args, const std::vector<std::string>& extra) {
+    args.insert(args.begin(), {"compare", "--paper-data", paper, "--csv", "compare.csv"});
     args.insert(args.end(), extra.begin(), extra.end());
     const CliResult r = run_rollsim(args, dir.path());
     EXPECT_EQ(r.exit_code, 0) << r.output;
     const auto t = support::read_csv(dir / "compare.csv");
     for (std::size_t row = 0; row < t.row_count(); ++row)
-      if (!t.rows[row][t.column("simulated")].text.empty() && t.number(row, t.column("measured")) == 195.4)
+      if (!t.rows[row][t.column("simulated")].text.empty() && t.number(row, t.column("measured")) == measured)
         return t.number(row, t.column("simulated"));
     return -1.0;
   };
-  EXPECT_EQ(simulated_at_30({}), 300.0);
-  EXPECT_EQ(simulated_at_30({"--depth", "cone_base"}), 190.0);
+  EXPECT_EQ(simulated_for(195.4, {"--penetration", "pen90"}, {}), 300.0);
+  EXPECT_EQ(simulated_for(195.4, {"--penetration", "pen90"}, {"--depth", "cone_base"}), 190.0);
   // and a seedbed run's firmness at 50 mm (Table 13's 190.1)
   std::filesystem::create_directories(dir / "bed");
   write_text(dir / "bed" / "summary.json",
              R"({"machine": {"profiles": {"centre": {"flatness_before_m": 0.25, "flatness_after_m": 0.016}}},
                  "lab": {"firmness_50mm_kPa": 700.0, "firmness_kPa_at_cone_base_depth_mm": {"50": 900.0}}})");
-  const auto firmness_50 = [&](const std::vector<std::string>& extra) {
-    std::vector<std::string> args{"compare", "--paper-data", paper, "--seedbed", "bed", "--csv", "bed.csv"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    EXPECT_EQ(run_rollsim(args, dir.path()).exit_code, 0);
-    const auto t = support::read_csv(dir / "bed.csv");
-    for (std::size_t row = 0; row < t.row_count(); ++row)
-      if (!t.rows[row][t.column("simulated")].text.empty() && t.number(row, t.column("measured")) == 190.1)
-        return t.number(row, t.column("simulated"));
-    return -1.0;
-  };
-  EXPECT_EQ(firmness_50({}), 700.0);
-  EXPECT_EQ(firmness_50({"--depth", "cone_base"}), 900.0);
+  EXPECT_EQ(simulated_for(190.1, {"--seedbed", "bed"}, {}), 700.0);
+  EXPECT_EQ(simulated_for(190.1, {"--seedbed", "bed"}, {"--depth", "cone_base"}), 900.0);
   const CliResult bad = run_rollsim({"compare", "--paper-data", paper, "--penetration", "pen90", "--depth", "tip"}, dir.path());
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.output.find("--depth"), std::string::npos) << bad.output;
