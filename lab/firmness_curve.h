@@ -23,9 +23,10 @@ struct FirmnessCurve {
 FirmnessCurve firmness_curve(std::span<const double> tip_z_m, std::span<const double> upward_force_N,
                              double needle_radius_m = 0.006, double threshold_N = 1e-3);
 
-// The same record against another datum (the soil's surface under the needle, as the hand instrument reads
-// depth; or the needle's start, as a simulated needle that falls onto the clod counts its travel): depth =
-// datum_z_m - tip_z, S = pi r^2; samples above the datum are left out, contact_z_m is the datum.
+// The same record against another datum (the soil's surface under the needle; one cone length below it, where the
+// tip is when the cone's base is flush with the surface, as the hand instrument reads depth; or the needle's start,
+// as a simulated needle that falls onto the clod counts its travel): depth = datum_z_m - tip_z, S = pi r^2; samples
+// above the datum are left out, contact_z_m is the datum.
 FirmnessCurve firmness_curve_from_datum(std::span<const double> tip_z_m, std::span<const double> upward_force_N,
                                         double datum_z_m, double needle_radius_m = 0.006);
 
