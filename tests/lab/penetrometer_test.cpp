@@ -198,6 +198,14 @@ TEST(Penetrometer, ANeedleThatMeetsNoSoilIsAnError) {
   }
 }
 
+// Two loose soil spheres (ids 0 and 1), for a lone sample on floor_only_model()'s floor.
+State two_spheres(const Vec3& a, double radius_a_m, const Vec3& b, double radius_b_m) {
+  State two;
+  two.particles.add(0, a, radius_a_m, 2680.0, 0, -1);
+  two.particles.add(1, b, radius_b_m, 2680.0, 0, -1);
+  return two;
+}
+
 // Where the needle goes into a lone sample: under its highest sphere, or over its centre of mass (a hand tester
 // pushes a clod at its middle, so the load has no lever arm about the clod's support). Two spheres apart on the
 // floor, 5 and 8 mm in radius, centres at x = 45 and 63 mm: the bigger one is the highest, 3.53 mm from the centre of
@@ -206,9 +214,7 @@ TEST(Penetrometer, ANeedleThatMeetsNoSoilIsAnError) {
 TEST(Penetrometer, TheNeedleOverTheCentreOfMassHasNoLeverArm) {
   omp_set_num_threads(1);
   const Model floor = floor_only_model();
-  State two;
-  two.particles.add(0, Vec3(0.045, 0.06, 0.005), 0.005, 2680.0, 0, -1);
-  two.particles.add(1, Vec3(0.063, 0.06, 0.008), 0.008, 2680.0, 0, -1);
+  const State two = two_spheres(Vec3(0.045, 0.06, 0.005), 0.005, Vec3(0.063, 0.06, 0.008), 0.008);
   const double centre_x = (125.0 * 0.045 + 512.0 * 0.063) / 637.0;
   PenetrometerSettings s = needle_at_centre();
   s.depth_m = 0.003;
@@ -234,9 +240,7 @@ TEST(Penetrometer, TheNeedleOverTheCentreOfMassHasNoLeverArm) {
 TEST(Penetrometer, ThePushEndsBelowFirstContactOrBelowTheSurface) {
   omp_set_num_threads(1);
   const Model floor = floor_only_model();
-  State two;
-  two.particles.add(0, Vec3(0.0435, 0.06, 0.015), 0.015, 2680.0, 0, -1);
-  two.particles.add(1, Vec3(0.0765, 0.06, 0.015), 0.015, 2680.0, 0, -1);
+  const State two = two_spheres(Vec3(0.0435, 0.06, 0.015), 0.015, Vec3(0.0765, 0.06, 0.015), 0.015);
   PenetrometerSettings s = needle_at_centre();
   s.depth_m = 0.02;
   s.crop_half_width_m = std::nullopt;
