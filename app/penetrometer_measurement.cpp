@@ -108,11 +108,13 @@ class PenetrometerMeasurement final : public Measurement {
     if (m.block_diameter_mm) add_keys(out, "lab", {"block_diameter_mm"});
     // each curve is written at the depths it reaches: the push ends depth_m below first contact, which lies at most
     // max_extra_travel_m below the surface and start_above_m + max_extra_travel_m below the tip's start
+    // the cone base's reading lags the tip's below the surface by the cone's length
+    const double cone_base_reach_m = s.depth_m + s.max_extra_travel_m - s.cone_length_m();
     const std::pair<const char*, double> curves[] = {
         {"lab.firmness_kPa_at_depth_mm", s.depth_m},
         {"lab.firmness_wetted_section_kPa_at_depth_mm", s.depth_m},
         {"lab.firmness_kPa_at_depth_below_surface_mm", s.depth_m + s.max_extra_travel_m},
-        {"lab.firmness_kPa_at_cone_base_depth_mm", s.depth_m + s.max_extra_travel_m - s.cone_length_m()},
+        {"lab.firmness_kPa_at_cone_base_depth_mm", cone_base_reach_m},
         {"lab.firmness_kPa_at_travel_mm", s.start_above_m + s.depth_m + s.max_extra_travel_m}};
     for (const auto& [curve, reach_m] : curves)
       for (int depth_mm : kFirmnessDepthsMm)
@@ -122,7 +124,7 @@ class PenetrometerMeasurement final : public Measurement {
       for (int depth_mm : kFirmnessDepthsMm) {
         if (depth_mm <= 1e3 * s.depth_m + 1e-9)
           out.push_back({"lab.firmness_kPa_sd_at_depth_mm." + std::to_string(depth_mm), false});
-        if (depth_mm <= 1e3 * (s.depth_m + s.max_extra_travel_m - s.cone_length_m()) + 1e-9)
+        if (depth_mm <= 1e3 * cone_base_reach_m + 1e-9)
           out.push_back({"lab.firmness_kPa_sd_at_cone_base_depth_mm." + std::to_string(depth_mm), false});
       }
       if (s.depth_m >= 0.05 - 1e-12) add_keys(out, "lab", {"firmness_50mm_kPa_sd", "firmness_50mm_kPa_points"}, false);
@@ -185,9 +187,13 @@ json PenetrometerMeasurement::run(const MeasureContext& context, LabOutput& out)
   json result;
   // the calibration's reading (from first contact) and the hand instrument's (the cone base's depth): each the mean
   // over the points that reached a depth, with its sample SD
-  for (const auto& [key, sd_key] : {std::pair{"firmness_kPa_at_depth_mm", "firmness_kPa_sd_at_depth_mm"},
-                                    std::pair{"firmness_kPa_at_cone_base_depth_mm",
-                                              "firmness_kPa_sd_at_cone_base_depth_mm"}}) {
+  struct MeanCurve {
+    const char *key, *sd_key;
+    bool writes_50mm;  // firmness_50mm_kPa and its SD and count are the first reading's
+  };
+  for (const auto& [key, sd_key, writes_50mm] :
+       {MeanCurve{"firmness_kPa_at_depth_mm", "firmness_kPa_sd_at_depth_mm", true},
+        MeanCurve{"firmness_kPa_at_cone_base_depth_mm", "firmness_kPa_sd_at_cone_base_depth_mm", false}}) {
     json curve = json::object(), curve_sd = json::object();
     for (int depth_mm : kFirmnessDepthsMm) {
       std::vector<double> at;
@@ -198,7 +204,7 @@ json PenetrometerMeasurement::run(const MeasureContext& context, LabOutput& out)
       const auto [m, sd] = mean_sd(at);
       curve[std::to_string(depth_mm)] = m;
       curve_sd[std::to_string(depth_mm)] = sd;
-      if (depth_mm == 50 && std::string_view(key) == "firmness_kPa_at_depth_mm") {
+      if (depth_mm == 50 && writes_50mm) {
         result["firmness_50mm_kPa"] = m;
         result["firmness_50mm_kPa_sd"] = sd;
         result["firmness_50mm_kPa_points"] = at.size();

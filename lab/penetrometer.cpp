@@ -151,7 +151,7 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
     model.walls.push_back(plane_wall("column_y_hi", m, Vec3(0, hi.y() + 1e-3, 0), -Vec3::UnitY()));
   }
   // the needle: a solid cone with its apex at the local origin (tip), then the shaft, both moving down
-  const double cone_height = s.needle_radius_m / std::tan(s.cone_half_angle_deg * std::numbers::pi / 180.0);
+  const double cone_height = s.cone_length_m();
   const double start_z = out.surface_z_m + s.start_above_m;
   out.start_z_m = start_z;
   // the push ends depth_m below where the tip first met soil, which may be below the highest sphere (the tip

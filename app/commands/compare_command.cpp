@@ -77,6 +77,7 @@ void add_compare_command(CLI::App& root) {
       ->check(CLI::IsMember({"first_contact", "cone_base"}))
       ->capture_default_str();
   cmd->callback([o] {
+    const bool cone_base = o->depth == "cone_base";  // the hand instrument's reading instead of the tip's
     std::vector<rollsim::lab::ComparisonRow> rows;
     try {
       rows = rollsim::lab::paper_rows(o->paper_data);
@@ -92,7 +93,7 @@ void add_compare_command(CLI::App& root) {
       std::vector<std::pair<int, double>> by_depth;
       for (int depth : {5, 10, 20, 30, 50}) {
         const std::string key = fmt::format(
-            "/lab/{}/{}", o->depth == "cone_base" ? "firmness_kPa_at_cone_base_depth_mm" : "firmness_kPa_at_depth_mm",
+            "/lab/{}/{}", cone_base ? "firmness_kPa_at_cone_base_depth_mm" : "firmness_kPa_at_depth_mm",
             depth);
         if (s.contains(json::json_pointer(key)) && s.at(json::json_pointer(key)).is_number())
           by_depth.emplace_back(depth, s.at(json::json_pointer(key)).get<double>());
@@ -116,7 +117,7 @@ void add_compare_command(CLI::App& root) {
       v.flatness_before_mm.push_back(before / static_cast<double>(lines.size()));
       v.flatness_after_mm.push_back(after / static_cast<double>(lines.size()));
       const std::string firmness_key =
-          o->depth == "cone_base" ? "/lab/firmness_kPa_at_cone_base_depth_mm/50" : "/lab/firmness_50mm_kPa";
+          cone_base ? "/lab/firmness_kPa_at_cone_base_depth_mm/50" : "/lab/firmness_50mm_kPa";
       if (s.contains(json::json_pointer(firmness_key)))
         v.firmness_50mm_kPa.push_back(number_at(s, run, firmness_key));
     }

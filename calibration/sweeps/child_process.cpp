@@ -54,10 +54,10 @@ pid_t spawn_with_output(const std::vector<std::string>& argv, const std::string&
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, output_path.c_str(), open_flags, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   auto args = c_argv(argv);
-  const std::vector<std::string> env_entries = environment_with(environment);
+  const std::vector<std::string> env_entries = environment_with(environment);  // no overrides: environ's copy
   auto env = c_argv(env_entries);
   pid_t pid = 0;
-  const int error = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environment.empty() ? environ : env.data());
+  const int error = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), env.data());
   posix_spawn_file_actions_destroy(&actions);
   if (error != 0) throw support::InputError(fmt::format("cannot start '{}': {}", argv[0], std::strerror(error)));
   return pid;

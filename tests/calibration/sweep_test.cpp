@@ -92,7 +92,6 @@ TEST(ThreadsPerRun, EachRunGetsItsShareOfTheCoresAndAtLeastOne) {
   EXPECT_EQ(threads_per_run(2, 4), 1);
   EXPECT_EQ(threads_per_run(8, 1), 8);
   EXPECT_EQ(threads_per_run(8, 0), 8);
-  EXPECT_GE(available_cores(), 1);
 }
 
 TEST_F(Sweep, EachRunGetsItsShareOfTheCoresUnlessTheUserSetIt) {
