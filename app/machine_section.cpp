@@ -28,7 +28,7 @@ std::optional<MachineSectionSpec> read_machine_section(const YamlSection& root) 
   const auto machine = root.optional_section("machine");
   if (!machine) return std::nullopt;
   expect_keys(*machine, {"file", "set", "pivot_m", "clearance_m", "place_on", "bekker_sinkage_exponent",
-                         "settle_after_s", "prescribed_depth", "duration_s", "substeps", "stability", "series_interval_s", "steady_from_s",
+                         "settle_after_s", "prescribed_depth", "lower_onto_soil", "duration_s", "substeps", "stability", "series_interval_s", "steady_from_s",
                          "profiles", "profile_pitch_m", "pin_radius_m"});
   MachineSectionSpec s;
   s.at = *machine;
@@ -50,6 +50,16 @@ std::optional<MachineSectionSpec> read_machine_section(const YamlSection& root) 
     d.depth_m = held->required<double>("depth_m", Range::non_negative());
     d.lowering_s = held->optional<double>("lowering_s", 0.2, Range::non_negative());
     s.pass.prescribed_depth = d;
+  }
+  if (const auto lower = machine->optional_section("lower_onto_soil")) {
+    if (s.pass.prescribed_depth)
+      machine->fail("lower_onto_soil", "the machine is either lowered onto the soil and let float or held at a depth (prescribed_depth): "
+                      "not both");
+    expect_keys(*lower, {"speed_m_s", "hold_s"});
+    coupling::MachinePassSettings::LowerOntoSoil l;
+    l.speed_m_s = lower->optional<double>("speed_m_s", l.speed_m_s, Range::positive());
+    l.hold_s = lower->optional<double>("hold_s", l.hold_s, Range::non_negative());
+    s.pass.lower_onto_soil = l;
   }
   s.pass.duration_s = machine->required<double>("duration_s", Range::positive());
   s.pass.coupling.substeps = machine->optional<int>("substeps", s.pass.coupling.substeps, Range::closed(1, 1000));

@@ -88,6 +88,8 @@ PlannedKeys planned_machine_keys(const coupling::MachinePassSettings& settings) 
                             "placement_lift_m", "steady_from_s", "carried_weight_N"});
   if (settings.prescribed_depth)
     add_keys(out, "machine.prescribed_depth", {"depth_m", "lowering_s", "target_travel_m", "mean_holding_force_N"});
+  if (settings.lower_onto_soil)
+    add_keys(out, "machine.lower_onto_soil", {"speed_m_s", "hold_s", "released_at_s", "travel_at_release_m"});
   for (const auto& roller : settings.machine.rollers)  // the coupled bodies are the rollers (coupling/cosimulation.h)
     add_keys(out, "machine.bodies." + roller.name,
              {"mean_sinkage_m", "max_sinkage_m", "mean_draft_N", "mean_vertical_N", "mean_drive_torque_N_m",
@@ -279,6 +281,18 @@ json run_machine_stage(const SceneSpec& spec, const coupling::MachinePassSetting
                                {"lowering_s", held->lowering_s},
                                {"target_travel_m", r.hold_target_travel_m},
                                {"mean_holding_force_N", vertical - r.carried_weight_N}};
+  }
+  if (const auto& lower = settings.lower_onto_soil) {
+    // when the soil had carried the machine for hold_s and it was let go (null: held to the end of the pass, the
+    // soil never carried its weight: a pass to read with that in mind)
+    const bool released = r.released_at_s >= 0.0;
+    out["lower_onto_soil"] = {{"speed_m_s", lower->speed_m_s},
+                              {"hold_s", lower->hold_s},
+                              {"released_at_s", released ? json(r.released_at_s) : json(nullptr)},
+                              {"travel_at_release_m", released ? json(r.travel_at_release_m) : json(nullptr)}};
+    if (!released)
+      spdlog::warn("the machine was never let go: the soil did not carry its {:.1f} N for {} s while it was lowered",
+                   r.carried_weight_N, lower->hold_s);
   }
   if (settings.settle_after_s > 0.0) {
     out["settled_after_pass_s"] = r.settled_after_pass_s;

@@ -194,6 +194,10 @@ json pass_state_json(const coupling::MachinePassState& s) {
           {"next_row_s", exact(s.next_row_s)},
           {"coupling_steps", s.coupling_steps},
           {"wall_s", exact(s.wall_s)},
+          {"lower_onto_soil",
+           {{"carried_since_s", exact(s.carried_since_s)},
+            {"released_at_s", exact(s.released_at_s)},
+            {"travel_at_release_m", exact(s.travel_at_release_m)}}},
           {"cosimulation",
            {{"machine", machine_json(s.cosim.machine)},
             {"coupled", coupled},
@@ -219,6 +223,11 @@ coupling::MachinePassState pass_state_from_json(const json& j) {
     s.next_row_s = exact_double(j.at("next_row_s"));
     s.coupling_steps = j.at("coupling_steps").get<std::int64_t>();
     s.wall_s = exact_double(j.at("wall_s"));
+    if (const auto lower = j.find("lower_onto_soil"); lower != j.end()) {  // a checkpoint from before it: not lowered
+      s.carried_since_s = exact_double(lower->at("carried_since_s"));
+      s.released_at_s = exact_double(lower->at("released_at_s"));
+      s.travel_at_release_m = exact_double(lower->at("travel_at_release_m"));
+    }
     const json& c = j.at("cosimulation");
     s.cosim.machine = machine_from(c.at("machine"));
     for (const json& b : c.at("coupled")) s.cosim.coupled.push_back(coupled_from(b));

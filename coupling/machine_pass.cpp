@@ -101,6 +101,14 @@ BodySummary summarize(const std::string& name, const std::vector<BodySample>& ro
 void check_settings(const MachinePassSettings& settings) {
   if (!(settings.duration_s > 0)) throw std::invalid_argument("machine pass: duration must be > 0");
   if (!(settings.series_interval_s > 0)) throw std::invalid_argument("machine pass: series interval must be > 0");
+  if (const auto& lower = settings.lower_onto_soil) {
+    if (settings.prescribed_depth)
+      throw std::invalid_argument("machine pass: lowered onto the soil and let float, or held at a depth: not both");
+    if (!(lower->speed_m_s > 0) || !std::isfinite(lower->speed_m_s))
+      throw std::invalid_argument("machine pass: the lowering speed must be > 0");
+    if (!(lower->hold_s >= 0) || !std::isfinite(lower->hold_s))
+      throw std::invalid_argument("machine pass: the time the soil must carry the machine before it is let go must be >= 0");
+  }
 }
 
 }  // namespace
@@ -164,6 +172,10 @@ MachinePass::MachinePass(dem::Model model, dem::State pass_state, const MachineP
   out_.coupling_steps = saved.coupling_steps;
   wall_before_s_ = saved.wall_s;
   cosim_->restore_state(saved.cosim);
+  carried_since_s_ = saved.carried_since_s;
+  out_.released_at_s = saved.released_at_s;
+  out_.travel_at_release_m = saved.travel_at_release_m;
+  if (out_.released_at_s >= 0.0) cosim_->machine().release_hold();  // the hold is the spec's: let go again
 }
 
 void MachinePass::start(dem::Model model, dem::State state) {
@@ -186,6 +198,19 @@ void MachinePass::start(dem::Model model, dem::State state) {
     built_.spec.hitch.hold = hold;
     out_.hold_target_travel_m = hold.target_travel_m;
   }
+  if (const auto& lower = settings_.lower_onto_soil) {
+    // lowered at the speed towards the bed's bottom (the lowest sphere's underside; no lower than the linkage's
+    // travel allows), to be let go on the way once the soil carries the machine
+    double bottom = INFINITY, lowest = INFINITY;
+    for (std::size_t i = 0; i < state.particles.size(); ++i)
+      bottom = std::min(bottom, state.particles.position[i].z() - state.particles.radius[i]);
+    for (std::size_t r = 0; r < built_.rollers.size(); ++r) lowest = std::min(lowest, lowest_point_z_m(built_, r));
+    mbd::HitchHold hold;
+    hold.target_travel_m = std::max(std::min(0.0, bottom - lowest), built_.spec.hitch.travel_min_m);
+    hold.lowering_s = -hold.target_travel_m / lower->speed_m_s;
+    built_.spec.hitch.hold = hold;
+    out_.hold_target_travel_m = hold.target_travel_m;
+  }
   out_.carried_weight_N = mbd::carried_mass_kg(built_.spec) * settings_.world.gravity_m_s2.norm();
   cosim_ = std::make_unique<CoSimulation>(std::move(model), std::move(state), built_.spec, settings_.world,
                                           built_.coupled, settings_.coupling);
@@ -199,10 +224,29 @@ bool MachinePass::done() const { return !(cosim_->time_s() < settings_.duration_
 void MachinePass::step() {
   cosim_->step();
   ++out_.coupling_steps;
+  release_when_carried();
   if (cosim_->time_s() >= next_row_s_ - 1e-12) {
     sample();
     while (next_row_s_ <= cosim_->time_s() + 1e-12) next_row_s_ += settings_.series_interval_s;
   }
+}
+
+void MachinePass::release_when_carried() {
+  if (!settings_.lower_onto_soil || out_.released_at_s >= 0.0) return;
+  double carried = 0.0;  // N, upward: what the soil carries of the machine now
+  for (std::size_t c = 0; c < cosim_->coupled_count(); ++c) carried += cosim_->exchange(c).force_N.z();
+  const double t = cosim_->time_s();
+  if (!(carried >= out_.carried_weight_N)) {
+    carried_since_s_ = -1.0;
+    return;
+  }
+  if (carried_since_s_ < 0.0) carried_since_s_ = t;
+  if (t - carried_since_s_ < settings_.lower_onto_soil->hold_s - 0.5 * cosim_->coupling_step_s()) return;
+  cosim_->machine().release_hold();
+  out_.released_at_s = t;
+  out_.travel_at_release_m = cosim_->machine().hitch_travel_m();
+  spdlog::info("machine let go at {:.3f} s: the soil carries its {:.1f} N, {:.1f} mm of lowering", t,
+               out_.carried_weight_N, -1e3 * out_.travel_at_release_m);
 }
 
 void MachinePass::sample() {
@@ -258,6 +302,9 @@ MachinePassState MachinePass::save_state() const {
   s.floor_at_rest = floor_at_rest_;
   s.next_row_s = next_row_s_;
   s.coupling_steps = out_.coupling_steps;
+  s.carried_since_s = carried_since_s_;
+  s.released_at_s = out_.released_at_s;
+  s.travel_at_release_m = out_.travel_at_release_m;
   s.wall_s = wall_s();
   s.cosim = cosim_->save_state();
   return s;

@@ -85,6 +85,17 @@ struct MachinePassSettings {
     double lowering_s = 0.0;
   };
   std::optional<PrescribedDepth> prescribed_depth;
+  // The machine lowered onto the soil, then let float (instead of falling from where it was placed): the hitch held
+  // (frame level) and lowered at speed_m_s until the soil has carried the machine's weight (the rollers' vertical
+  // forces together at least carried_weight_N) at every coupling step for hold_s, then let go (Machine::release_hold).
+  // Placed clear of a rough bed's clods, a machine let fall plunges: on the field bed 69 to 108 mm at 0.2 to 0.3 s,
+  // with 725 N on a pressure roller that carries 436 N on average (docs/field-run.md), and the pass's steady window
+  // still holds the end of it. Not with prescribed_depth.
+  struct LowerOntoSoil {
+    double speed_m_s = 0.1;
+    double hold_s = 0.005;
+  };
+  std::optional<LowerOntoSoil> lower_onto_soil;
   double duration_s = 1.0;
   CouplingSettings coupling;
   double series_interval_s = 0.005;  // a row at the first coupling step at or past each multiple
@@ -102,6 +113,9 @@ struct MachinePassResult {
   double placement_lift_m = 0.0;                // how far clear_of_soil raised the machine above the mean surface
   double carried_weight_N = 0.0;                // what the soil carries of the machine: slider, frame and rollers
   double hold_target_travel_m = 0.0;            // with prescribed_depth: the hitch's travel from its start, m
+  // with lower_onto_soil: when the machine was let go (s since the pass began; negative: never, it was held to the
+  // end) and the hitch's travel from its start then (m, negative: down)
+  double released_at_s = -1.0, travel_at_release_m = 0.0;
   std::vector<SurfaceProfile> before, after;    // per settings.profiles entry
   std::vector<double> flatness_before_m, flatness_after_m;
   double simulated_s = 0.0, wall_s = 0.0;
@@ -129,6 +143,9 @@ struct MachinePassState {
   FloorLoad floor_at_rest;                      // the bin's floor under the bed before the pass
   double next_row_s = 0.0;                      // when the next row is due
   std::int64_t coupling_steps = 0;
+  // lower_onto_soil: since when the soil has carried the weight (negative: not now), when the machine was let go and
+  // its hitch's travel then (negative time: not yet)
+  double carried_since_s = -1.0, released_at_s = -1.0, travel_at_release_m = 0.0;
   double wall_s = 0.0;                          // wall time of the pass so far
   CoSimulationState cosim;
 };
@@ -157,6 +174,7 @@ class MachinePass {
  private:
   void start(dem::Model model, dem::State state);  // the machine at pivot_z_m_ and the co-simulation
   void sample();
+  void release_when_carried();  // lower_onto_soil: lets the machine go once the soil has carried it for hold_s
   double wall_s() const;
 
   MachinePassSettings settings_;
@@ -172,6 +190,7 @@ class MachinePass {
   std::unique_ptr<CoSimulation> cosim_;
   MachinePassResult out_;
   double next_row_s_ = 0.0;
+  double carried_since_s_ = -1.0;  // lower_onto_soil, MachinePassState
 };
 
 // A whole pass: MachinePass from start to finish.

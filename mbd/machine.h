@@ -101,6 +101,13 @@ class Machine {
   MachineState save_state() const;
   void restore_state(const MachineState& state);
 
+  // Lets go of the hitch the spec held (HitchHold): from the next step on the implement floats on the soil under
+  // its weight and the down force, from where the hold left it and at the speed it was lowered at. A machine
+  // without a hold is left as it is. (A pass that lowers the machine onto the soil and then lets it float,
+  // coupling/machine_pass.h; a restored machine is let go again by its pass, the hold being the spec's.)
+  void release_hold() { spec_.hitch.hold.reset(); }
+  bool held() const { return spec_.hitch.hold.has_value(); }
+
  private:
   struct Bullet;  // the Bullet objects, kept out of this header
   MachineSpec spec_;

@@ -142,6 +142,17 @@ TEST_F(MachineSceneErrors, APlacementThatIsNotOneOfTheTwo) {
                  "clear_of_soil");
 }
 
+TEST_F(MachineSceneErrors, LoweredOntoTheSoilOrHeldAtADepthNotBoth) {
+  expect_refused({{29, "  pivot_m: [0.86, 0.06, auto]\n  prescribed_depth: {roller: pressure_roller, depth_m: 0.04}\n"
+                       "  lower_onto_soil: {speed_m_s: 0.1}"}},
+                 "scene.yaml:31:", "machine.lower_onto_soil", "not both");
+}
+
+TEST_F(MachineSceneErrors, ALoweringSpeedMustBePositive) {
+  expect_refused({{29, "  pivot_m: [0.86, 0.06, auto]\n  lower_onto_soil: {speed_m_s: 0}"}}, "scene.yaml:30:",
+                 "machine.lower_onto_soil.speed_m_s", "> 0");
+}
+
 TEST_F(MachineSceneErrors, APrescribedDepthOfARollerTheMachineLacks) {
   expect_refused({{29, "  pivot_m: [0.86, 0.06, auto]\n  prescribed_depth: {roller: press_roller, depth_m: 0.04}"}},
                  "scene.yaml:30:", "machine.prescribed_depth.roller",

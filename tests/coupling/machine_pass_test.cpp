@@ -129,5 +129,36 @@ TEST(MachinePass, HeldAtAPrescribedDepthTheRollersStayThereAndReportTheForceItTa
   EXPECT_LT(r.hold_target_travel_m, -0.010);  // lowered from above the surface to below it
 }
 
+// Lowered onto the soil, then let float: placed 20 mm clear of the bed, the hitch is lowered at 0.1 m/s with the frame
+// level until the rollers together have carried the machine's weight for 5 ms, then let go. It is held on the lowering's
+// path until then, let go within the pass, and then floats: it sinks on from where it was let go without a plunge,
+// and the rollers carry its weight between them.
+TEST(MachinePass, LoweredOntoTheSoilItIsLetGoOnceTheSoilCarriesItAndThenFloats) {
+  omp_set_num_threads(1);
+  const fixtures::Bed bed = fixtures::settled_bed(0.85, 0.12, 2700, 0.25);
+  MachinePassSettings s = reduced_device(0.6, 0.45);
+  s.clearance_m = 0.02;
+  s.lower_onto_soil = MachinePassSettings::LowerOntoSoil{0.1, 0.005};
+  const MachinePassResult r = run_machine_pass(bed.model, bed.state, s);
+  ASSERT_GE(r.released_at_s, 0.0);
+  // 20 mm of clearance at 0.1 m/s: 0.2 s before the rollers reach the surface
+  EXPECT_GT(r.released_at_s, 0.02 / 0.1);
+  EXPECT_LT(r.released_at_s, 0.45);
+  // held until then: the hitch's travel is the lowering's, 0.1 m/s, to rounding
+  EXPECT_NEAR(r.travel_at_release_m, -0.1 * r.released_at_s, 1e-9);
+  const std::size_t pressure = 1;
+  double sink_at_release = 0.0, deepest_after = -INFINITY;
+  for (const BodySample& row : r.series[pressure]) {
+    if (row.time_s <= r.released_at_s + 1e-9) sink_at_release = row.sinkage_m;
+    else deepest_after = std::max(deepest_after, row.sinkage_m);
+  }
+  const double vertical = r.summaries[0].mean_vertical_N + r.summaries[1].mean_vertical_N;
+  std::printf("let go at %.3f s after %.1f mm of lowering, sinkage %.2f mm then, %.2f mm at the deepest after; the "
+              "rollers carry %.1f N of its %.1f N from 0.45 s\n", r.released_at_s, -1e3 * r.travel_at_release_m,
+              1e3 * sink_at_release, 1e3 * deepest_after, vertical, r.carried_weight_N);
+  EXPECT_LT(deepest_after - sink_at_release, 0.004);
+  EXPECT_NEAR(vertical, r.carried_weight_N, 0.25 * r.carried_weight_N);
+}
+
 }  // namespace
 }  // namespace rollsim::coupling
