@@ -69,7 +69,7 @@ dem::ContactLaw read_contact_law(const YamlSection& root) {
   const auto section = root.optional_section("contact_law");
   if (!section) return law;
   expect_keys(*section, {"normal", "damping", "tangential", "rolling", "cohesion", "bond", "rolling_damping_ratio",
-                         "rolling_convention", "jkr_convention", "bond_formation_time_s", "bond_contact_radius_factor"});
+                         "rolling_convention", "rolling_arm", "jkr_convention", "bond_formation_time_s", "bond_contact_radius_factor"});
   law.normal = read_part(*section, dem::ContactSlot::Normal, law.normal);
   law.damping = read_part(*section, dem::ContactSlot::Damping, law.damping);
   law.tangential = read_part(*section, dem::ContactSlot::Tangential, law.tangential);
@@ -91,6 +91,8 @@ dem::ContactLaw read_contact_law(const YamlSection& root) {
   };
   convention("rolling_convention", law.rolling != dem::RollingPart::None, "has no effect with 'rolling: none'",
              dem::find_rolling_convention, law.rolling_convention);
+  convention("rolling_arm", law.rolling != dem::RollingPart::None && law.rolling_convention == dem::RollingConvention::Edem,
+             "is the arm of rolling_convention 'edem' only", dem::find_rolling_arm, law.rolling_arm);
   convention("jkr_convention", law.cohesion == dem::CohesionPart::Jkr, "only used by 'cohesion: jkr'",
              dem::find_jkr_convention, law.jkr_convention);
   if (section->has("rolling_damping_ratio")) {

@@ -1,5 +1,6 @@
 #include "dem/integrator.h"
 #include "dem/parallel.h"
+#include "dem/rolling_brake.h"
 
 #include <omp.h>
 
@@ -16,6 +17,8 @@ void half_kick(Particles& p, double dt) {
     const size_t i = static_cast<size_t>(ii);
     p.velocity[i] += (h * p.inv_mass[i]) * p.force[i];
     p.angular_velocity[i] += (h * p.inv_inertia[i]) * p.torque[i];
+    if (p.rolling_bound[i] > 0.0)
+      p.angular_velocity[i] = braked_spin(p.angular_velocity[i], h * p.inv_inertia[i] * p.rolling_bound[i]);
   }
 }
 
@@ -51,6 +54,8 @@ double kick_drift(Particles& p, double dt, const std::vector<Vec3>& reference, c
       if (p.clump[i] >= 0) continue;
       p.velocity[i] += (h * p.inv_mass[i]) * p.force[i];
       p.angular_velocity[i] += (h * p.inv_inertia[i]) * p.torque[i];
+      if (p.rolling_bound[i] > 0.0)
+        p.angular_velocity[i] = braked_spin(p.angular_velocity[i], h * p.inv_inertia[i] * p.rolling_bound[i]);
       p.position[i] += dt * p.velocity[i];
       if (track) max_sq = std::max(max_sq, (p.position[i] - reference[i]).squaredNorm());
     }

@@ -26,6 +26,11 @@ struct Particles : ArraySet<Particles> {
   std::vector<Vec3> angular_velocity;  // rad/s
   std::vector<Vec3> force;             // N, total of the current step
   std::vector<Vec3> torque;            // N m, about the particle centre
+  // N m: the bound of EDEM's rolling resistance on this particle in the current step, sum over its contacts of
+  // mu_r F_n R (dem/contact/contact_response.h). Not in `torque`: the kick applies it against the particle's own
+  // rotation, stopping that rotation within the step but never reversing it, and holding a particle at rest against
+  // any smaller torque (Coulomb's law for rolling, its sign at zero speed the whole interval; dem/integrator.h)
+  std::vector<double> rolling_bound;
   std::vector<double> radius;          // m
   std::vector<double> mass;            // kg
   std::vector<double> inv_mass;        // 1/kg (0: fixed particle)
@@ -50,6 +55,7 @@ struct Particles : ArraySet<Particles> {
     angular_velocity.push_back(Vec3::Zero());
     force.push_back(Vec3::Zero());
     torque.push_back(Vec3::Zero());
+    rolling_bound.push_back(0.0);
     radius.push_back(r);
     mass.push_back(m);
     inv_mass.push_back(1.0 / m);
@@ -70,7 +76,8 @@ struct Particles : ArraySet<Particles> {
   // every per-particle array, the one list of them (for_each_array: permute, reserve, dem/memory_footprint.cpp)
   template <class Self, class F>
   static void each_array(Self& s, F& f) {
-    f(s.position), f(s.velocity), f(s.angular_velocity), f(s.force), f(s.torque), f(s.radius), f(s.mass);
+    f(s.position), f(s.velocity), f(s.angular_velocity), f(s.force), f(s.torque), f(s.rolling_bound), f(s.radius);
+    f(s.mass);
     f(s.inv_mass), f(s.inv_inertia), f(s.material), f(s.id), f(s.body), f(s.clump);
   }
 };

@@ -72,6 +72,7 @@ State state_subset(const State& s, const std::vector<ParticleIndex>& keep) {
   q.angular_velocity = gather(p.angular_velocity, keep);
   q.force = gather(p.force, keep);
   q.torque = gather(p.torque, keep);
+  q.rolling_bound = gather(p.rolling_bound, keep);
   q.radius = gather(p.radius, keep);
   q.mass = gather(p.mass, keep);
   q.inv_mass = gather(p.inv_mass, keep);
@@ -147,6 +148,7 @@ State state_subset(const State& s, const std::vector<ParticleIndex>& keep) {
     nc.angular_momentum.push_back(c.angular_momentum[k]);
     nc.force.push_back(c.force[k]);
     nc.torque.push_back(c.torque[k]);
+    nc.rolling_bound.push_back(c.rolling_bound[k]);
     nc.body.push_back(c.body[k]);
     for (auto m = c.member_start[k]; m < c.member_start[k + 1]; ++m) {
       nc.member.push_back(new_index[static_cast<size_t>(c.member[static_cast<size_t>(m)])]);

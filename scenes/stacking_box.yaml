@@ -53,7 +53,12 @@ domain: {lo_m: [-3.0, -3.0, -0.02], hi_m: [4.0, 3.35, 1.1], outside: remove}   #
 # system's energy, 4 % of this scene's step at 10 (perf, the flow after the baffle lifts); they only watch.
 checks: {max_overlap_fraction: 2.0, check_every_steps: 100}
 
-contact_law: {normal: hertz, damping: hertz_restitution, tangential: mindlin_no_slip, rolling: cdt, cohesion: jkr}
+# EDEM's rolling friction with each clod member's own arm (rolling_arm: sphere_centre): EDEM's help leaves open
+# whether a multi-sphere particle's element contact takes the particle's centre of mass or the element's; at the
+# paper's EDEM-calibrated values (its EDEM pile 41.0 deg) four seeds stand at 39.5, 39.7, 45.0 and 20.4 deg with
+# the element's arm and at 82.3, 80.3, 70.6 and 53.4 deg with the clod's (docs/calibration-results.md, "The
+# standing block was creeping"), so this test takes the element's.
+contact_law: {normal: hertz, damping: hertz_restitution, tangential: mindlin_no_slip, rolling: cdt, cohesion: jkr, rolling_arm: sphere_centre}
 
 materials_file: materials/paper_clay.yaml   # soil and steel, friction and JKR (the calibration sets interactions.0/1)
 

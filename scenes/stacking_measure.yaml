@@ -24,7 +24,7 @@ domain: {lo_m: [-3.0, -3.0, -0.02], hi_m: [4.0, 3.35, 1.1], outside: remove}   #
 # default blow-up limit (the smaller radius) is for free spheres; the kinetic-energy jump check stays.
 checks: {max_overlap_fraction: 2.0}
 
-contact_law: {normal: hertz, damping: hertz_restitution, tangential: mindlin_no_slip, rolling: cdt, cohesion: jkr}
+contact_law: {normal: hertz, damping: hertz_restitution, tangential: mindlin_no_slip, rolling: cdt, cohesion: jkr, rolling_arm: sphere_centre}   # as scenes/stacking_box.yaml
 
 materials_file: materials/paper_clay.yaml   # soil and steel, friction and JKR (the calibration sets interactions.0/1)
 

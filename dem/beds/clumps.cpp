@@ -54,6 +54,7 @@ std::int32_t ClumpList::make(Particles& p, const std::vector<ParticleIndex>& mem
   angular_momentum.push_back(Vec3::Zero());
   force.push_back(Vec3::Zero());
   torque.push_back(Vec3::Zero());
+  rolling_bound.push_back(0.0);
   body.push_back(p.body[static_cast<size_t>(members.front())]);
   const Mat3 to_body = orientation.back().toRotationMatrix().transpose();
   for (ParticleIndex k : members) {
@@ -119,6 +120,7 @@ void ClumpList::remap(const std::vector<ParticleIndex>& order, size_t old_count,
   keep_entries(angular_momentum, keep_clump);
   keep_entries(force, keep_clump);
   keep_entries(torque, keep_clump);
+  keep_entries(rolling_bound, keep_clump);
   keep_entries(body, keep_clump);
   keep_entries(member, keep_member);
   keep_entries(member_offset, keep_member);
@@ -174,6 +176,20 @@ namespace {
 bool parallel_clumps(const ClumpList& cl) { return static_cast<long>(cl.member.size()) >= kParallelMinItems && cl.size() > 1; }
 }  // namespace
 
+namespace {
+// EDEM's rolling resistance on clump c after its kick (dem/rolling_brake.h): an angular impulse of up to `impulse`
+// (N m s, the bound times the half step) against its rotation; a rotation it would reverse is stopped instead.
+void brake_rotation(ClumpList& cl, size_t c, double impulse) {
+  Vec3& L = cl.angular_momentum[c];
+  if (!(L.squaredNorm() > impulse * impulse)) {
+    L.setZero();
+    return;
+  }
+  const Vec3 w = cl.angular_velocity(c);
+  L -= (impulse / w.norm()) * w;
+}
+}  // namespace
+
 double clump_kick_drift(ClumpList& cl, Particles& p, double dt, const std::vector<Vec3>& reference) {
   const std::int64_t n = static_cast<std::int64_t>(cl.size());
   const bool parallel = parallel_clumps(cl);
@@ -185,6 +201,7 @@ double clump_kick_drift(ClumpList& cl, Particles& p, double dt, const std::vecto
     const auto c = static_cast<size_t>(cc);
     cl.velocity[c] += (h / cl.mass[c]) * cl.force[c];
     cl.angular_momentum[c] += h * cl.torque[c];
+    if (cl.rolling_bound[c] > 0.0) brake_rotation(cl, c, h * cl.rolling_bound[c]);
     cl.position[c] += dt * cl.velocity[c];
     free_rotation(cl.orientation[c], cl.angular_momentum[c], cl.principal_inertia[c], dt);
     max_sq = std::max(max_sq, place_members(cl, c, p, track ? &reference : nullptr));
@@ -199,13 +216,16 @@ void gather_clump_forces(ClumpList& cl, const Particles& p) {
   for (std::int64_t cc = 0; cc < n; ++cc) {
     const auto c = static_cast<size_t>(cc);
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    double bound = 0.0;
     for (std::int32_t k = cl.member_start[c]; k < cl.member_start[c + 1]; ++k) {
       const auto i = static_cast<size_t>(cl.member[static_cast<size_t>(k)]);
       f += p.force[i];
       t += (p.position[i] - cl.position[c]).cross(p.force[i]) + p.torque[i];
+      bound += p.rolling_bound[i];
     }
     cl.force[c] = f;
     cl.torque[c] = t;
+    cl.rolling_bound[c] = bound;
   }
 }
 
@@ -218,6 +238,7 @@ void clump_kick(ClumpList& cl, Particles& p, double dt) {
     const auto c = static_cast<size_t>(cc);
     cl.velocity[c] += (h / cl.mass[c]) * cl.force[c];
     cl.angular_momentum[c] += h * cl.torque[c];
+    if (cl.rolling_bound[c] > 0.0) brake_rotation(cl, c, h * cl.rolling_bound[c]);
     const Mat3 R = cl.orientation[c].toRotationMatrix();
     const Vec3 w = cl.angular_velocity(c);
     for (std::int32_t k = cl.member_start[c]; k < cl.member_start[c + 1]; ++k) {

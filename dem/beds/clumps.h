@@ -42,6 +42,8 @@ struct ClumpList {
   std::vector<Vec3> angular_momentum;      // N m s, about the centre of mass, world frame
   std::vector<Vec3> force;                 // N, total on the clump at the last force evaluation
   std::vector<Vec3> torque;                // N m, about the centre of mass, world frame
+  // N m: EDEM's rolling resistance on the clump, its members' Particles::rolling_bound summed (dem/rolling_brake.h)
+  std::vector<double> rolling_bound;
   std::vector<std::int32_t> body;          // the members' Particles::body
   // members, clump c has [member_start[c], member_start[c+1])
   std::vector<std::int32_t> member_start{0};

@@ -10,6 +10,7 @@
 
 #include "dem/contact/bonds.h"
 #include "dem/contact/contact_response.h"
+#include "dem/rolling_brake.h"
 #include "dem/contact/hertz_mindlin_batch.h"
 #include "dem/thread_blocks.h"
 #include "dem/integrator.h"
@@ -57,8 +58,9 @@ inline void set_rolling_geometry(const Model& model, const Particles& p, const V
   const RollingConvention conv = model.law.rolling_convention;
   if constexpr (Law::rolling == RollingPart::ConstantDirectionalTorque) {
     if (conv == RollingConvention::Edem) {
-      g.radius_i = centre_of_mass_distance(p, clump_com, i, point, g.arm_i);
-      g.radius_j = wall ? g.radius_i : centre_of_mass_distance(p, clump_com, jj, point, g.arm_j);
+      const bool clod_arm = model.law.rolling_arm == RollingArm::ClodCentreOfMass;
+      g.radius_i = clod_arm ? centre_of_mass_distance(p, clump_com, i, point, g.arm_i) : g.arm_i;
+      g.radius_j = wall ? g.radius_i : clod_arm ? centre_of_mass_distance(p, clump_com, jj, point, g.arm_j) : g.arm_j;
     } else if (conv == RollingConvention::Liggghts) {
       g.radius_i = g.radius_j = g.R_star;  // a wall: R* = r_i
     } else {
@@ -70,7 +72,7 @@ inline void set_rolling_geometry(const Model& model, const Particles& p, const V
     // EPSD (Ai et al. 2011): rolling radius R_r = R_i R_j / (R_i + R_j) of the particles' radii, a clod's radius at
     // the contact being its centre of mass's distance from the point (edem); rolling inertia
     // 1 / (1 / (I_i + m_i R_i^2) + 1 / (I_j + m_j R_j^2)) of the bodies (a clod's mass and inertia for a member)
-    const bool edem = conv == RollingConvention::Edem;
+    const bool edem = conv == RollingConvention::Edem && model.law.rolling_arm == RollingArm::ClodCentreOfMass;
     g.radius_i = edem ? centre_of_mass_distance(p, clump_com, i, point, ri) : ri;
     g.radius_j = wall ? g.radius_i : (edem ? centre_of_mass_distance(p, clump_com, jj, point, rj) : rj);
     const double Ii = 1.0 / p.inv_inertia[i] + body_mass(p, i) * g.radius_i * g.radius_i;
@@ -175,6 +177,7 @@ struct RowBlock {
 struct WallWrench {
   size_t particle;
   Vec3 force, torque;
+  double rolling_bound;  // N m, EDEM's rolling resistance of the particle's wall contacts
 };
 
 // Waits until an earlier block has raised its flag. The wait is short (a few per cent of a step), so it spins;
@@ -287,7 +290,8 @@ inline void flush_batch(const Model& model, PairList& pl, HertzMindlinBatch& b, 
     pl.touching[kk] = 1;
     pl.history.tangential(kk) = Vec3(b.sx[l], b.sy[l], b.sz[l]);
     before(l);
-    use(l, Vec3(b.fx[l], b.fy[l], b.fz[l]), Vec3(b.tix[l], b.tiy[l], b.tiz[l]), Vec3(b.tjx[l], b.tjy[l], b.tjz[l]));
+    use(l, Vec3(b.fx[l], b.fy[l], b.fz[l]), Vec3(b.tix[l], b.tiy[l], b.tiz[l]), Vec3(b.tjx[l], b.tjy[l], b.tjz[l]),
+        b.bound_i[l], b.bound_j[l]);
   }
   before(b.size);
   b.size = 0;
@@ -314,8 +318,8 @@ struct CrossPairsInBatch {
 struct CrossStore {
   PairList::CrossResults* own;  // this block's list
   std::int32_t block, blocks;
-  void keep(PairList& pl, size_t kk, const Vec3& f, const Vec3& ti, const Vec3& tj) const {
-    pl.cross_slot[kk] = own->push(f, ti, tj) * blocks + block;
+  void keep(PairList& pl, size_t kk, const Vec3& f, const Vec3& ti, const Vec3& tj, double bi, double bj) const {
+    pl.cross_slot[kk] = own->push(f, ti, tj, bi, bj) * blocks + block;
   }
 };
 // The kept result of cross pair kk (in touch this step), wherever its block kept it: its list and place in it.
@@ -325,6 +329,8 @@ struct KeptCrossResult {
   const Vec3& force_on_i() const { return list.force_on_i[at]; }
   const Vec3& torque_on_i() const { return list.torque_on_i[at]; }
   const Vec3& torque_on_j() const { return list.torque_on_j[at]; }
+  double rolling_bound_i() const { return list.rolling_bound_i[at]; }
+  double rolling_bound_j() const { return list.rolling_bound_j[at]; }
 };
 inline KeptCrossResult kept_cross_result(const PairList& pl, size_t kk, std::int32_t blocks) {
   const std::int32_t s = pl.cross_slot[kk];
@@ -337,8 +343,8 @@ template <class Law>
                                            RowBlock b, HertzMindlinBatch& batch, const CrossStore& store) {
   store.own->clear();
   if constexpr (kBatched<Law>) {
-    auto keep = [&](int l, const Vec3& f, const Vec3& ti, const Vec3& tj) {
-      store.keep(pl, static_cast<size_t>(batch.pair[l]), f, ti, tj);
+    auto keep = [&](int l, const Vec3& f, const Vec3& ti, const Vec3& tj, double bi, double bj) {
+      store.keep(pl, static_cast<size_t>(batch.pair[l]), f, ti, tj, bi, bj);
     };
     for_each_cross_pair(pl, b, [&](size_t i, size_t kk) {
       add_to_batch<Law>(model, p, clump_com, pl, i, kk, batch);
@@ -350,7 +356,7 @@ template <class Law>
   for_each_cross_pair(pl, b, [&](size_t i, size_t kk) {
     ContactResult r;
     if (!evaluate_pair<Law>(model, p, clump_com, pl, i, kk, r)) return;
-    store.keep(pl, kk, r.force_on_i, r.torque_on_i, r.torque_on_j);
+    store.keep(pl, kk, r.force_on_i, r.torque_on_i, r.torque_on_j, r.rolling_bound_i, r.rolling_bound_j);
   });
 }
 
@@ -363,6 +369,7 @@ template <class Law>
   for (size_t j = b.begin; j < b.end; ++j) {
     double fx = p.mass[j] * model.gravity.x(), fy = p.mass[j] * model.gravity.y(), fz = p.mass[j] * model.gravity.z();
     double tx = 0, ty = 0, tz = 0;
+    double bound = 0.0;  // N m, EDEM's rolling resistance
     for (std::int32_t c = pl.col_start[j]; c < pl.col_start[j + 1]; ++c) {
       const std::int32_t k = pl.col_pair[static_cast<size_t>(c)];
       if (k >= first_pair) break;  // increasing pair index: the rest are this block's
@@ -373,17 +380,21 @@ template <class Law>
       const Vec3& t = kept.torque_on_j();
       fx -= f.x(), fy -= f.y(), fz -= f.z();
       tx += t.x(), ty += t.y(), tz += t.z();
+      bound += kept.rolling_bound_j();
     }
     p.force[j] = Vec3(fx, fy, fz);
     p.torque[j] = Vec3(tx, ty, tz);
+    p.rolling_bound[j] = bound;
   }
   if constexpr (kBatched<Law>) {
-    auto scatter = [&](int l, const Vec3& f, const Vec3& ti, const Vec3& tj) {
+    auto scatter = [&](int l, const Vec3& f, const Vec3& ti, const Vec3& tj, double bi, double bj) {
       const size_t i = static_cast<size_t>(batch.i[l]), j = static_cast<size_t>(batch.j[l]);
       p.force[i] += f;
       p.torque[i] += ti;
+      p.rolling_bound[i] += bi;
       p.force[j] -= f;
       p.torque[j] += tj;
+      p.rolling_bound[j] += bj;
     };
     CrossPairsInBatch cross;
     int next_cross = 0;
@@ -393,6 +404,7 @@ template <class Law>
         const KeptCrossResult kept = kept_cross_result(pl, kk, blocks);
         p.force[i] += kept.force_on_i();
         p.torque[i] += kept.torque_on_i();
+        p.rolling_bound[i] += kept.rolling_bound_i();
       }
     };
     auto flush = [&] {
@@ -426,6 +438,7 @@ template <class Law>
     // plain scalars: the compiler keeps them in registers (Eigen temporaries here stayed on the stack)
     double fx = p.force[i].x(), fy = p.force[i].y(), fz = p.force[i].z();
     double tx = p.torque[i].x(), ty = p.torque[i].y(), tz = p.torque[i].z();
+    double bound = p.rolling_bound[i];
     const std::int32_t row_end = pl.row_start[i + 1];
     for (std::int32_t k = pl.row_start[i]; k < row_end; ++k) {
       const size_t kk = static_cast<size_t>(k);
@@ -437,24 +450,28 @@ template <class Law>
         const Vec3& t = kept.torque_on_i();
         fx += f.x(), fy += f.y(), fz += f.z();
         tx += t.x(), ty += t.y(), tz += t.z();
+        bound += kept.rolling_bound_i();
         continue;
       }
       ContactResult r;
       if (!evaluate_pair<Law>(model, p, clump_com, pl, i, kk, r)) continue;
       fx += r.force_on_i.x(), fy += r.force_on_i.y(), fz += r.force_on_i.z();
       tx += r.torque_on_i.x(), ty += r.torque_on_i.y(), tz += r.torque_on_i.z();
+      bound += r.rolling_bound_i;
       p.force[j] -= r.force_on_i;
       p.torque[j] += r.torque_on_j;
+      p.rolling_bound[j] += r.rolling_bound_j;
     }
     p.force[i] = Vec3(fx, fy, fz);
     p.torque[i] = Vec3(tx, ty, tz);
+    p.rolling_bound[i] = bound;
   }
 }
 
 // Stage 2 helper: the contacts of particle i with the walls near it.
 template <class Law>
 void wall_contacts_of(const Model& model, State& s, size_t i, std::vector<geometry::SurfacePoint>& points,
-                      std::vector<std::uint8_t>& touched_now, Vec3& force, Vec3& torque) {
+                      std::vector<std::uint8_t>& touched_now, Vec3& force, Vec3& torque, double& rolling_bound) {
   Particles& p = s.particles;
   WallContactList& wc = s.wall_contacts;
   const std::int32_t begin = wc.row_start[i], end = wc.row_start[i + 1];
@@ -523,6 +540,7 @@ void wall_contacts_of(const Model& model, State& s, size_t i, std::vector<geomet
       const ContactResult r = evaluate_contact<Law>(model.law, c, g, kin, *h, was_touching, model.time_step_s);
       force += r.force_on_i;
       torque += r.torque_on_i;
+      rolling_bound += r.rolling_bound_i;
       if (slot != std::numeric_limits<size_t>::max()) {
         touched_now[slot - static_cast<size_t>(begin)] = 1;
         wc.force_on_wall[slot] += -r.force_on_i;
@@ -563,7 +581,8 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
   // the batch kernel serves spheres and clod members alike; with EDEM's rolling convention a clod member's rolling
   // arm is its clod's (set_rolling_geometry), which the gather then computes per pair (body_arms)
   const bool body_arms = Law::rolling == RollingPart::ConstantDirectionalTorque && !s.clumps.empty() &&
-                         model.law.rolling_convention == RollingConvention::Edem;
+                         model.law.rolling_convention == RollingConvention::Edem &&
+                         model.law.rolling_arm == RollingArm::ClodCentreOfMass;
   const Vec3* clump_com = s.clumps.position.data();
   // cross_done[t]: thread t's cross pairs are evaluated (a block needs the earlier blocks' before its rows)
   std::vector<std::atomic<int>> cross_done(static_cast<size_t>(team));
@@ -591,8 +610,8 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
     std::vector<WallWrench> walls;
     for (size_t i = block.begin; i < block.end; ++i) {
       if (wc.row_start[i] == wc.row_start[i + 1]) continue;
-      WallWrench w{i, Vec3::Zero(), Vec3::Zero()};
-      wall_contacts_of<Law>(model, s, i, points, touched_now, w.force, w.torque);
+      WallWrench w{i, Vec3::Zero(), Vec3::Zero(), 0.0};
+      wall_contacts_of<Law>(model, s, i, points, touched_now, w.force, w.torque, w.rolling_bound);
       walls.push_back(w);
     }
     double waited = 0.0;
@@ -608,11 +627,14 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
     for (const WallWrench& w : walls) {
       p.force[w.particle] += w.force;
       p.torque[w.particle] += w.torque;
+      p.rolling_bound[w.particle] += w.rolling_bound;
     }
     if (kick_dt > 0.0)
       for (size_t i = block.begin; i < block.end; ++i) {
         p.velocity[i] += (half * p.inv_mass[i]) * p.force[i];
         p.angular_velocity[i] += (half * p.inv_inertia[i]) * p.torque[i];
+        if (p.rolling_bound[i] > 0.0)
+          p.angular_velocity[i] = braked_spin(p.angular_velocity[i], half * p.inv_inertia[i] * p.rolling_bound[i]);
       }
     if (tuned) blocks.record(t, omp_get_wtime() - t_start - waited);
   }

@@ -39,6 +39,9 @@ struct ContactResult {
   Vec3 torque_on_i;             // N m about i's centre
   Vec3 torque_on_j;             // N m about j's centre (a wall: the pure couple on it)
   double normal_force_elastic;  // N, Hertz, JKR or EEPA (negative: adhesive)
+  // N m: EDEM's rolling resistance mu_r F_n R on i and on j (0 on a wall), the bound the kick applies against each
+  // one's own rotation (Particles::rolling_bound, dem/rolling_brake.h); 0 under the other rolling laws
+  double rolling_bound_i = 0.0, rolling_bound_j = 0.0;
 };
 
 // The normal part's answer for one contact in touch: the force and what damping, friction and rolling take from it.

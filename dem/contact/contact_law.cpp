@@ -130,6 +130,8 @@ std::string_view name_in(const std::pair<E, std::string_view> (&names)[N], E val
 }
 constexpr std::pair<RollingConvention, std::string_view> kRollingConventions[] = {
     {RollingConvention::Edem, "edem"}, {RollingConvention::Relative, "relative"}, {RollingConvention::Liggghts, "liggghts"}};
+constexpr std::pair<RollingArm, std::string_view> kRollingArms[] = {{RollingArm::ClodCentreOfMass, "clod_centre_of_mass"},
+                                                                     {RollingArm::SphereCentre, "sphere_centre"}};
 constexpr std::pair<JkrConvention, std::string_view> kJkrConventions[] = {{JkrConvention::Edem, "edem"},
                                                                           {JkrConvention::Hysteretic, "hysteretic"}};
 }  // namespace
@@ -138,6 +140,8 @@ std::string_view rolling_convention_name(RollingConvention c) { return name_in(k
 RollingConvention find_rolling_convention(std::string_view name) {
   return find_named(kRollingConventions, name, "rolling convention");
 }
+std::string_view rolling_arm_name(RollingArm a) { return name_in(kRollingArms, a); }
+RollingArm find_rolling_arm(std::string_view name) { return find_named(kRollingArms, name, "rolling arm"); }
 std::string_view jkr_convention_name(JkrConvention c) { return name_in(kJkrConventions, c); }
 JkrConvention find_jkr_convention(std::string_view name) { return find_named(kJkrConventions, name, "JKR convention"); }
 
@@ -148,6 +152,9 @@ std::string describe(const ContactLaw& law) {
     s += (s.empty() ? "" : " ") + std::string(slot_name(slot)) + "=" + std::string(part_in_use(law, slot).name);
   if (law.rolling == RollingPart::ConstantDirectionalTorque || law.rolling == RollingPart::ElasticPlasticSpringDashpot)
     s += " rolling_convention=" + std::string(rolling_convention_name(law.rolling_convention));
+  if (law.rolling != RollingPart::None && law.rolling_convention == RollingConvention::Edem &&
+      law.rolling_arm != RollingArm::ClodCentreOfMass)
+    s += " rolling_arm=" + std::string(rolling_arm_name(law.rolling_arm));
   if (law.cohesion == CohesionPart::Jkr) s += " jkr_convention=" + std::string(jkr_convention_name(law.jkr_convention));
   return s;
 }

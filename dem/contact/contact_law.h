@@ -28,6 +28,11 @@ enum class BondPart { None, ParallelBond };
 //   Liggghts  LIGGGHTS' cdt: against the relative rotation with its twisting part removed, arm R* = r_i r_j /
 //             (r_i + r_j) (a wall: r_i) on both
 enum class RollingConvention { Edem, Relative, Liggghts };
+// Under Edem, the arm of a rigid clod member's contact: the contact point's distance from the clod's centre of mass
+// (EDEM's help: "the distance of the contact point from the center of mass", a multi-sphere particle having one), or
+// from the member sphere's own centre (the element's; which of the two EDEM takes, its documentation does not say:
+// docs/contact-models.md). A free sphere's arm is its own either way.
+enum class RollingArm { ClodCentreOfMass, SphereCentre };
 
 // JkrConvention: dem/contact/parts/jkr_cohesion.h, with the part that reads it.
 
@@ -39,6 +44,7 @@ struct ContactLaw {
   CohesionPart cohesion = CohesionPart::None;
   BondPart bond = BondPart::None;
   RollingConvention rolling_convention = RollingConvention::Edem;
+  RollingArm rolling_arm = RollingArm::ClodCentreOfMass;
   JkrConvention jkr_convention = JkrConvention::Edem;
   // Elastic-plastic spring-dashpot rolling (Ai et al. 2011, type C): viscous damping ratio eta_r.
   double rolling_damping_ratio = 0.3;
@@ -79,6 +85,8 @@ void validate(const ContactLaw& law);
 std::string_view rolling_convention_name(RollingConvention c);
 // Looks a convention up by name; throws std::invalid_argument listing the allowed names.
 RollingConvention find_rolling_convention(std::string_view name);
+std::string_view rolling_arm_name(RollingArm a);
+RollingArm find_rolling_arm(std::string_view name);
 // The JKR conventions' names: "edem", "hysteretic"; and the look-up.
 std::string_view jkr_convention_name(JkrConvention c);
 JkrConvention find_jkr_convention(std::string_view name);

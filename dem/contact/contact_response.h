@@ -98,6 +98,7 @@ template <class Law>
   // tangential: Mindlin no-slip spring with history, Coulomb limit on the total normal force (+ 2 F_pull-off
   // with JKR)
   Vec3 torque_i = Vec3::Zero(), torque_j = Vec3::Zero();
+  [[maybe_unused]] double rolling_bound_i = 0.0, rolling_bound_j = 0.0;  // N m, EDEM's rolling resistance
   if constexpr (Law::tangential == TangentialPart::MindlinNoSlip) {
     const Vec3 vt = k.relative_velocity - vn * n;
     Vec3 s = h.tangential_displacement;
@@ -133,24 +134,14 @@ template <class Law>
   // rolling resistance
   if constexpr (Law::rolling == RollingPart::ConstantDirectionalTorque) {
     if (law.rolling_convention == RollingConvention::Edem) {
-      // EDEM's standard rolling friction: tau = -mu_r F_n R w/|w| on each particle against its own rotation, each
-      // capped at what stops that rotation in this step (a constant torque would reverse it and chatter)
+      // EDEM's standard rolling friction: tau = -mu_r F_n R w/|w| on each particle against its own rotation. Its
+      // bound mu_r F_n R goes to the kick (dem/rolling_brake.h), which stops a rotation without reversing it and
+      // holds a particle at rest below it; a wall takes no reaction couple (EDEM's default: the rolling friction's
+      // torque is left out of the geometry's)
       const double fn_rolling = with_offset(fn_elastic);
       if (c.friction_rolling > 0.0 && fn_rolling > 0.0) {
-        auto resist = [&](const Vec3& w, double arm, double inv_inertia) -> Vec3 {
-          const double w2 = w.squaredNorm();
-          if (!(w2 > 0.0)) return Vec3::Zero();
-          const double wmag = std::sqrt(w2);
-          double T = c.friction_rolling * fn_rolling * arm;
-          if (T * inv_inertia * dt > wmag) T = wmag / (inv_inertia * dt);
-          return -(T / wmag) * w;
-        };
-        const Vec3 ti = resist(k.angular_velocity_i, g.radius_i, g.inv_inertia_i);
-        torque_i += ti;
-        if (g.j_is_wall)
-          torque_j -= ti;  // the wall takes the reaction couple
-        else
-          torque_j += resist(k.angular_velocity_j, g.radius_j, g.inv_inertia_j);
+        rolling_bound_i = c.friction_rolling * fn_rolling * g.radius_i;
+        if (!g.j_is_wall) rolling_bound_j = c.friction_rolling * fn_rolling * g.radius_j;
       }
     } else if (const Vec3 wr = law.rolling_convention == RollingConvention::Liggghts
                                    ? Vec3(k.relative_angular_velocity - n * n.dot(k.relative_angular_velocity))
@@ -199,7 +190,7 @@ template <class Law>
       torque_j -= m_total;
     }
   }
-  return {force, torque_i, torque_j, fn_elastic};
+  return {force, torque_i, torque_j, fn_elastic, rolling_bound_i, rolling_bound_j};
 }
 
 }  // namespace rollsim::dem

@@ -56,6 +56,8 @@ struct HertzMindlinBatch {
   // outputs: force on i (j receives the opposite), torques about i's and j's centres
   alignas(64) double fx[kLanes], fy[kLanes], fz[kLanes];
   alignas(64) double tix[kLanes], tiy[kLanes], tiz[kLanes], tjx[kLanes], tjy[kLanes], tjz[kLanes];
+  // EDEM's rolling resistance mu_r F_n R on i and on j, N m (ContactResult::rolling_bound_i/_j); 0 under the others
+  alignas(64) double bound_i[kLanes], bound_j[kLanes];
   // when set, the constants of every lane, and E_star to friction_rolling above are not used
   const PairConstants* shared = nullptr;
   bool body_arms = false;  // EDEM's rolling convention with rigid clumps: rolling_arm_i / _j filled
@@ -183,28 +185,18 @@ template <RollingPart Rolling, RollingConvention Conv, bool kShared, BatchCohesi
     double tix = -arm_i * cx, tiy = -arm_i * cy, tiz = -arm_i * cz;
     double tjx = -arm_j * cx, tjy = -arm_j * cy, tjz = -arm_j * cz;
 
+    double bound_i = 0.0, bound_j = 0.0;
     if constexpr (Rolling == RollingPart::ConstantDirectionalTorque && Conv == RollingConvention::Edem) {
-      // EDEM: mu_r F_n^el R on each sphere against its own rotation, R the contact point's distance from its centre,
-      // each capped at what stops that rotation within the step
-      // no rolling resistance without a positive normal force (JKR may pull): the force taken as 0 there (the torque
-      // is then 0), a form that vectorises where one more condition in the lambda's test or a select of mu_r did not
+      // EDEM: mu_r F_n^el R on each sphere against its own rotation, R the contact point's distance from its centre:
+      // the bound the kick applies (dem/rolling_brake.h)
+      // no rolling resistance without a positive normal force (JKR may pull): the force taken as 0 there
       const double fn_with_offset = fn_elastic + friction_offset;
       const double fn_rolling = kJkr ? (fn_with_offset > 0.0 ? fn_with_offset : 0.0) : fn_elastic;
-      const double mu_r = friction_rolling;
-      auto oppose_own = [&](double wx, double wy, double wz, double arm, double inv_inertia, double& tx, double& ty,
-                            double& tz) {
-        const double w2 = wx * wx + wy * wy + wz * wz;
-        if (!(mu_r > 0.0 && w2 > 0.0)) return;
-        const double wmag = std::sqrt(w2 > 0.0 ? w2 : 1.0);
-        double T = mu_r * fn_rolling * arm;
-        if (T * inv_inertia * dt > wmag) T = wmag / (inv_inertia * dt);
-        const double scale = T / wmag;
-        tx -= scale * wx, ty -= scale * wy, tz -= scale * wz;
-      };
+      const double mu_r = friction_rolling > 0.0 ? friction_rolling : 0.0;
       const double rolling_arm_i = kBodyArms ? b.rolling_arm_i[l] : arm_i;
       const double rolling_arm_j = kBodyArms ? b.rolling_arm_j[l] : arm_j;
-      oppose_own(b.wix[l], b.wiy[l], b.wiz[l], rolling_arm_i, b.inv_inertia_i[l], tix, tiy, tiz);
-      oppose_own(b.wjx[l], b.wjy[l], b.wjz[l], rolling_arm_j, b.inv_inertia_j[l], tjx, tjy, tjz);
+      bound_i = mu_r * fn_rolling * rolling_arm_i;
+      bound_j = mu_r * fn_rolling * rolling_arm_j;
     } else if constexpr (Rolling == RollingPart::ConstantDirectionalTorque) {
       // a torque mu_r F_n^el r against the relative rotation (LIGGGHTS: twisting removed, arm R* on both), capped
       // at what stops it within the step
@@ -235,6 +227,7 @@ template <RollingPart Rolling, RollingConvention Conv, bool kShared, BatchCohesi
     }
     b.tix[l] = tix, b.tiy[l] = tiy, b.tiz[l] = tiz;
     b.tjx[l] = tjx, b.tjy[l] = tjy, b.tjz[l] = tjz;
+    b.bound_i[l] = bound_i, b.bound_j[l] = bound_j;
   }
 }
 

@@ -58,6 +58,7 @@ void write_state_file(const std::filesystem::path& file, const State& s, RunMeta
   for (size_t i = 0; i < n; ++i) clump[i] = p.clump[i];
   const std::vector<ExtraParticleFieldView> extra = {
       {"torque", 3, flat_xyz(p.torque), "N m"},
+      {"rolling_bound", 1, p.rolling_bound, "N m"},
       {"mass_kg", 1, p.mass, "kg"},
       {"inv_mass", 1, p.inv_mass, "1/kg"},
       {"inv_inertia", 1, p.inv_inertia, "1/(kg m^2)"},
@@ -98,7 +99,8 @@ void write_state_file(const std::filesystem::path& file, const State& s, RunMeta
                           "position_y_m", "position_z_m", "orientation_w", "orientation_x", "orientation_y",
                           "orientation_z", "velocity_x_m_s", "velocity_y_m_s", "velocity_z_m_s", "angular_momentum_x",
                           "angular_momentum_y", "angular_momentum_z", "force_x_N", "force_y_N", "force_z_N",
-                          "torque_x_Nm", "torque_y_Nm", "torque_z_Nm", "body", "first_member", "member_count"})};
+                          "torque_x_Nm", "torque_y_Nm", "torque_z_Nm", "body", "first_member", "member_count",
+                          "rolling_bound_Nm"})};
   SeriesOut members{w, kClumpMembers, names({"id", "offset_x_m", "offset_y_m", "offset_z_m"})};
   for (size_t c = 0; c < cl.size(); ++c) {
     std::vector<double> row = {cl.mass[c]};
@@ -112,6 +114,7 @@ void write_state_file(const std::filesystem::path& file, const State& s, RunMeta
     put(row, cl.torque[c]);
     row.insert(row.end(), {static_cast<double>(cl.body[c]), static_cast<double>(cl.member_start[c]),
                            static_cast<double>(cl.member_start[c + 1] - cl.member_start[c])});
+    row.push_back(cl.rolling_bound[c]);
     clumps.row(row);
     for (std::int32_t k = cl.member_start[c]; k < cl.member_start[c + 1]; ++k) {
       std::vector<double> m = {id(static_cast<size_t>(cl.member[static_cast<size_t>(k)]))};
@@ -182,6 +185,11 @@ State read_state_file(const std::filesystem::path& file) {
   };
   const auto &torque = field("torque"), &mass = field("mass_kg"), &inv_mass = field("inv_mass"),
              &inv_inertia = field("inv_inertia"), &clump = field("clump");
+  // the rolling bound came with EDEM's rolling resistance taken at the kick: a file from before has none (0: the first
+  // half kick after it is not braked)
+  const std::vector<double>* rolling_bound = nullptr;
+  for (const auto& e : snap.extra)
+    if (e.name == "rolling_bound") rolling_bound = &e.values;
   const size_t n = snap.count;
   Particles& p = s.particles;
   p.reserve(n);
@@ -193,6 +201,7 @@ State read_state_file(const std::filesystem::path& file) {
     p.angular_velocity[i] = v3(snap.angular_velocity_rad_s, i);
     p.force[i] = v3(snap.force_N, i);
     p.torque[i] = v3(torque, i);
+    if (rolling_bound) p.rolling_bound[i] = (*rolling_bound)[i];
     p.mass[i] = mass[i];
     p.inv_mass[i] = inv_mass[i];
     p.inv_inertia[i] = inv_inertia[i];
@@ -236,6 +245,7 @@ State read_state_file(const std::filesystem::path& file) {
     cl.force.push_back(vec_at(clumps, c, 17));
     cl.torque.push_back(vec_at(clumps, c, 20));
     cl.body.push_back(static_cast<std::int32_t>(clumps.at(c, 23)));
+    cl.rolling_bound.push_back(clumps.columns.size() > 26 ? clumps.at(c, 26) : 0.0);  // a file from before: 0
     const auto first = static_cast<size_t>(clumps.at(c, 24)), count = static_cast<size_t>(clumps.at(c, 25));
     for (size_t k = first; k < first + count; ++k) {
       cl.member.push_back(index(members.at(k, 0)));

@@ -30,9 +30,13 @@ struct PairList {
     std::vector<Vec3> force_on_i;   // N, on i; j receives the opposite
     std::vector<Vec3> torque_on_i;  // N m
     std::vector<Vec3> torque_on_j;  // N m
-    void clear() { force_on_i.clear(), torque_on_i.clear(), torque_on_j.clear(); }
-    std::int32_t push(const Vec3& f, const Vec3& ti, const Vec3& tj) {
+    std::vector<double> rolling_bound_i, rolling_bound_j;  // N m, ContactResult's
+    void clear() {
+      force_on_i.clear(), torque_on_i.clear(), torque_on_j.clear(), rolling_bound_i.clear(), rolling_bound_j.clear();
+    }
+    std::int32_t push(const Vec3& f, const Vec3& ti, const Vec3& tj, double bi, double bj) {
       force_on_i.push_back(f), torque_on_i.push_back(ti), torque_on_j.push_back(tj);
+      rolling_bound_i.push_back(bi), rolling_bound_j.push_back(bj);
       return static_cast<std::int32_t>(force_on_i.size() - 1);
     }
   };

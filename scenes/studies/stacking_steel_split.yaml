@@ -59,7 +59,7 @@ domain: {lo_m: [-3.0, -3.0, -0.02], hi_m: [4.0, 3.35, 1.1], outside: remove}   #
 # system's energy, 4 % of this scene's step at 10 (perf, the flow after the baffle lifts); they only watch.
 checks: {max_overlap_fraction: 2.0, check_every_steps: 100}
 
-contact_law: {normal: hertz, damping: hertz_restitution, tangential: mindlin_no_slip, rolling: cdt, cohesion: jkr}
+contact_law: {normal: hertz, damping: hertz_restitution, tangential: mindlin_no_slip, rolling: cdt, cohesion: jkr, rolling_arm: sphere_centre}   # as scenes/stacking_box.yaml
 
 materials_file: ../materials/paper_clay_steel_split.yaml   # soil-steel of the plate, the box walls and the baffle: interactions.1, .2, .3
 

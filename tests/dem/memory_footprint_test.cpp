@@ -13,7 +13,7 @@ TEST(MemoryFootprint, EachPartIsTheCapacityOfItsArrays) {
   for (int k = 0; k < 10; ++k) s.particles.add(k, Vec3(0.01 * k, 0, 0), 0.005, 2680.0, 0);
   const MemoryFootprint empty = memory_footprint(s);
   // 100 reserved: five Vec3 (120 B), four doubles (32 B), id (8 B), material, body, clump (12 B)
-  EXPECT_EQ(empty.particles, 100u * (5 * sizeof(Vec3) + 4 * sizeof(double) + sizeof(ParticleId) + 3 * sizeof(std::int32_t)));
+  EXPECT_EQ(empty.particles, 100u * (5 * sizeof(Vec3) + 5 * sizeof(double) + sizeof(ParticleId) + 3 * sizeof(std::int32_t)));
   EXPECT_EQ(empty.bonds, 0u);
   EXPECT_LE(empty.clumps, sizeof(std::int32_t));  // the members' row start {0}
   EXPECT_EQ(empty.pairs, 0u);

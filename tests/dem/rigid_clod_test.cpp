@@ -148,6 +148,7 @@ std::int32_t add_ring_clod(State& s, const RingClod& q, const Vec3& centre) {
 struct TiltRun {
   double travel_m;   // of the centre of mass along the slope in 2 s
   double height_m;   // R: the centre's height above the surface at the start
+  double late_travel_m;  // of the centre of mass in the second of the 2 s (creep once set down)
 };
 
 // The clod on a horizontal surface (a steel plate, or a plane of soil: one fixed soil sphere of 50 m radius) under
@@ -174,8 +175,10 @@ TiltRun tilt_run(const ContactLaw& law, bool on_soil, double tan_theta) {
   add_ring_clod(s, q, Vec3(0, 0, height));
   Simulation sim(std::move(m), std::move(s));
   const Vec3 x0 = sim.state().clumps.position[0];
-  sim.advance(20000);
-  return {(sim.state().clumps.position[0] - x0).x(), height};
+  sim.advance(10000);
+  const Vec3 x1 = sim.state().clumps.position[0];
+  sim.advance(10000);
+  return {(sim.state().clumps.position[0] - x0).x(), height, (sim.state().clumps.position[0] - x1).x()};
 }
 
 ContactLaw law_with(RollingPart rolling, RollingConvention conv) {
@@ -189,7 +192,10 @@ ContactLaw law_with(RollingPart rolling, RollingConvention conv) {
 
 // EDEM's arm (the contact point's distance from the clod's centre of mass): static for tan(theta) below
 // mu_r sqrt(R^2 + d^2) / R and rolling above, on steel (mu_r 0.15) and on soil (mu_r 0.10), with the constant
-// directional torque and with the EPSD law (fully mobilised at mu_r R_r F_n). One diameter: 0.09 m.
+// directional torque and with the EPSD law (fully mobilised at mu_r R_r F_n). One diameter: 0.09 m. Below the threshold
+// the clod comes to rest once set down, and stays: it moves less than a nanometre in the second second. (With each
+// contact's torque capped at what stops the rotation by itself, the constant torque let it creep on at tau dt / I:
+// 0.16 mm in that second on steel, 0.10 mm on soil; dem/rolling_brake.h.)
 TEST(RigidClod, RoundClodOnATiltedPlateStaysBelowTheRollingFrictionAndRollsAbove) {
   const RingClod q;
   const double diameter = 2 * (q.ring_radius + q.r);
@@ -207,9 +213,10 @@ TEST(RigidClod, RoundClodOnATiltedPlateStaysBelowTheRollingFrictionAndRollsAbove
     const double tan_c = c.mu_r * std::sqrt(R * R + q.d * q.d) / R;  // the closed form's threshold
     const TiltRun below = tilt_run(law, c.on_soil, tan_c - 0.02);
     const TiltRun above = tilt_run(law, c.on_soil, tan_c + 0.02);
-    std::printf("%s: threshold tan %.4f; at tan %.4f the clod moved %.4f m in 2 s, at tan %.4f %.4f m\n", c.name,
-                tan_c, tan_c - 0.02, below.travel_m, tan_c + 0.02, above.travel_m);
+    std::printf("%s: threshold tan %.4f; at tan %.4f the clod moved %.4f m in 2 s (%.3g m in the second), at tan %.4f "
+                "%.4f m\n", c.name, tan_c, tan_c - 0.02, below.travel_m, below.late_travel_m, tan_c + 0.02, above.travel_m);
     EXPECT_LT(std::abs(below.travel_m), diameter) << c.name;
+    EXPECT_LT(std::abs(below.late_travel_m), 1e-9) << c.name;
     EXPECT_GT(above.travel_m, diameter) << c.name;
   }
 }
@@ -223,6 +230,21 @@ TEST(RigidClod, RelativeConventionTakesTheMemberRadiusAndTheClodRollsAtLowTilt) 
   std::printf("tan 0.13 on steel: relative moved %.3f m, edem %.4f m in 2 s\n", rel.travel_m, edem.travel_m);
   EXPECT_GT(rel.travel_m, 0.09);
   EXPECT_LT(std::abs(edem.travel_m), 0.01);
+}
+
+// EDEM's form with the member sphere's own arm (contact_law.rolling_arm: sphere_centre, the other reading of EDEM's
+// help): the same threshold mu_r r / R = 0.017 as 'relative', so the clod rolls at tan 0.13 too, and below that
+// threshold it comes to rest as the clod's arm does (the kick's brake, dem/rolling_brake.h): at tan 0.005 it moves
+// less than a nanometre in the second second.
+TEST(RigidClod, EdemsFormWithTheSpheresArmRollsAtLowTiltAndRestsBelowItsThreshold) {
+  ContactLaw law = law_with(RollingPart::ConstantDirectionalTorque, RollingConvention::Edem);
+  law.rolling_arm = RollingArm::SphereCentre;
+  const TiltRun rolls = tilt_run(law, false, 0.13);
+  const TiltRun rests = tilt_run(law, false, 0.005);
+  std::printf("sphere's arm on steel: tan 0.13 moved %.3f m in 2 s; tan 0.005 %.2e m in the second second\n",
+              rolls.travel_m, rests.late_travel_m);
+  EXPECT_GT(rolls.travel_m, 0.09);
+  EXPECT_LT(std::abs(rests.late_travel_m), 1e-9);
 }
 
 namespace {
@@ -263,7 +285,8 @@ TEST(RollingConventions, TwistingIsResistedByEdemsAndTheRelativeFormAndNotByLigg
 }
 
 // Two spheres pressed together and turning as one (no relative rotation): EDEM's form puts mu_r F_n R_i against each
-// one's own rotation, R_i the contact point's distance from its centre; the relative and LIGGGHTS forms none.
+// one's own rotation, R_i the contact point's distance from its centre (the contact hands that bound to the kick,
+// dem/rolling_brake.h: no torque of its own); the relative and LIGGGHTS forms none.
 TEST(RollingConventions, EdemOpposesEachParticlesOwnRotationTheOthersTheRelativeOne) {
   Model m = paper_model();
   m.finalize();
@@ -288,9 +311,11 @@ TEST(RollingConventions, EdemOpposesEachParticlesOwnRotationTheOthersTheRelative
     g.radius_i = g.radius_j = conv == RollingConvention::Edem ? g.arm_i : conv == RollingConvention::Liggghts ? g.R_star : r;
     ContactHistory h;
     const ContactResult res = evaluate_contact<Law>(law, c, g, k, h, false, m.time_step_s);
-    const double want = conv == RollingConvention::Edem ? -c.friction_rolling * fn * g.arm_i : 0.0;
-    EXPECT_NEAR(res.torque_on_i.z(), want, 1e-12) << rolling_convention_name(conv);
-    EXPECT_NEAR(res.torque_on_j.z(), want, 1e-12) << rolling_convention_name(conv);
+    const double want = conv == RollingConvention::Edem ? c.friction_rolling * fn * g.arm_i : 0.0;
+    EXPECT_NEAR(res.rolling_bound_i, want, 1e-12) << rolling_convention_name(conv);
+    EXPECT_NEAR(res.rolling_bound_j, want, 1e-12) << rolling_convention_name(conv);
+    EXPECT_NEAR(res.torque_on_i.z(), 0.0, 1e-12) << rolling_convention_name(conv);
+    EXPECT_NEAR(res.torque_on_j.z(), 0.0, 1e-12) << rolling_convention_name(conv);
   }
 }
 

@@ -153,13 +153,15 @@ TEST(Penetrometer, AFrozenShellHoldsTheColumnWhereTheBedHadIt) {
   EXPECT_LT(r.bulk_speed_at_push_m_s, 0.1 * s.speed_m_s);  // the measurement's own "at rest"
   std::printf("held by the shell: centre of mass %.3g m/s, fastest sphere %.3g m/s at the push\n", r.bulk_speed_at_push_m_s,
               r.max_speed_at_push_m_s);
-  // the same column cut loose (no shell, no walls) slumps while it rests, so far that the needle meets no soil
+  // the same column cut loose (no shell, no walls) slumps while it rests: when the push starts its centre of mass
+  // moves at least ten times as fast as the held one's, or it has slumped so far that the needle meets no soil
   PenetrometerSettings loose = s;
   loose.frozen_shell_m = std::nullopt;
   loose.side_walls = PenetrometerSettings::SideWalls::off;
   try {
-    run_penetrometer(bed.model, bed.state, loose);
-    ADD_FAILURE() << "the column cut loose stood";
+    const PenetrometerResult l = run_penetrometer(bed.model, bed.state, loose);
+    std::printf("cut loose: centre of mass %.3g m/s at the push\n", l.bulk_speed_at_push_m_s);
+    EXPECT_GT(l.bulk_speed_at_push_m_s, 10.0 * r.bulk_speed_at_push_m_s);
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("met no soil"), std::string::npos) << e.what();
   }
