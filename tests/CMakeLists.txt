@@ -1,5 +1,5 @@
-# ctest labels: `fast` for every test that took 2 s or less on a 2-core machine (523 tests, 41 s in all
-# with -j 2), `slow` for those below (42 tests, 404 s of test time: whole scenes through the executable, calibration chains,
+# ctest labels: `fast` for every test that took 2 s or less on a 2-core machine (526 tests, 41 s in all
+# with -j 2), `slow` for those below (43 tests, 412 s of test time: whole scenes through the executable, calibration chains,
 # the discrepancy loop). `ctest --test-dir build -L fast` is the quick check while coding. A new test is fast
 # unless it is named here; measured with the suite's own timings (ctest's "Passed ... sec").
 set(ROLLSIM_SLOW_TESTS
@@ -12,6 +12,7 @@ set(ROLLSIM_SLOW_TESTS
   ClodBreakage.WithThePapersBondValuesAClodSurvivesATwoMetreDrop
   DesignStudy.RadiusByBallastGridGivesOneTableAndResponseSurfaces
   DrivenRoller.MeanMotorPowerEqualsTheMeanRateOfWorkOnTheSoil
+  MachinePass.LoweredOntoTheSoilItIsLetGoOnceTheSoilCarriesItAndThenFloats
   MachinePass.ReducedSeedbedFinishingPassWritesEverySeries
   MachineScene.ReducedSeedbedFinishingRunsFromTheCommandLineAndWritesEveryOutput
   FieldRunScene.AReducedBedPassedAndReadAtTwoPointsKeepsWhatThePassBroke
