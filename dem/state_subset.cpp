@@ -9,14 +9,6 @@ namespace rollsim::dem {
 
 namespace {
 
-template <class T>
-std::vector<T> gather(const std::vector<T>& a, const std::vector<ParticleIndex>& keep) {
-  std::vector<T> out;
-  out.reserve(keep.size());
-  for (ParticleIndex k : keep) out.push_back(a[static_cast<size_t>(k)]);
-  return out;
-}
-
 // The wall contacts of the rows `rows` (old particle indices, in the new order) with walls below wall_count, with
 // their histories; this step's forces zeroed.
 WallContactList select_wall_contacts(const WallContactList& wc, const std::vector<ParticleIndex>& rows,
@@ -66,21 +58,11 @@ State state_subset(const State& s, const std::vector<ParticleIndex>& keep) {
   State out;
   out.time_s = s.time_s;
   out.step = s.step;
+  // every particle array, as Particles lists them (a subset that named them one by one here missed the rolling bound
+  // when it came, and the penetrometer's column crashed at its first neighbour rebuild)
   Particles& q = out.particles;
-  q.position = gather(p.position, keep);
-  q.velocity = gather(p.velocity, keep);
-  q.angular_velocity = gather(p.angular_velocity, keep);
-  q.force = gather(p.force, keep);
-  q.torque = gather(p.torque, keep);
-  q.rolling_bound = gather(p.rolling_bound, keep);
-  q.radius = gather(p.radius, keep);
-  q.mass = gather(p.mass, keep);
-  q.inv_mass = gather(p.inv_mass, keep);
-  q.inv_inertia = gather(p.inv_inertia, keep);
-  q.material = gather(p.material, keep);
-  q.id = gather(p.id, keep);
-  q.body = gather(p.body, keep);
-  q.clump = gather(p.clump, keep);
+  q = p;
+  q.permute(keep);
 
   // bonds with both ends kept, their carried state with them (indices stay i < j: keep is increasing)
   const BondList& b = s.bonds;
