@@ -156,6 +156,10 @@ void expect_lane_matches(const HertzMindlinBatch& b, int l, const ContactResult&
   expect_close(Vec3(b.tjx[l], b.tjy[l], b.tjz[l]), r.torque_on_j, tscale, "torque on j", c);
   expect_close(Vec3(b.sx[l], b.sy[l], b.sz[l]), h.tangential_displacement, h.tangential_displacement.norm() + 1e-30,
                "spring", c);
+  // EDEM's rolling resistance bounds (0 under the other conventions, both ways)
+  const double bscale = r.rolling_bound_i + r.rolling_bound_j + 1e-30;
+  EXPECT_NEAR(b.bound_i[l], r.rolling_bound_i, 1e-12 * bscale) << "rolling bound on i, contact " << c;
+  EXPECT_NEAR(b.bound_j[l], r.rolling_bound_j, 1e-12 * bscale) << "rolling bound on j, contact " << c;
 }
 
 // shared_pair >= 0: all contacts of that pair, its constants shared by the batch
