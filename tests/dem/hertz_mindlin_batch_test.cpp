@@ -180,7 +180,8 @@ void check_against_reference(unsigned seed, int shared_pair = -1,
       ContactHistory h;
       const ContactResult r = reference<Rolling>(contacts[static_cast<size_t>(c)], m, h);
       expect_lane_matches(b, l, r, h, c);
-      // regimes reached: the spring at the Coulomb limit, the rolling torque capped
+      // regimes reached: the spring at the Coulomb limit, the rolling torque capped (edem: where the kick's brake would
+      // stop the rotation within the step, dem/rolling_brake.h; the contact itself hands on only the bound)
       const RandomContact& k = contacts[static_cast<size_t>(c)];
       if ((h.tangential_displacement - k.s).norm() > 0.5 * k.s.norm() && k.was_touching && k.s.norm() > 1e-4) ++sliding;
       const PairConstants& pc = m.pair_constants[static_cast<size_t>(k.pair)];
