@@ -28,6 +28,7 @@ void expect_same_state(const State& a, const State& b) {
   EXPECT_EQ(a.particles.angular_velocity, b.particles.angular_velocity);
   EXPECT_EQ(a.particles.force, b.particles.force);
   EXPECT_EQ(a.particles.torque, b.particles.torque);
+  EXPECT_EQ(a.particles.rolling_bound, b.particles.rolling_bound);  // EDEM's rolling resistance, the kick's brake
   EXPECT_EQ(a.bonds.i, b.bonds.i);
   EXPECT_EQ(a.bonds.normal_force, b.bonds.normal_force);
   EXPECT_EQ(a.bonds.shear_force, b.bonds.shear_force);
@@ -35,6 +36,7 @@ void expect_same_state(const State& a, const State& b) {
   EXPECT_EQ(a.bonds.broken_total, b.bonds.broken_total);
   EXPECT_EQ(a.clumps.position, b.clumps.position);
   EXPECT_EQ(a.clumps.angular_momentum, b.clumps.angular_momentum);
+  EXPECT_EQ(a.clumps.rolling_bound, b.clumps.rolling_bound);
   EXPECT_EQ(a.pairs.partner, b.pairs.partner);
   EXPECT_EQ(a.pairs.touching, b.pairs.touching);
   ASSERT_EQ(a.pairs.history.size(), b.pairs.history.size());
@@ -105,6 +107,9 @@ TEST_P(CheckpointContinuation, SavedStateGoesOnBitForBit) {
   ASSERT_GE(contacts(), live.state().particles.size() / 4) << "the bed never landed";
   if (GetParam().kind == ClodKind::Bonded) EXPECT_GT(live.state().bonds.size(), 0u);
   if (GetParam().kind == ClodKind::Rigid) EXPECT_GT(live.state().clumps.size(), 0u);
+  // EDEM's rolling resistance is in play: the saved bounds are there to compare
+  const auto& bound = live.state().particles.rolling_bound;
+  EXPECT_TRUE(std::any_of(bound.begin(), bound.end(), [](double b) { return b > 0.0; }));
   if (GetParam().effects) {
     // the carried values are there to compare: plastic overlaps and overburden stresses above zero
     const auto h = live.state().pairs.history.records();
