@@ -1,6 +1,5 @@
 #include "dem/integrator.h"
 #include "dem/parallel.h"
-#include "dem/rolling_brake.h"
 
 #include <omp.h>
 
@@ -15,10 +14,7 @@ void half_kick(Particles& p, double dt) {
 #pragma omp parallel for schedule(static) if (n >= kParallelMinItems)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const size_t i = static_cast<size_t>(ii);
-    p.velocity[i] += (h * p.inv_mass[i]) * p.force[i];
-    p.angular_velocity[i] += (h * p.inv_inertia[i]) * p.torque[i];
-    if (p.rolling_bound[i] > 0.0)
-      p.angular_velocity[i] = braked_spin(p.angular_velocity[i], h * p.inv_inertia[i] * p.rolling_bound[i]);
+    kick_particle(p, i, h);
   }
 }
 
@@ -52,10 +48,7 @@ double kick_drift(Particles& p, double dt, const std::vector<Vec3>& reference, c
       // a rigid clump's member is moved by its clump (clump_kick_drift sets its pose, twist and displacement),
       // so kicking and drifting it here was a tenth of the stacking box's step spent on values overwritten
       if (p.clump[i] >= 0) continue;
-      p.velocity[i] += (h * p.inv_mass[i]) * p.force[i];
-      p.angular_velocity[i] += (h * p.inv_inertia[i]) * p.torque[i];
-      if (p.rolling_bound[i] > 0.0)
-        p.angular_velocity[i] = braked_spin(p.angular_velocity[i], h * p.inv_inertia[i] * p.rolling_bound[i]);
+      kick_particle(p, i, h);
       p.position[i] += dt * p.velocity[i];
       if (track) max_sq = std::max(max_sq, (p.position[i] - reference[i]).squaredNorm());
     }

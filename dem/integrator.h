@@ -5,11 +5,21 @@
 #include <vector>
 
 #include "dem/particles.h"
+#include "dem/rolling_brake.h"
 #include "dem/thread_blocks.h"
 
 namespace rollsim::dem {
 
-// v += dt/2 F/m; w += dt/2 T/I
+// Particle i's kick of h: v += h F/m, w += h T/I, then EDEM's rolling resistance against the spin that leaves
+// (dem/rolling_brake.h). The one kick of the sphere integrator (half_kick, kick_drift, the force loop's closing kick).
+inline void kick_particle(Particles& p, size_t i, double h) {
+  p.velocity[i] += (h * p.inv_mass[i]) * p.force[i];
+  p.angular_velocity[i] += (h * p.inv_inertia[i]) * p.torque[i];
+  if (p.rolling_bound[i] > 0.0)
+    p.angular_velocity[i] = braked_spin(p.angular_velocity[i], h * p.inv_inertia[i] * p.rolling_bound[i]);
+}
+
+// kick_particle of dt/2 for every particle
 void half_kick(Particles& p, double dt);
 // x += dt v
 void drift(Particles& p, double dt);

@@ -174,11 +174,10 @@ double place_members(const ClumpList& cl, size_t c, Particles& p, const std::vec
 // different sizes.
 namespace {
 bool parallel_clumps(const ClumpList& cl) { return static_cast<long>(cl.member.size()) >= kParallelMinItems && cl.size() > 1; }
-}  // namespace
 
-namespace {
 // EDEM's rolling resistance on clump c after its kick (dem/rolling_brake.h): an angular impulse of up to `impulse`
-// (N m s, the bound times the half step) against its rotation; a rotation it would reverse is stopped instead.
+// (N m s, the bound times the half step) against its rotation; an angular momentum no larger than that is stopped
+// (exact for isotropic inertia; a clod's principal moments are near equal).
 void brake_rotation(ClumpList& cl, size_t c, double impulse) {
   Vec3& L = cl.angular_momentum[c];
   if (!(L.squaredNorm() > impulse * impulse)) {

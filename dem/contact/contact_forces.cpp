@@ -10,7 +10,6 @@
 
 #include "dem/contact/bonds.h"
 #include "dem/contact/contact_response.h"
-#include "dem/rolling_brake.h"
 #include "dem/contact/hertz_mindlin_batch.h"
 #include "dem/thread_blocks.h"
 #include "dem/integrator.h"
@@ -630,12 +629,7 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
       p.rolling_bound[w.particle] += w.rolling_bound;
     }
     if (kick_dt > 0.0)
-      for (size_t i = block.begin; i < block.end; ++i) {
-        p.velocity[i] += (half * p.inv_mass[i]) * p.force[i];
-        p.angular_velocity[i] += (half * p.inv_inertia[i]) * p.torque[i];
-        if (p.rolling_bound[i] > 0.0)
-          p.angular_velocity[i] = braked_spin(p.angular_velocity[i], half * p.inv_inertia[i] * p.rolling_bound[i]);
-      }
+      for (size_t i = block.begin; i < block.end; ++i) kick_particle(p, i, half);
     if (tuned) blocks.record(t, omp_get_wtime() - t_start - waited);
   }
   blocks.rebalance();

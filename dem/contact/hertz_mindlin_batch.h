@@ -192,7 +192,7 @@ template <RollingPart Rolling, RollingConvention Conv, bool kShared, BatchCohesi
       // no rolling resistance without a positive normal force (JKR may pull): the force taken as 0 there
       const double fn_with_offset = fn_elastic + friction_offset;
       const double fn_rolling = kJkr ? (fn_with_offset > 0.0 ? fn_with_offset : 0.0) : fn_elastic;
-      const double mu_r = friction_rolling > 0.0 ? friction_rolling : 0.0;
+      const double mu_r = friction_rolling;  // >= 0 (the scene reader's range)
       const double rolling_arm_i = kBodyArms ? b.rolling_arm_i[l] : arm_i;
       const double rolling_arm_j = kBodyArms ? b.rolling_arm_j[l] : arm_j;
       bound_i = mu_r * fn_rolling * rolling_arm_i;
