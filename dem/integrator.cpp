@@ -8,13 +8,13 @@
 
 namespace rollsim::dem {
 
-void half_kick(Particles& p, double dt) {
+void half_kick(Particles& p, double dt, bool brake) {
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   const double h = 0.5 * dt;
 #pragma omp parallel for schedule(static) if (n >= kParallelMinItems)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const size_t i = static_cast<size_t>(ii);
-    kick_particle(p, i, h);
+    kick_particle(p, i, h, brake);
   }
 }
 
@@ -28,7 +28,7 @@ void drift(Particles& p, double dt) {
 }
 
 double kick_drift(Particles& p, double dt, const std::vector<Vec3>& reference, const ThreadBlocks& blocks,
-                  const std::vector<std::int32_t>& row_start) {
+                  const std::vector<std::int32_t>& row_start, bool brake) {
   const size_t n = p.size();
   const int team = static_cast<long>(n) >= kParallelMinItems ? omp_get_max_threads() : 1;
   // the force loop's blocks when they are for this team and this list (not before the first force evaluation,
@@ -48,7 +48,7 @@ double kick_drift(Particles& p, double dt, const std::vector<Vec3>& reference, c
       // a rigid clump's member is moved by its clump (clump_kick_drift sets its pose, twist and displacement),
       // so kicking and drifting it here was a tenth of the stacking box's step spent on values overwritten
       if (p.clump[i] >= 0) continue;
-      kick_particle(p, i, h);
+      kick_particle(p, i, h, brake);
       p.position[i] += dt * p.velocity[i];
       if (track) max_sq = std::max(max_sq, (p.position[i] - reference[i]).squaredNorm());
     }

@@ -10,17 +10,18 @@
 
 namespace rollsim::dem {
 
-// Particle i's kick of h: v += h F/m, w += h T/I, then EDEM's rolling resistance against the spin that leaves
-// (dem/rolling_brake.h). The one kick of the sphere integrator (half_kick, kick_drift, the force loop's closing kick).
-inline void kick_particle(Particles& p, size_t i, double h) {
+// Particle i's kick of h: v += h F/m, w += h T/I, then with `brake` EDEM's rolling resistance against the spin that
+// leaves (dem/rolling_brake.h; brake = uses_rolling_bounds(law): the bounds are not read under the other laws). The one
+// kick of the sphere integrator (half_kick, kick_drift, the force loop's closing kick).
+inline void kick_particle(Particles& p, size_t i, double h, bool brake) {
   p.velocity[i] += (h * p.inv_mass[i]) * p.force[i];
   p.angular_velocity[i] += (h * p.inv_inertia[i]) * p.torque[i];
-  if (p.rolling_bound[i] > 0.0)
+  if (brake && p.rolling_bound[i] > 0.0)
     p.angular_velocity[i] = braked_spin(p.angular_velocity[i], h * p.inv_inertia[i] * p.rolling_bound[i]);
 }
 
 // kick_particle of dt/2 for every particle
-void half_kick(Particles& p, double dt);
+void half_kick(Particles& p, double dt, bool brake);
 // x += dt v
 void drift(Particles& p, double dt);
 // v += dt/2 F/m, w += dt/2 T/I, then x += dt v, in one pass; returns the largest squared distance of a
@@ -30,6 +31,6 @@ void drift(Particles& p, double dt);
 // particles near the boundary to the other core every step (and back in the force loop). Equal shares of the
 // particles when the blocks are not for this team or this list.
 double kick_drift(Particles& p, double dt, const std::vector<Vec3>& reference, const ThreadBlocks& blocks,
-                  const std::vector<std::int32_t>& row_start);
+                  const std::vector<std::int32_t>& row_start, bool brake);
 
 }  // namespace rollsim::dem

@@ -31,6 +31,12 @@ Simulation::Simulation(Model model, State state)
   neighbors_.set_contact_range_extra(contact_range_extra_m(model_, state_.particles));
   neighbors_.set_remove_outside(model_.remove_outside);
   keep_law_history_slots();
+  // bounds of EDEM's rolling resistance a state brings from a run of that law mean nothing under another: the
+  // clumps' kick would brake with them (the spheres' and the force loop do not read them then)
+  if (!uses_rolling_bounds(model_.law)) {
+    std::fill(state_.particles.rolling_bound.begin(), state_.particles.rolling_bound.end(), 0.0);
+    std::fill(state_.clumps.rolling_bound.begin(), state_.clumps.rolling_bound.end(), 0.0);
+  }
   if (state_.walls.size() != model_.walls.size()) {  // a fresh run (a restart brings its wall states)
     state_.walls.assign(model_.walls.size(), WallState{});
     for (size_t w = 0; w < model_.walls.size(); ++w) {
@@ -99,7 +105,7 @@ void Simulation::step() {
     form_bonds(model_, state_.particles, state_.bonds);
   // opening half kick and drift, measuring how far particles moved since the neighbour list was built
   double max_sq = kick_drift(state_.particles, dt, neighbors_.build_positions(), state_.force_loop_blocks,
-                             state_.pairs.row_start);
+                             state_.pairs.row_start, uses_rolling_bounds(model_.law));
   lap(&StepProfile::kick_drift_s);
   // rigid clumps move their members (which the sphere kick above moved too, to be overwritten here)
   if (!state_.clumps.empty())

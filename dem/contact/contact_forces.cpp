@@ -271,6 +271,7 @@ inline void add_to_batch(const Model& model, const Particles& p, const Vec3* clu
 // empties the batch.
 template <class Law, class Use, class Before>
 inline void flush_batch(const Model& model, PairList& pl, HertzMindlinBatch& b, Use&& use, Before&& before) {
+  const bool bounds = Law::rolling == RollingPart::ConstantDirectionalTorque && uses_rolling_bounds(model.law);
   if (b.size == 0) {
     before(0);
     return;
@@ -290,7 +291,7 @@ inline void flush_batch(const Model& model, PairList& pl, HertzMindlinBatch& b, 
     pl.history.tangential(kk) = Vec3(b.sx[l], b.sy[l], b.sz[l]);
     before(l);
     use(l, Vec3(b.fx[l], b.fy[l], b.fz[l]), Vec3(b.tix[l], b.tiy[l], b.tiz[l]), Vec3(b.tjx[l], b.tjy[l], b.tjz[l]),
-        b.bound_i[l], b.bound_j[l]);
+        bounds ? b.bound_i[l] : 0.0, bounds ? b.bound_j[l] : 0.0);
   }
   before(b.size);
   b.size = 0;
@@ -364,6 +365,8 @@ template <class Law>
 template <class Law>
 [[gnu::flatten]] void pairs_of_block(const Model& model, Particles& p, const Vec3* clump_com, PairList& pl, RowBlock b,
                                      HertzMindlinBatch& batch, std::int32_t blocks) {
+  // EDEM's rolling resistance: the bounds summed on each particle for the kick (not read or written under the others)
+  const bool bounds = Law::rolling == RollingPart::ConstantDirectionalTorque && uses_rolling_bounds(model.law);
   const std::int32_t first_pair = pl.row_start[b.begin];
   for (size_t j = b.begin; j < b.end; ++j) {
     double fx = p.mass[j] * model.gravity.x(), fy = p.mass[j] * model.gravity.y(), fz = p.mass[j] * model.gravity.z();
@@ -379,21 +382,20 @@ template <class Law>
       const Vec3& t = kept.torque_on_j();
       fx -= f.x(), fy -= f.y(), fz -= f.z();
       tx += t.x(), ty += t.y(), tz += t.z();
-      bound += kept.rolling_bound_j();
+      if (bounds) bound += kept.rolling_bound_j();
     }
     p.force[j] = Vec3(fx, fy, fz);
     p.torque[j] = Vec3(tx, ty, tz);
-    p.rolling_bound[j] = bound;
+    if (bounds) p.rolling_bound[j] = bound;
   }
   if constexpr (kBatched<Law>) {
     auto scatter = [&](int l, const Vec3& f, const Vec3& ti, const Vec3& tj, double bi, double bj) {
       const size_t i = static_cast<size_t>(batch.i[l]), j = static_cast<size_t>(batch.j[l]);
       p.force[i] += f;
       p.torque[i] += ti;
-      p.rolling_bound[i] += bi;
       p.force[j] -= f;
       p.torque[j] += tj;
-      p.rolling_bound[j] += bj;
+      if (bounds) p.rolling_bound[i] += bi, p.rolling_bound[j] += bj;
     };
     CrossPairsInBatch cross;
     int next_cross = 0;
@@ -403,7 +405,7 @@ template <class Law>
         const KeptCrossResult kept = kept_cross_result(pl, kk, blocks);
         p.force[i] += kept.force_on_i();
         p.torque[i] += kept.torque_on_i();
-        p.rolling_bound[i] += kept.rolling_bound_i();
+        if (bounds) p.rolling_bound[i] += kept.rolling_bound_i();
       }
     };
     auto flush = [&] {
@@ -437,7 +439,7 @@ template <class Law>
     // plain scalars: the compiler keeps them in registers (Eigen temporaries here stayed on the stack)
     double fx = p.force[i].x(), fy = p.force[i].y(), fz = p.force[i].z();
     double tx = p.torque[i].x(), ty = p.torque[i].y(), tz = p.torque[i].z();
-    double bound = p.rolling_bound[i];
+    double bound = bounds ? p.rolling_bound[i] : 0.0;
     const std::int32_t row_end = pl.row_start[i + 1];
     for (std::int32_t k = pl.row_start[i]; k < row_end; ++k) {
       const size_t kk = static_cast<size_t>(k);
@@ -449,21 +451,20 @@ template <class Law>
         const Vec3& t = kept.torque_on_i();
         fx += f.x(), fy += f.y(), fz += f.z();
         tx += t.x(), ty += t.y(), tz += t.z();
-        bound += kept.rolling_bound_i();
+        if (bounds) bound += kept.rolling_bound_i();
         continue;
       }
       ContactResult r;
       if (!evaluate_pair<Law>(model, p, clump_com, pl, i, kk, r)) continue;
       fx += r.force_on_i.x(), fy += r.force_on_i.y(), fz += r.force_on_i.z();
       tx += r.torque_on_i.x(), ty += r.torque_on_i.y(), tz += r.torque_on_i.z();
-      bound += r.rolling_bound_i;
       p.force[j] -= r.force_on_i;
       p.torque[j] += r.torque_on_j;
-      p.rolling_bound[j] += r.rolling_bound_j;
+      if (bounds) bound += r.rolling_bound_i, p.rolling_bound[j] += r.rolling_bound_j;
     }
     p.force[i] = Vec3(fx, fy, fz);
     p.torque[i] = Vec3(tx, ty, tz);
-    p.rolling_bound[i] = bound;
+    if (bounds) p.rolling_bound[i] = bound;
   }
 }
 
@@ -565,6 +566,7 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   std::fill(wc.force_on_wall.begin(), wc.force_on_wall.end(), Vec3::Zero());
   std::fill(wc.couple_on_wall.begin(), wc.couple_on_wall.end(), Vec3::Zero());
+  const bool bounds = Law::rolling == RollingPart::ConstantDirectionalTorque && uses_rolling_bounds(model.law);
   const double half = 0.5 * kick_dt;
   const int team = n >= kParallelMinItems ? omp_get_max_threads() : 1;
   ThreadBlocks& blocks = s.force_loop_blocks;
@@ -626,10 +628,10 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
     for (const WallWrench& w : walls) {
       p.force[w.particle] += w.force;
       p.torque[w.particle] += w.torque;
-      p.rolling_bound[w.particle] += w.rolling_bound;
+      if (bounds) p.rolling_bound[w.particle] += w.rolling_bound;
     }
     if (kick_dt > 0.0)
-      for (size_t i = block.begin; i < block.end; ++i) kick_particle(p, i, half);
+      for (size_t i = block.begin; i < block.end; ++i) kick_particle(p, i, half, bounds);
     if (tuned) blocks.record(t, omp_get_wtime() - t_start - waited);
   }
   blocks.rebalance();
@@ -668,7 +670,7 @@ void compute_forces(const Model& model, State& s, double kick_dt, double* bond_s
   dispatch_contact_law(model.law, [&](auto law) { compute_forces_with<decltype(law)>(model, s, 0.0); });
   const double t0 = bond_seconds ? omp_get_wtime() : 0.0;
   add_bond_forces(model, s.particles, s.bonds, /*advance=*/kick_dt > 0.0);
-  if (kick_dt > 0.0) half_kick(s.particles, kick_dt);
+  if (kick_dt > 0.0) half_kick(s.particles, kick_dt, uses_rolling_bounds(model.law));
   if (bond_seconds) *bond_seconds += omp_get_wtime() - t0;
 }
 

@@ -86,6 +86,11 @@ std::string_view rolling_convention_name(RollingConvention c);
 // Looks a convention up by name; throws std::invalid_argument listing the allowed names.
 RollingConvention find_rolling_convention(std::string_view name);
 std::string_view rolling_arm_name(RollingArm a);
+// Whether the law's rolling resistance is EDEM's, applied by the kick from each particle's bound
+// (Particles::rolling_bound, dem/rolling_brake.h): only then do the contacts sum bounds and the kicks brake.
+inline bool uses_rolling_bounds(const ContactLaw& law) {
+  return law.rolling == RollingPart::ConstantDirectionalTorque && law.rolling_convention == RollingConvention::Edem;
+}
 RollingArm find_rolling_arm(std::string_view name);
 // The JKR conventions' names: "edem", "hysteretic"; and the look-up.
 std::string_view jkr_convention_name(JkrConvention c);

@@ -227,7 +227,8 @@ template <RollingPart Rolling, RollingConvention Conv, bool kShared, BatchCohesi
     }
     b.tix[l] = tix, b.tiy[l] = tiy, b.tiz[l] = tiz;
     b.tjx[l] = tjx, b.tjy[l] = tjy, b.tjz[l] = tjz;
-    b.bound_i[l] = bound_i, b.bound_j[l] = bound_j;
+    if constexpr (Rolling == RollingPart::ConstantDirectionalTorque && Conv == RollingConvention::Edem)
+      b.bound_i[l] = bound_i, b.bound_j[l] = bound_j;  // read only under EDEM's form (uses_rolling_bounds)
   }
 }
 

@@ -148,7 +148,9 @@ void expect_close(const Vec3& a, const Vec3& b, double scale, const char* what, 
 }
 
 // Lane l of an evaluated batch against the reference's result r and history h (contact c).
-void expect_lane_matches(const HertzMindlinBatch& b, int l, const ContactResult& r, const ContactHistory& h, int c) {
+// bounds: the law sums EDEM's rolling-resistance bounds (uses_rolling_bounds): the lanes write them only then
+void expect_lane_matches(const HertzMindlinBatch& b, int l, const ContactResult& r, const ContactHistory& h, int c,
+                         bool bounds) {
   const double fscale = r.force_on_i.norm() + 1e-30;
   const double tscale = r.torque_on_i.norm() + r.torque_on_j.norm() + 1e-30;
   expect_close(Vec3(b.fx[l], b.fy[l], b.fz[l]), r.force_on_i, fscale, "force", c);
@@ -156,7 +158,11 @@ void expect_lane_matches(const HertzMindlinBatch& b, int l, const ContactResult&
   expect_close(Vec3(b.tjx[l], b.tjy[l], b.tjz[l]), r.torque_on_j, tscale, "torque on j", c);
   expect_close(Vec3(b.sx[l], b.sy[l], b.sz[l]), h.tangential_displacement, h.tangential_displacement.norm() + 1e-30,
                "spring", c);
-  // EDEM's rolling resistance bounds (0 under the other conventions, both ways)
+  // EDEM's rolling resistance bounds; under the other laws the reference's are 0 and the lanes' are not read
+  if (!bounds) {
+    EXPECT_EQ(r.rolling_bound_i + r.rolling_bound_j, 0.0) << "contact " << c;
+    return;
+  }
   const double bscale = r.rolling_bound_i + r.rolling_bound_j + 1e-30;
   EXPECT_NEAR(b.bound_i[l], r.rolling_bound_i, 1e-12 * bscale) << "rolling bound on i, contact " << c;
   EXPECT_NEAR(b.bound_j[l], r.rolling_bound_j, 1e-12 * bscale) << "rolling bound on j, contact " << c;
@@ -179,7 +185,8 @@ void check_against_reference(unsigned seed, int shared_pair = -1,
       const int c = static_cast<int>(first) + l;
       ContactHistory h;
       const ContactResult r = reference<Rolling>(contacts[static_cast<size_t>(c)], m, h);
-      expect_lane_matches(b, l, r, h, c);
+      expect_lane_matches(b, l, r, h, c,
+                          Rolling == RollingPart::ConstantDirectionalTorque && conv == RollingConvention::Edem);
       // regimes reached: the spring at the Coulomb limit, the rolling torque capped (edem: where the kick's brake would
       // stop the rotation within the step, dem/rolling_brake.h; the contact itself hands on only the bound)
       const RandomContact& k = contacts[static_cast<size_t>(c)];
@@ -232,7 +239,8 @@ void check_jkr_against_reference(unsigned seed, int shared_pair, RollingConventi
       const RandomContact& k = contacts[static_cast<size_t>(c)];
       ContactHistory h;
       const ContactResult r = reference<Rolling, kJkr ? CohesionPart::Jkr : CohesionPart::None>(k, m, h);
-      expect_lane_matches(b, l, r, h, c);
+      expect_lane_matches(b, l, r, h, c,
+                          Rolling == RollingPart::ConstantDirectionalTorque && conv == RollingConvention::Edem);
       apart += k.gamma > 0.0 && k.d.norm() > k.ri + k.rj;
       hertz += k.gamma == 0.0;
       if ((h.tangential_displacement - k.s).norm() > 0.5 * k.s.norm() && k.was_touching && k.s.norm() > 1e-4) ++sliding;
