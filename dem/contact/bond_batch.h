@@ -30,9 +30,12 @@ struct BondBatch {
   alignas(64) double normal_stiffness[kLanes], shear_stiffness[kLanes];                           // S_n, S_t, N/m^3
   // sigma_c and tau_c without the rate factor (the pair's plus confinement), Pa
   alignas(64) double normal_strength[kLanes], shear_strength[kLanes];
-  // the bond's state on i: read, then overwritten with the advanced one (N, N m)
+  // the bond's state on i as the step starts (N, N m), kept: a bond the caller hands to the scalar law restarts from it
   alignas(64) double fn[kLanes], ftx[kLanes], fty[kLanes], ftz[kLanes];
   alignas(64) double mn[kLanes], mtx[kLanes], mty[kLanes], mtz[kLanes];
+  // the state advanced by the step (written only with an advance)
+  alignas(64) double new_fn[kLanes], new_ftx[kLanes], new_fty[kLanes], new_ftz[kLanes];
+  alignas(64) double new_mn[kLanes], new_mtx[kLanes], new_mty[kLanes], new_mtz[kLanes];
   // outputs: force on i (j receives the opposite), torques about i's and j's centres
   alignas(64) double fx[kLanes], fy[kLanes], fz[kLanes];
   alignas(64) double tix[kLanes], tiy[kLanes], tiz[kLanes], tjx[kLanes], tjy[kLanes], tjz[kLanes];
@@ -62,8 +65,8 @@ inline constexpr double kBondSeriesSpinLimit = 0.01;
   return a * (1.0 - a2 * (1.0 / 6.0 - a2 * (1.0 / 120.0 - a2 * (1.0 / 5040.0))));
 }
 
-// Evaluates lanes [0, b.size). With `advance` the bonds integrate one step of dt (s); without, the forces of the
-// current state are computed and the state is left as it is.
+// Evaluates lanes [0, b.size). With `advance` the bonds integrate one step of dt (s) into new_*; without, the forces
+// of the current state are computed and new_* are not written.
 template <bool kAdvance>
 [[gnu::noinline]] void evaluate_bond_lanes(BondBatch& b, double dt) {
   constexpr int kPad = 16;
@@ -142,9 +145,9 @@ template <bool kAdvance>
       b.over[l] = sigma > b.normal_strength[l] || tau > b.shear_strength[l] ? 1.0 : 0.0;
       b.normal_rate[l] = std::abs(vn) / dist;
       b.shear_rate[l] = std::sqrt(vtx * vtx + vty * vty + vtz * vtz) / dist;
-      b.fn[l] = fn, b.mn[l] = mn;
-      b.ftx[l] = ftx, b.fty[l] = fty, b.ftz[l] = ftz;
-      b.mtx[l] = mtx, b.mty[l] = mty, b.mtz[l] = mtz;
+      b.new_fn[l] = fn, b.new_mn[l] = mn;
+      b.new_ftx[l] = ftx, b.new_fty[l] = fty, b.new_ftz[l] = ftz;
+      b.new_mtx[l] = mtx, b.new_mty[l] = mty, b.new_mtz[l] = mtz;
     }
     // on i: the force fn n + F_t, the moment M_n n + M_t, and the shear force's couple about each centre
     const double cx = ny * ftz - nz * fty, cy = nz * ftx - nx * ftz, cz = nx * fty - ny * ftx;  // n x F_t

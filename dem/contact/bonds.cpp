@@ -363,77 +363,107 @@ bool evaluate_bond(const Model& model, const Particles& p, BondList& bl, size_t 
 
 namespace {
 
+// The particles' and the bonds' Vec3 arrays read as flat arrays of doubles (x, y, z of element k at 3k..3k+2), so that
+// the copies in and out of a batch are plain strided loops the compiler can keep in registers and vectorise.
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are read as flat arrays of doubles");
+inline const double* flat(const std::vector<Vec3>& v) { return v.empty() ? nullptr : v.data()->data(); }
+inline double* flat(std::vector<Vec3>& v) { return v.empty() ? nullptr : v.data()->data(); }
+
 // Bonds [first, last) through the batched law (dem/contact/bond_batch.h); returns how many broke.
+// The state and the results move between the bond arrays and the batch in loops of their own (contiguous ranges of
+// bonds, no branch): a per-bond loop that also copied them, branching on each lane's outcome, was most of the bonds'
+// time in a `perf` profile of a bonded clod (its gather 24 % of the step, the lanes 12 %). A lane the scalar law must
+// take (a spin past the series' range, a ductile bond yielding) or that breaks is seen to after the copies: its
+// state is put back as the step found it before the scalar law restarts from it.
 std::int64_t evaluate_bond_batch(const Model& model, const Particles& p, BondList& bl, size_t first, size_t last,
                                  double dt) {
-  BondBatch batch;  // 26 kB on the thread's stack
+  BondBatch batch;  // 30 kB on the thread's stack
+  const int used = static_cast<int>(last - first);
+  batch.size = used;
+  const ParticleIndex* end_i = bl.i.data() + first;
+  const ParticleIndex* end_j = bl.j.data() + first;
+  const double* x = flat(p.position);
+  const double* v = flat(p.velocity);
+  const double* w = flat(p.angular_velocity);
+  const double* radius = p.radius.data();
+  for (int l = 0; l < used; ++l) {  // the ends' motion, gathered (a bond's ends lie anywhere in its clod)
+    const size_t i = 3 * static_cast<size_t>(end_i[l]), j = 3 * static_cast<size_t>(end_j[l]);
+    batch.dx[l] = x[i] - x[j], batch.dy[l] = x[i + 1] - x[j + 1], batch.dz[l] = x[i + 2] - x[j + 2];
+    batch.vx[l] = v[i] - v[j], batch.vy[l] = v[i + 1] - v[j + 1], batch.vz[l] = v[i + 2] - v[j + 2];
+    batch.wix[l] = w[i], batch.wiy[l] = w[i + 1], batch.wiz[l] = w[i + 2];
+    batch.wjx[l] = w[j], batch.wjy[l] = w[j + 1], batch.wjz[l] = w[j + 2];
+    batch.radius_i[l] = radius[i / 3], batch.radius_j[l] = radius[j / 3];
+  }
   const BondProperties* prop_of[BondBatch::kLanes];  // each lane's pair properties
   // the bonds of a clod are of one material pair: its properties are looked up once per run of equal pairs
   int last_a = -1, last_b = -1;
   const BondProperties* prop = nullptr;
-  for (size_t b = first; b < last; ++b) {
-    const size_t i = static_cast<size_t>(bl.i[b]), j = static_cast<size_t>(bl.j[b]);
-    const int l = batch.size++;
-    const Vec3 d = p.position[i] - p.position[j];
-    batch.dx[l] = d.x(), batch.dy[l] = d.y(), batch.dz[l] = d.z();
-    batch.radius_i[l] = p.radius[i], batch.radius_j[l] = p.radius[j];
-    const Vec3 v = p.velocity[i] - p.velocity[j];
-    batch.vx[l] = v.x(), batch.vy[l] = v.y(), batch.vz[l] = v.z();
-    const Vec3& wi = p.angular_velocity[i];
-    const Vec3& wj = p.angular_velocity[j];
-    batch.wix[l] = wi.x(), batch.wiy[l] = wi.y(), batch.wiz[l] = wi.z();
-    batch.wjx[l] = wj.x(), batch.wjy[l] = wj.y(), batch.wjz[l] = wj.z();
-    const int ma = p.material[i], mb = p.material[j];
+  for (int l = 0; l < used; ++l) {
+    const int ma = p.material[static_cast<size_t>(end_i[l])], mb = p.material[static_cast<size_t>(end_j[l])];
     if (ma != last_a || mb != last_b) prop = &model.pair(ma, mb).bond, last_a = ma, last_b = mb;
     prop_of[l] = prop;
     batch.bond_radius[l] = prop->radius_m;
     batch.normal_stiffness[l] = prop->normal_stiffness_N_m3, batch.shear_stiffness[l] = prop->shear_stiffness_N_m3;
-    const Strengths strength = base_strengths(*prop, bl.overburden_stress_Pa[b]);
+    const Strengths strength = base_strengths(*prop, bl.overburden_stress_Pa[first + static_cast<size_t>(l)]);
     batch.normal_strength[l] = strength.normal_Pa, batch.shear_strength[l] = strength.shear_Pa;
-    batch.fn[l] = bl.normal_force[b], batch.mn[l] = bl.twist_moment[b];
-    const Vec3& ft = bl.shear_force[b];
-    const Vec3& mt = bl.bending_moment[b];
-    batch.ftx[l] = ft.x(), batch.fty[l] = ft.y(), batch.ftz[l] = ft.z();
-    batch.mtx[l] = mt.x(), batch.mty[l] = mt.y(), batch.mtz[l] = mt.z();
-    batch.bond[l] = static_cast<std::int32_t>(b);
+  }
+  double* fn = bl.normal_force.data() + first;
+  double* mn = bl.twist_moment.data() + first;
+  double* ft = flat(bl.shear_force) + 3 * first;
+  double* mt = flat(bl.bending_moment) + 3 * first;
+  for (int l = 0; l < used; ++l) {  // the state as the step starts
+    batch.fn[l] = fn[l], batch.mn[l] = mn[l];
+    batch.ftx[l] = ft[3 * l], batch.fty[l] = ft[3 * l + 1], batch.ftz[l] = ft[3 * l + 2];
+    batch.mtx[l] = mt[3 * l], batch.mty[l] = mt[3 * l + 1], batch.mtz[l] = mt[3 * l + 2];
   }
   const bool advance = dt > 0.0;
   if (advance)
     evaluate_bond_lanes<true>(batch, dt);
   else
     evaluate_bond_lanes<false>(batch, dt);
-  std::int64_t broken = 0;
-  // the scalar law for bond b, from its state before the step (not yet overwritten by the lanes')
-  auto scalar = [&](size_t b) { broken += evaluate_bond(model, p, bl, b, dt) ? 1 : 0; };
-  for (int l = 0; l < batch.size; ++l) {
-    const size_t b = static_cast<size_t>(batch.bond[l]);
-    if (advance) {
-      if (batch.large_spin[l] != 0.0) {  // beyond the series' range: the scalar law, with the library's sine
-        scalar(b);
-        continue;
-      }
-      // over the strengths without the rate factor, and (the factor being >= 1) then also over those with it?
-      const BondProperties& lane_prop = *prop_of[l];
-      if (batch.over[l] != 0.0 &&
-          (lane_prop.rate_strength_gain_per_decade <= 0.0 ||
-           over_strength(lane_prop, bl.overburden_stress_Pa[b], batch.sigma[l], batch.tau[l], batch.normal_rate[l],
-                         batch.shear_rate[l]))) {
-        if (lane_prop.ductile()) {  // yields: the return onto the strength is the scalar law's (a few bonds a step)
-          scalar(b);
-          continue;
-        }
-        mark_broken(bl, b);
-        ++broken;
-        continue;
-      }
-      bl.normal_force[b] = batch.fn[l];
-      bl.shear_force[b] = Vec3(batch.ftx[l], batch.fty[l], batch.ftz[l]);
-      bl.twist_moment[b] = batch.mn[l];
-      bl.bending_moment[b] = Vec3(batch.mtx[l], batch.mty[l], batch.mtz[l]);
+  if (advance) {
+    for (int l = 0; l < used; ++l) {  // the advanced state, every lane's (the exceptions are put right below)
+      fn[l] = batch.new_fn[l], mn[l] = batch.new_mn[l];
+      ft[3 * l] = batch.new_ftx[l], ft[3 * l + 1] = batch.new_fty[l], ft[3 * l + 2] = batch.new_ftz[l];
+      mt[3 * l] = batch.new_mtx[l], mt[3 * l + 1] = batch.new_mty[l], mt[3 * l + 2] = batch.new_mtz[l];
     }
-    bl.force_on_i[b] = Vec3(batch.fx[l], batch.fy[l], batch.fz[l]);
-    bl.torque_on_i[b] = Vec3(batch.tix[l], batch.tiy[l], batch.tiz[l]);
-    bl.torque_on_j[b] = Vec3(batch.tjx[l], batch.tjy[l], batch.tjz[l]);
+  }
+  double* f = flat(bl.force_on_i) + 3 * first;
+  double* ti = flat(bl.torque_on_i) + 3 * first;
+  double* tj = flat(bl.torque_on_j) + 3 * first;
+  for (int l = 0; l < used; ++l) {
+    f[3 * l] = batch.fx[l], f[3 * l + 1] = batch.fy[l], f[3 * l + 2] = batch.fz[l];
+    ti[3 * l] = batch.tix[l], ti[3 * l + 1] = batch.tiy[l], ti[3 * l + 2] = batch.tiz[l];
+    tj[3 * l] = batch.tjx[l], tj[3 * l + 1] = batch.tjy[l], tj[3 * l + 2] = batch.tjz[l];
+  }
+  if (!advance) return 0;
+  std::int64_t broken = 0;
+  for (int l = 0; l < used; ++l) {
+    if (batch.large_spin[l] == 0.0 && batch.over[l] == 0.0) continue;  // most lanes: done
+    const size_t b = first + static_cast<size_t>(l);
+    // the scalar law for bond b, from its state as the step found it
+    auto scalar = [&] {
+      fn[l] = batch.fn[l], mn[l] = batch.mn[l];
+      ft[3 * l] = batch.ftx[l], ft[3 * l + 1] = batch.fty[l], ft[3 * l + 2] = batch.ftz[l];
+      mt[3 * l] = batch.mtx[l], mt[3 * l + 1] = batch.mty[l], mt[3 * l + 2] = batch.mtz[l];
+      broken += evaluate_bond(model, p, bl, b, dt) ? 1 : 0;
+    };
+    if (batch.large_spin[l] != 0.0) {  // beyond the series' range: the scalar law, with the library's sine
+      scalar();
+      continue;
+    }
+    // over the strengths without the rate factor, and (the factor being >= 1) then also over those with it?
+    const BondProperties& lane_prop = *prop_of[l];
+    if (lane_prop.rate_strength_gain_per_decade <= 0.0 ||
+        over_strength(lane_prop, bl.overburden_stress_Pa[b], batch.sigma[l], batch.tau[l], batch.normal_rate[l],
+                      batch.shear_rate[l])) {
+      if (lane_prop.ductile()) {  // yields: the return onto the strength is the scalar law's (a few bonds a step)
+        scalar();
+        continue;
+      }
+      mark_broken(bl, b);
+      ++broken;
+    }
   }
   return broken;
 }
