@@ -105,11 +105,22 @@ class RunLoop {
     return true;
   }
 
-  // Whether the particles have come to rest by stop_when's measure: the kinetic energy, or the RMS speed.
+  // Whether the particles have come to rest by stop_when's measure: the kinetic energy, the RMS speed, or the speed
+  // of the free particles' centre of mass (those held fixed, inv_mass 0, left out).
   bool at_rest(const dem::State& state) const {
     const StopWhenSpec& stop = *spec_.time.stop_when;
     if (stop.kinetic_energy_below_J > 0) return dem::kinetic_energy(state) < stop.kinetic_energy_below_J;
     const dem::Particles& p = state.particles;
+    if (stop.bulk_speed_below_m_s > 0) {
+      double mass = 0.0;
+      dem::Vec3 momentum = dem::Vec3::Zero();
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.inv_mass[i] == 0.0) continue;
+        mass += p.mass[i];
+        momentum += p.mass[i] * p.velocity[i];
+      }
+      return mass > 0 && momentum.norm() / mass < stop.bulk_speed_below_m_s;
+    }
     double mass = 0.0, mv2 = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
       mass += p.mass[i];
@@ -177,7 +188,7 @@ class RunLoop {
           at_rest_since_s_ = -1.0;
         }
         if (at_rest_since_s_ >= 0 && t - at_rest_since_s_ >= time.stop_when->hold_s - 0.5 * dt) {
-          stop_reason_ = time.stop_when->kinetic_energy_below_J > 0 ? "kinetic_energy_below" : "rms_speed_below";
+          stop_reason_ = time.stop_when->criterion_name();
           break;
         }
       }

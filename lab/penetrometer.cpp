@@ -244,7 +244,7 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
     throw std::runtime_error(fmt::format(
         "penetrometer: the needle at ({:.4f}, {:.4f}) m went {:.1f} mm down and met no soil: the sample moved from "
         "under it (its centre of mass moved at {:.3g} m/s when the push started, its fastest sphere at {:.3g} m/s); "
-        "let it come to rest before the test (a longer time.duration_s, or time.stop_when with rms_speed_below_m_s)",
+        "let it come to rest before the test (a longer time.duration_s, or time.stop_when with bulk_speed_below_m_s)",
         s.x_m, s.y_m, 1e3 * travel, out.bulk_speed_at_push_m_s, out.max_speed_at_push_m_s));
   {
     const auto bonds_after = bond_ids();

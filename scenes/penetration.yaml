@@ -22,10 +22,13 @@ seed: 2024
 # turns at 0.193 T_R's limit, and the push blew up at 0.2 T_R), or 0.2 T_R where the bonds are softer
 time:
   step_s: auto
-  # the clod is set down on the plate and the test starts once it is at rest: its spheres' RMS speed below a
-  # tenth of the needle's (whatever its size) at every check for 0.05 s; a stiff bonded clod rings on its few
-  # plate contacts for a while, and passes through slow moments at its turning points
-  stop_when: {rms_speed_below_m_s: 0.001, check_every_s: 0.005, hold_s: 0.05, min_time_s: 0.05, max_time_s: 3.0}
+  # the clod is set down on the plate and the test starts once it is at rest: its centre of mass slower than a
+  # tenth of the needle (whatever its size) at every check for 0.05 s; a stiff bonded clod rings on its few
+  # plate contacts for a while, and passes through slow moments at its turning points. Not the spheres' RMS speed:
+  # a few spheres held by a bond alone, where no contact damps them, ring on undamped (EDEM's bonds have no damping)
+  # and kept it above 1 mm/s to the 3 s limit in a settled clod of 5 mm spheres (two spheres at 58 and 21 mm/s held
+  # 90 % of its sum m v^2; the clod's centre of mass at 0.04 mm/s)
+  stop_when: {bulk_speed_below_m_s: 0.001, check_every_s: 0.005, hold_s: 0.05, min_time_s: 0.05, max_time_s: 3.0}
 
 # The clod lies alone on the plate, as in the paper (no side walls: measure.penetrometer.side_walls auto); a piece
 # the needle breaks off may roll away across the plate, and one that leaves this room is removed, as EDEM does.

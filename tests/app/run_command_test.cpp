@@ -221,6 +221,37 @@ TEST_F(RunCommand, StopsWhenTheSpheresRmsSpeedIsBelowTheThreshold) {
   EXPECT_NE(r.output.find("rms_speed_below_m_s"), std::string::npos) << r.output;
 }
 
+// The sample's rest criterion: the speed of the free particles' centre of mass |sum m v| / sum m. Two equal spheres
+// flying apart at 2 mm/s (no gravity, clear of the walls) have their centre of mass at rest: the bulk criterion stops
+// at its first check after min_time_s and hold_s, where their RMS speed of 2 mm/s keeps the RMS one going to the end
+// (as a few spheres ringing on their bonds keep a settled bonded clod's RMS speed up).
+TEST_F(RunCommand, StopsWhenTheCentreOfMassIsAtRestWhateverTheSpheresDo) {
+  write_text(dir_ / "two.data",
+             "two spheres flying apart\n\n2 atoms\n1 atom types\n-0.01 0.06 xlo xhi\n-0.01 0.06 ylo yhi\n"
+             "-0.01 0.08 zlo zhi\n\nAtoms # sphere\n\n1 1 0.01 2680 0.015 0.025 0.03\n2 1 0.01 2680 0.035 0.025 0.03\n"
+             "\nVelocities\n\n1 -0.002 0 0 0 0 0\n2 0.002 0 0 0 0 0\n");
+  auto scene = [](const std::string& criterion) {
+    return tiny_scene({{2, "seed: 5\ngravity_m_s2: [0, 0, 0]"},
+                       {5, "  stop_when: {" + criterion + ": 0.001, check_every_s: 0.005, min_time_s: 0.01, "
+                               "hold_s: 0.01, max_time_s: 0.05}"},
+                       {29, "  - lammps_data: {file: two.data, material: soil}"},
+                       {30, ""}, {31, ""}, {32, ""}, {33, ""}, {34, ""}});
+  };
+  const json bulk = run(scene("bulk_speed_below_m_s"), "bulk");
+  EXPECT_EQ(bulk["stop_reason"], "bulk_speed_below");
+  EXPECT_NEAR(bulk["simulated_time_s"].get<double>(), 0.02, 1e-9);  // at rest from the check at 0.01 s, held 0.01 s
+  const json rms = run(scene("rms_speed_below_m_s"), "rms");
+  EXPECT_EQ(rms["stop_reason"], "max_time");
+  EXPECT_NEAR(rms["simulated_time_s"].get<double>(), 0.05, 1e-9);
+  // one criterion only
+  write_text(dir_ / "both.yaml", tiny_scene({{5, "  stop_when: {bulk_speed_below_m_s: 0.001, rms_speed_below_m_s: 0.001, "
+                                                 "max_time_s: 2.0}"}}));
+  const CliResult r = run_rollsim({"run", "both.yaml", "-o", "both"}, dir_.path());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("bulk_speed_below_m_s"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("both.yaml:5"), std::string::npos) << r.output;
+}
+
 TEST_F(RunCommand, StopsAtMaxTimeWhenNeverAtRest) {
   const json s = run(tiny_scene({{5, "  stop_when: {kinetic_energy_below_J: 1.0e-30, max_time_s: 0.003}"}}), "out");
   EXPECT_EQ(s["stop_reason"], "max_time");

@@ -178,7 +178,7 @@ TEST_F(SceneCompiler, TheMachineFilesRollerWordsDescribeAWallToo) {
     for (const auto& p : points) d = std::min(d, p.distance);
     return d;
   };
-  for (const Vec3 x : {Vec3(0.3, 0, 0), Vec3(0, 0.1, 0.2), Vec3(0.05, -0.2, -0.1), Vec3(0, 0, -0.3)}) {
+  for (const Vec3& x : {Vec3(0.3, 0, 0), Vec3(0, 0.1, 0.2), Vec3(0.05, -0.2, -0.1), Vec3(0, 0, -0.3)}) {
     EXPECT_NEAR(nearest(c.model.walls[0].shape, x), nearest(stations_cone, x), 1e-12) << x.transpose();
     EXPECT_NEAR(nearest(c.model.walls[1].shape, x), nearest(c.model.walls[2].shape, x), 1e-12) << x.transpose();
   }
