@@ -13,7 +13,9 @@
 # 4 packing seeds per point, optimisation to 201.6 kPa at 30 mm, verification on the 50, 90 and 130 mm clods with four
 # repeats each, then the measured curve at 5 to 30 mm (the 60 mm push reaches a cone-base depth of 50 mm only where
 # the tip met soil 12.4 mm or more below the surface: that point is left out).
-#   rollsim calibrate scenes/calibration/firmness_fine.cal.yaml -o data/runs/firmness_fine_cal --jobs 2
+#   rollsim calibrate scenes/calibration/firmness_fine.cal.yaml -o data/runs/firmness_fine_static --jobs 2
+# (data/runs/firmness_fine_cal/ is this chain on the build before EDEM's rolling resistance became a static law and
+# the sample's settle a stop by its centre of mass: docs/calibration-results.md; it is kept as that law's record.)
 # A 90 mm clod of 5 mm spheres is 3441 spheres and 16 413 bonds: 5 to 40 min a run on one core (the stiffest bonds
 # take the shortest step), so the chain takes many hours; it resumes where it stopped (rows with a summary.json are
 # kept). tests/app/shipped_cal_files_test.cpp runs this file end to end on a reduced clod (of 10 mm spheres).
