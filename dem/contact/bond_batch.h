@@ -44,8 +44,7 @@ struct BondBatch {
   alignas(64) double sigma[kLanes], tau[kLanes], normal_rate[kLanes], shear_rate[kLanes];
   alignas(64) double large_spin[kLanes];
   alignas(64) double over[kLanes];  // 1 where sigma > normal_strength or tau > shear_strength (after an advance)
-  // bookkeeping of the caller: which bond each lane is
-  std::int32_t bond[kLanes];
+  // (lane l is bond first + l of the caller's range: dem/contact/bonds.cpp)
 
   bool full() const { return size == kLanes; }
 };
