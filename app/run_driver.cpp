@@ -109,24 +109,23 @@ class RunLoop {
   // of the free particles' centre of mass (those held fixed, inv_mass 0, left out).
   bool at_rest(const dem::State& state) const {
     const StopWhenSpec& stop = *spec_.time.stop_when;
-    if (stop.kinetic_energy_below_J > 0) return dem::kinetic_energy(state) < stop.kinetic_energy_below_J;
     const dem::Particles& p = state.particles;
-    if (stop.bulk_speed_below_m_s > 0) {
-      double mass = 0.0;
-      dem::Vec3 momentum = dem::Vec3::Zero();
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        if (p.inv_mass[i] == 0.0) continue;
-        mass += p.mass[i];
-        momentum += p.mass[i] * p.velocity[i];
+    switch (stop.measure) {
+      case StopWhenSpec::Measure::KineticEnergy:
+        return dem::kinetic_energy(state) < stop.below;
+      case StopWhenSpec::Measure::BulkSpeed: {
+        const auto bulk = dem::free_mass_mean(p, p.velocity);
+        return bulk && bulk->norm() < stop.below;
       }
-      return mass > 0 && momentum.norm() / mass < stop.bulk_speed_below_m_s;
+      case StopWhenSpec::Measure::RmsSpeed:
+        break;
     }
     double mass = 0.0, mv2 = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
       mass += p.mass[i];
       mv2 += p.mass[i] * p.velocity[i].squaredNorm();
     }
-    return mass > 0 && std::sqrt(mv2 / mass) < stop.rms_speed_below_m_s;
+    return mass > 0 && std::sqrt(mv2 / mass) < stop.below;
   }
 
   void run() {
@@ -188,7 +187,7 @@ class RunLoop {
           at_rest_since_s_ = -1.0;
         }
         if (at_rest_since_s_ >= 0 && t - at_rest_since_s_ >= time.stop_when->hold_s - 0.5 * dt) {
-          stop_reason_ = time.stop_when->criterion_name();
+          stop_reason_ = time.stop_when->stop_reason();
           break;
         }
       }

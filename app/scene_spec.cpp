@@ -141,14 +141,11 @@ TimeSpec read_time(const YamlSection& root) {
     expect_keys(stop, {"kinetic_energy_below_J", "rms_speed_below_m_s", "bulk_speed_below_m_s", "check_every_s",
                        "min_time_s", "max_time_s", "hold_s", "released_by_wall"});
     StopWhenSpec s;
-    const std::string_view criterion =
-        exactly_one(stop, {"kinetic_energy_below_J", "rms_speed_below_m_s", "bulk_speed_below_m_s"});
-    if (criterion == "kinetic_energy_below_J")
-      s.kinetic_energy_below_J = stop.required<double>("kinetic_energy_below_J", Range::positive());
-    else if (criterion == "rms_speed_below_m_s")
-      s.rms_speed_below_m_s = stop.required<double>("rms_speed_below_m_s", Range::positive());
-    else
-      s.bulk_speed_below_m_s = stop.required<double>("bulk_speed_below_m_s", Range::positive());
+    const std::string_view key = exactly_one(stop, {"kinetic_energy_below_J", "rms_speed_below_m_s", "bulk_speed_below_m_s"});
+    s.measure = key == "kinetic_energy_below_J" ? StopWhenSpec::Measure::KineticEnergy
+                : key == "rms_speed_below_m_s"  ? StopWhenSpec::Measure::RmsSpeed
+                                                : StopWhenSpec::Measure::BulkSpeed;
+    s.below = stop.required<double>(key, Range::positive());
     s.check_every_s = stop.optional<double>("check_every_s", 0.01, Range::positive());
     s.min_time_s = stop.optional<double>("min_time_s", 0.0, Range::non_negative());
     s.max_time_s = stop.required<double>("max_time_s", Range::positive());

@@ -132,19 +132,19 @@ using ParticleSourceSpec = std::variant<FillSourceSpec, LammpsSourceSpec, SoilBe
 
 // Stop once the kinetic energy has fallen below a threshold (a bed at rest).
 struct StopWhenSpec {
-  // exactly one of the three is > 0: the total translational + rotational kinetic energy, J; or the particles'
-  // root-mean-square speed sqrt(sum m v^2 / sum m), m/s, which does not depend on how much soil there is (one
+  // What is at rest below `below`: the total translational + rotational kinetic energy (J); the particles'
+  // root-mean-square speed sqrt(sum m v^2 / sum m) (m/s), which does not depend on how much soil there is (one
   // key, a clod's size, then selects a test whose sample must come to rest); or the speed of the free particles'
-  // centre of mass |sum m v| / sum m, m/s, for one sample (a clod on its plate): blind to a few spheres ringing on
+  // centre of mass |sum m v| / sum m (m/s), for one sample (a clod on its plate): blind to a few spheres ringing on
   // their bonds inside it (a bonded clod's sphere held by a bond where no contact damps it rings on undamped, as
-  // EDEM's undamped bonds let it), which keep the RMS speed up while the sample itself is at rest
-  double kinetic_energy_below_J = 0.0;
-  double rms_speed_below_m_s = 0.0;
-  double bulk_speed_below_m_s = 0.0;
-  // the stop_reason a stop by this criterion writes
-  const char* criterion_name() const {
-    return kinetic_energy_below_J > 0 ? "kinetic_energy_below"
-                                      : (rms_speed_below_m_s > 0 ? "rms_speed_below" : "bulk_speed_below");
+  // EDEM's undamped bonds let it), which keep the RMS speed up while the sample itself is at rest.
+  enum class Measure { KineticEnergy, RmsSpeed, BulkSpeed };
+  Measure measure = Measure::KineticEnergy;
+  double below = 0.0;  // J or m/s, the measure's
+  // the stop_reason a stop by this measure writes
+  const char* stop_reason() const {
+    return measure == Measure::KineticEnergy ? "kinetic_energy_below"
+                                             : (measure == Measure::RmsSpeed ? "rms_speed_below" : "bulk_speed_below");
   }
   double check_every_s = 0.01;          // simulated seconds between checks
   double min_time_s = 0.0;              // never stop before this

@@ -5,6 +5,7 @@
 // particle in all of them. Indices change when the neighbour search sorts particles in space; the
 // stable identity is id[i].
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "dem/array_set.h"
@@ -81,5 +82,10 @@ struct Particles : ArraySet<Particles> {
     f(s.inv_mass), f(s.inv_inertia), f(s.material), f(s.id), f(s.body), f(s.clump);
   }
 };
+
+// The mass-weighted mean of a per-particle vector over the particles free to move (a held one, inv_mass 0, is not
+// part of the sample): their centre of mass from the positions, their bulk velocity from the velocities. nullopt:
+// none is free.
+std::optional<Vec3> free_mass_mean(const Particles& p, const std::vector<Vec3>& field);
 
 }  // namespace rollsim::dem

@@ -37,20 +37,6 @@ dem::Wall plane_wall(const std::string& name, std::int32_t material, const Vec3&
   return w;
 }
 
-// The mass-weighted mean of a per-sphere vector over the spheres free to move (a held sphere, inv_mass 0, is not
-// part of the sample): the centre of mass of the positions, the bulk velocity of the velocities. nullopt: none free.
-std::optional<Vec3> free_mass_mean(const dem::Particles& p, const std::vector<Vec3>& field) {
-  double mass = 0.0;
-  Vec3 sum = Vec3::Zero();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.inv_mass[i] == 0.0) continue;
-    mass += p.mass[i];
-    sum += p.mass[i] * field[i];
-  }
-  if (!(mass > 0.0)) return std::nullopt;
-  return Vec3(sum / mass);
-}
-
 }  // namespace
 
 PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::State& bed, const PenetrometerSettings& asked,
@@ -66,7 +52,7 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
         s.y_m = p.position[i].y();
       }
   } else if (s.placement == PenetrometerSettings::Placement::centre_of_mass) {
-    const auto centre = free_mass_mean(bed.particles, bed.particles.position);
+    const auto centre = dem::free_mass_mean(bed.particles, bed.particles.position);
     if (!centre) throw std::invalid_argument("penetrometer: at_m centre_of_mass, but the bed has no free sphere");
     s.x_m = centre->x();
     s.y_m = centre->y();
@@ -209,7 +195,7 @@ PenetrometerResult run_penetrometer(const dem::Model& bed_model, const dem::Stat
     start_position[sim.state().particles.id[i]] = sim.state().particles.position[i];
   // over the column's spheres free to move (not a frozen shell's); zero where none is
   const auto free_mean = [&](const std::vector<Vec3>& field) {
-    return free_mass_mean(sim.state().particles, field).value_or(Vec3::Zero());
+    return dem::free_mass_mean(sim.state().particles, field).value_or(Vec3::Zero());
   };
   out.bulk_speed_at_push_m_s = free_mean(sim.state().particles.velocity).norm();
   for (std::size_t i = 0; i < sim.state().particles.size(); ++i)

@@ -387,12 +387,13 @@ std::int64_t evaluate_bond_batch(const Model& model, const Particles& p, BondLis
   const double* w = flat(p.angular_velocity);
   const double* radius = p.radius.data();
   for (int l = 0; l < used; ++l) {  // the ends' motion, gathered (a bond's ends lie anywhere in its clod)
-    const size_t i = 3 * static_cast<size_t>(end_i[l]), j = 3 * static_cast<size_t>(end_j[l]);
+    const size_t a = static_cast<size_t>(end_i[l]), c = static_cast<size_t>(end_j[l]);
+    const size_t i = 3 * a, j = 3 * c;  // their x in the flat arrays
     batch.dx[l] = x[i] - x[j], batch.dy[l] = x[i + 1] - x[j + 1], batch.dz[l] = x[i + 2] - x[j + 2];
     batch.vx[l] = v[i] - v[j], batch.vy[l] = v[i + 1] - v[j + 1], batch.vz[l] = v[i + 2] - v[j + 2];
     batch.wix[l] = w[i], batch.wiy[l] = w[i + 1], batch.wiz[l] = w[i + 2];
     batch.wjx[l] = w[j], batch.wjy[l] = w[j + 1], batch.wjz[l] = w[j + 2];
-    batch.radius_i[l] = radius[i / 3], batch.radius_j[l] = radius[j / 3];
+    batch.radius_i[l] = radius[a], batch.radius_j[l] = radius[c];
   }
   const BondProperties* prop_of[BondBatch::kLanes];  // each lane's pair properties
   // the bonds of a clod are of one material pair: its properties are looked up once per run of equal pairs

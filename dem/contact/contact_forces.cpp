@@ -207,6 +207,13 @@ inline void for_each_cross_pair(const PairList& pl, RowBlock b, Visit&& visit) {
   }
 }
 
+// Whether this law's contacts sum EDEM's rolling-resistance bounds for the kick (uses_rolling_bounds); false at compile
+// time for a law without constant directional torque rolling, so that its loops carry no bound at all.
+template <class Law>
+inline bool sums_rolling_bounds(const Model& model) {
+  return Law::rolling == RollingPart::ConstantDirectionalTorque && uses_rolling_bounds(model.law);
+}
+
 // The laws the batch kernel evaluates (dem/contact/hertz_mindlin_batch.h): Hertz-Mindlin with restitution damping and
 // constant directional torque rolling or none, without cohesion or with JKR's. Every other mix takes evaluate_pair.
 template <class Law>
@@ -271,7 +278,7 @@ inline void add_to_batch(const Model& model, const Particles& p, const Vec3* clu
 // empties the batch.
 template <class Law, class Use, class Before>
 inline void flush_batch(const Model& model, PairList& pl, HertzMindlinBatch& b, Use&& use, Before&& before) {
-  const bool bounds = Law::rolling == RollingPart::ConstantDirectionalTorque && uses_rolling_bounds(model.law);
+  const bool bounds = sums_rolling_bounds<Law>(model);
   if (b.size == 0) {
     before(0);
     return;
@@ -366,7 +373,7 @@ template <class Law>
 [[gnu::flatten]] void pairs_of_block(const Model& model, Particles& p, const Vec3* clump_com, PairList& pl, RowBlock b,
                                      HertzMindlinBatch& batch, std::int32_t blocks) {
   // EDEM's rolling resistance: the bounds summed on each particle for the kick (not read or written under the others)
-  const bool bounds = Law::rolling == RollingPart::ConstantDirectionalTorque && uses_rolling_bounds(model.law);
+  const bool bounds = sums_rolling_bounds<Law>(model);
   const std::int32_t first_pair = pl.row_start[b.begin];
   for (size_t j = b.begin; j < b.end; ++j) {
     double fx = p.mass[j] * model.gravity.x(), fy = p.mass[j] * model.gravity.y(), fz = p.mass[j] * model.gravity.z();
@@ -566,7 +573,7 @@ void compute_forces_with(const Model& model, State& s, double kick_dt) {
   const std::int64_t n = static_cast<std::int64_t>(p.size());
   std::fill(wc.force_on_wall.begin(), wc.force_on_wall.end(), Vec3::Zero());
   std::fill(wc.couple_on_wall.begin(), wc.couple_on_wall.end(), Vec3::Zero());
-  const bool bounds = Law::rolling == RollingPart::ConstantDirectionalTorque && uses_rolling_bounds(model.law);
+  const bool bounds = sums_rolling_bounds<Law>(model);
   const double half = 0.5 * kick_dt;
   const int team = n >= kParallelMinItems ? omp_get_max_threads() : 1;
   ThreadBlocks& blocks = s.force_loop_blocks;
